@@ -1,0 +1,75 @@
+# staircast: header-only C++17 library, exact first-hit ray shooting among axis-parallel rectangles.
+cmake_minimum_required(VERSION 3.16)
+project(staircast VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STAIRCAST_BUILD_APPS "Build the staircast command-line tool" ON)
+option(STAIRCAST_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+option(STAIRCAST_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(STAIRCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# include(CTest) must come before find_package(CGAL): CGAL 5.5 otherwise switches testing off silently.
+if(STAIRCAST_BUILD_TESTS)
+  include(CTest)
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+
+if(STAIRCAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Headers live in the top-level folders (kernel/, partition/, trace/, validate/) and are included as
+# <staircast/FOLDER/...>, in the build tree through a directory of links, after installation from include/.
+set(STAIRCAST_HEADER_DIRS kernel partition trace validate)
+set(staircast_build_include "${CMAKE_CURRENT_BINARY_DIR}/include")
+file(MAKE_DIRECTORY "${staircast_build_include}/staircast")
+foreach(dir IN LISTS STAIRCAST_HEADER_DIRS)
+  file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/${dir}" "${staircast_build_include}/staircast/${dir}" SYMBOLIC)
+endforeach()
+
+add_library(staircast INTERFACE)
+add_library(staircast::staircast ALIAS staircast)
+target_compile_features(staircast INTERFACE cxx_std_17)
+target_include_directories(staircast INTERFACE
+  $<BUILD_INTERFACE:${staircast_build_include}>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(staircast INTERFACE CGAL::CGAL)
+
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(staircast INTERFACE nlohmann_json::nlohmann_json)
+
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+if(STAIRCAST_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_executable(staircast_cli apps/main.cpp apps/kernel_double.cpp apps/kernel_epick.cpp apps/kernel_epeck.cpp
+                               apps/kernel_exact.cpp)
+  set_target_properties(staircast_cli PROPERTIES OUTPUT_NAME staircast)
+  target_link_libraries(staircast_cli PRIVATE staircast::staircast CLI11::CLI11)
+  target_compile_options(staircast_cli PRIVATE -Wall -Wextra)
+  install(TARGETS staircast_cli RUNTIME DESTINATION bin)
+endif()
+
+if(STAIRCAST_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+# ---- installation: headers under include/staircast/, a package config for find_package(staircast) -------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+foreach(dir IN LISTS STAIRCAST_HEADER_DIRS)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/staircast/${dir} FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(TARGETS staircast EXPORT staircastTargets)
+install(EXPORT staircastTargets NAMESPACE staircast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)
+configure_package_config_file(cmake/staircastConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/staircastConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/staircastConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/staircastConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/staircastConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)

@@ -1,0 +1,50 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The kernel-dependent commands of the CLI. Each is a template instantiated once per kernel, each kernel in
+// its own translation unit (apps/kernel_*.cpp), so that the CGAL-heavy code compiles in parallel.
+#ifndef STAIRCAST_APPS_COMMANDS_H
+#define STAIRCAST_APPS_COMMANDS_H
+
+#include <staircast/kernel/Query_ray_2.h>
+#include <staircast/trace/Ray_hit_2.h>
+#include <staircast/trace/Scene_2.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace staircast_app {
+
+struct Trace_args {
+  std::string scene, rays, out;
+  std::string kernel = "epick", method = "tr2", mode = "closed";
+  bool exact_input = false;
+};
+
+// The kernel-independent part of an answer, to compare kernels and methods with each other.
+struct Answer {
+  staircast::Hit_kind kind;
+  staircast::Hit_feature feature;
+  std::size_t rect;
+  bool operator==(const Answer& o) const { return kind == o.kind && feature == o.feature && rect == o.rect; }
+};
+
+struct Demo_row {
+  std::string kernel, method;
+  std::size_t hits = 0, exits = 0, misses = 0, rays = 0;
+  double ns_per_ray = 0;
+  int passes = 0;
+  std::vector<Answer> answers;  // per ray, to compare with the oracle
+};
+
+struct Demo_input {
+  staircast::Scene_2<double> scene;
+  std::vector<staircast::Query_ray_2<double>> rays;
+};
+
+template <class K> int run_trace(const Trace_args& args);
+template <class K> std::vector<Demo_row> run_demo(const Demo_input& input);
+
+}  // namespace staircast_app
+
+#endif

@@ -1,0 +1,130 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Definitions of the kernel-dependent commands; included by exactly one translation unit per kernel.
+#ifndef STAIRCAST_APPS_KERNEL_COMMANDS_H
+#define STAIRCAST_APPS_KERNEL_COMMANDS_H
+
+#include "commands.h"
+#include "output_file.h"
+
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_io.h>
+#include <staircast/trace/Brute_force_tracer_2.h>
+#include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/scene_io.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ostream>
+#include <stdexcept>
+
+namespace staircast_app {
+
+template <class FT>
+Answer answer_of(const staircast::Ray_hit_2<FT>& h)
+{
+  return Answer{h.kind(), h.feature(), h.is_hit() ? h.rectangle() : staircast::Ray_hit_2<FT>::no_rectangle};
+}
+
+template <class FT>
+void write_hits(std::ostream& out, const std::vector<staircast::Ray_hit_2<FT>>& hits, bool exact_column)
+{
+  using staircast::nearest_double;
+  using staircast::shortest_decimal;
+  out << "ray,rect,feature,t,x,y" << (exact_column ? ",t_exact" : "") << '\n';
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const auto& h = hits[i];
+    out << i << ',' << (h.is_hit() ? static_cast<long long>(h.rectangle()) : -1LL) << ',' << to_string(h.feature());
+    if (h.is_miss()) {
+      out << ",,," << (exact_column ? "," : "") << '\n';
+      continue;
+    }
+    out << ',' << shortest_decimal(nearest_double(h.t())) << ',' << shortest_decimal(nearest_double(h.x())) << ','
+        << shortest_decimal(nearest_double(h.y()));
+    if (exact_column) out << ',' << staircast::exact_fraction(h.t());
+    out << '\n';
+  }
+}
+
+template <class Tracer>
+std::vector<typename Tracer::Hit> trace_all(const Tracer& tracer, const std::vector<typename Tracer::Ray>& rays,
+                                            staircast::Origin_mode mode)
+{
+  std::vector<typename Tracer::Hit> hits;
+  hits.reserve(rays.size());
+  for (const auto& r : rays) hits.push_back(tracer.first_hit(r, mode));
+  return hits;
+}
+
+template <class K>
+int run_trace(const Trace_args& a)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  const auto reading = a.exact_input ? staircast::Number_reading::exact : staircast::Number_reading::nearest_double;
+  const auto mode = a.mode == "exclude-origin" ? staircast::Origin_mode::exclude_origin : staircast::Origin_mode::closed;
+  staircast::Scene_2<FT> scene = staircast::read_scene<FT>(a.scene, reading);
+  const std::vector<staircast::Query_ray_2<FT>> rays = staircast::read_rays<FT>(a.rays, reading);
+  std::vector<staircast::Ray_hit_2<FT>> hits;
+  if (a.method == "tr2") hits = trace_all(staircast::Brute_force_tracer_2<Traits>(std::move(scene)), rays, mode);
+  else if (a.method == "tr3") hits = trace_all(staircast::Sorted_list_tracer_2<Traits>(std::move(scene)), rays, mode);
+  else throw std::invalid_argument("unknown method '" + a.method + "'");
+  Output_file out(a.out);
+  write_hits(out.stream(), hits, Traits::has_exact_constructions);
+  out.commit();
+  return 0;
+}
+
+// Times whole passes over the rays: the median of three, or a single pass when one takes over a second
+// (the exact kernel on large scenes).
+template <class Tracer>
+Demo_row demo_row(const char* kernel, const Tracer& tracer, const std::vector<typename Tracer::Ray>& rays)
+{
+  Demo_row row;
+  row.kernel = kernel;
+  row.method = Tracer::name();
+  row.rays = rays.size();
+  std::vector<typename Tracer::Hit> hits;
+  std::vector<double> ns;
+  while (ns.size() < 3) {
+    const auto start = std::chrono::steady_clock::now();
+    hits = trace_all(tracer, rays, staircast::Origin_mode::closed);
+    const auto stop = std::chrono::steady_clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(rays.size()));
+    if (ns.back() * static_cast<double>(rays.size()) > 1e9) break;
+  }
+  std::sort(ns.begin(), ns.end());
+  row.ns_per_ray = ns[ns.size() / 2];
+  row.passes = static_cast<int>(ns.size());
+  for (const auto& h : hits) {
+    row.hits += h.is_hit();
+    row.exits += h.is_exit();
+    row.misses += h.is_miss();
+    row.answers.push_back(answer_of(h));
+  }
+  return row;
+}
+
+template <class K>
+std::vector<Demo_row> run_demo(const Demo_input& in)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  const char* name = staircast::Kernel_name<K>::value;
+  const auto scene = staircast::convert_scene<FT>(in.scene);
+  std::vector<staircast::Query_ray_2<FT>> rays;
+  for (const auto& r : in.rays) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+  std::vector<Demo_row> rows;
+  rows.push_back(demo_row(name, staircast::Brute_force_tracer_2<Traits>(scene), rays));
+  rows.push_back(demo_row(name, staircast::Sorted_list_tracer_2<Traits>(scene), rays));
+  return rows;
+}
+
+}  // namespace staircast_app
+
+#define STAIRCAST_INSTANTIATE_COMMANDS(K)                                                                   \
+  template int staircast_app::run_trace<K>(const staircast_app::Trace_args&);                                \
+  template std::vector<staircast_app::Demo_row> staircast_app::run_demo<K>(const staircast_app::Demo_input&);
+
+#endif

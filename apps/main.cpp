@@ -1,0 +1,195 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The staircast command-line tool. The string-to-kernel map lives here and nowhere else.
+#include "commands.h"
+#include "output_file.h"
+
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_io.h>
+#include <staircast/trace/scene_io.h>
+#include <staircast/validate/generators.h>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace staircast_app;
+using staircast::shortest_decimal;
+
+constexpr int input_error_status = 2;
+
+template <class F>
+int dispatch_kernel(const std::string& kernel, F f)
+{
+  if (kernel == "double") return f(staircast::Kernel_double());
+  if (kernel == "epick") return f(staircast::Kernel_epick());
+  if (kernel == "epeck") return f(staircast::Kernel_epeck());
+  if (kernel == "exact") return f(staircast::Kernel_exact());
+  throw std::invalid_argument("unknown kernel '" + kernel + "'");
+}
+
+void write_scene(std::ostream& out, const staircast::Scene_2<double>& s, bool json)
+{
+  const auto row = [](const staircast::Rectangle_2<double>& r, const char* sep) {
+    return shortest_decimal(r.xmin) + sep + shortest_decimal(r.ymin) + sep + shortest_decimal(r.xmax) + sep +
+           shortest_decimal(r.ymax);
+  };
+  if (json) {
+    out << "{\"box\": [" << row(s.box(), ", ") << "],\n \"rectangles\": [\n";
+    for (std::size_t i = 0; i < s.size(); ++i)
+      out << "  [" << row(s.rectangle(i), ", ") << "]" << (i + 1 < s.size() ? ",\n" : "\n");
+    out << " ]}\n";
+  } else {
+    out << "xmin,ymin,xmax,ymax\n";
+    for (const auto& r : s.rectangles()) out << row(r, ",") << '\n';
+  }
+}
+
+void write_rays(std::ostream& out, const std::vector<staircast::Query_ray_2<double>>& rays)
+{
+  out << "ox,oy,dx,dy\n";
+  for (const auto& r : rays)
+    out << shortest_decimal(r.ox) << ',' << shortest_decimal(r.oy) << ',' << shortest_decimal(r.dx) << ','
+        << shortest_decimal(r.dy) << '\n';
+}
+
+bool ends_with_json(const std::string& p) { return p.size() >= 5 && p.compare(p.size() - 5, 5, ".json") == 0; }
+
+int run_demo_command(std::size_t n, std::uint64_t seed)
+{
+  Demo_input in{staircast::generate_paper_scene(n, seed), {}};
+  in.rays = staircast::generate_paper_rays(in.scene.box(), 45, seed + 1, staircast::Ray_quadrants::all);
+  std::vector<Demo_row> rows;
+  const auto append = [&](std::vector<Demo_row> v) { rows.insert(rows.end(), v.begin(), v.end()); };
+  append(run_demo<staircast::Kernel_double>(in));
+  append(run_demo<staircast::Kernel_epick>(in));
+  append(run_demo<staircast::Kernel_epeck>(in));
+  append(run_demo<staircast::Kernel_exact>(in));
+  // The oracle: TR2 under the exact kernel (Simple_cartesian<Exact_rational>).
+  const auto oracle = std::find_if(rows.begin(), rows.end(), [](const Demo_row& r) {
+    return r.kernel == "exact" && r.method == "tr2";
+  })->answers;
+
+  std::cout << "staircast demo: paper scene n = " << n << " (seed " << seed << "), " << in.rays.size()
+            << " rays (45 x 45 origins, random directions in all quadrants)\n"
+            << "oracle: TR2 under the exact kernel (Simple_cartesian<Exact_rational>)\n\n";
+  std::cout << std::left << std::setw(8) << "kernel" << std::setw(8) << "method" << std::right << std::setw(7)
+            << "hits" << std::setw(7) << "exits" << std::setw(7) << "misses" << std::setw(12) << "ns/ray"
+            << std::setw(17) << "agree w/ oracle" << '\n';
+  bool all_exact_agree = true;
+  for (const Demo_row& r : rows) {
+    std::size_t agree = 0;
+    for (std::size_t i = 0; i < r.answers.size(); ++i) agree += r.answers[i] == oracle[i];
+    if (r.kernel != "double" && agree != r.rays) all_exact_agree = false;
+    std::ostringstream a;
+    a << agree << "/" << r.rays;
+    std::cout << std::left << std::setw(8) << r.kernel << std::setw(8) << r.method << std::right << std::setw(7)
+              << r.hits << std::setw(7) << r.exits << std::setw(7) << r.misses << std::setw(12) << std::fixed
+              << std::setprecision(0) << r.ns_per_ray << std::setw(17) << a.str() << '\n';
+  }
+  std::cout << "\nns/ray: median over up to 3 passes over all rays (1 pass when a pass exceeds 1 s), one thread.\n";
+  if (!all_exact_agree) {
+    std::cerr << "staircast demo: an exact-predicates kernel disagrees with the oracle\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"staircast: exact first-hit ray shooting among axis-parallel rectangles (Taguchi & Iijima 1986)"};
+  app.require_subcommand(1);
+
+  Trace_args targs;
+  CLI::App* trace = app.add_subcommand("trace", "trace rays through a scene, one CSV row per ray");
+  trace->add_option("scene", targs.scene, "scene: rectangles CSV or scene JSON")->required();
+  trace->add_option("--rays", targs.rays, "rays CSV (ox,oy,dx,dy)")->required();
+  trace->add_option("--kernel", targs.kernel, "double|epick|epeck|exact")
+      ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
+      ->capture_default_str();
+  trace->add_option("--method", targs.method, "tr2 (brute force) | tr3 (sorted lists)")
+      ->check(CLI::IsMember({"tr2", "tr3"}))
+      ->capture_default_str();
+  trace->add_option("--mode", targs.mode, "closed | exclude-origin")
+      ->check(CLI::IsMember({"closed", "exclude-origin"}))
+      ->capture_default_str();
+  trace->add_option("--out", targs.out, "output CSV (default: stdout)");
+  trace->add_flag("--exact-input", targs.exact_input, "read decimal and p/q literals exactly (epeck, exact)");
+
+  CLI::App* generate = app.add_subcommand("generate", "generate scenes and rays");
+  generate->require_subcommand(1);
+  std::size_t gen_n = 1000;
+  std::uint64_t gen_seed = 1;
+  std::int64_t gen_size = 16;
+  double gen_scale = 2.5;
+  std::string gen_out, gen_scene, gen_quadrant = "x+y-";
+  std::size_t gen_grid = 45, gen_count = 1000;
+  CLI::App* gen_paper = generate->add_subcommand("paper", "the paper's scene: corners in (0,1)^2, sides U(0, 2.5/n)");
+  CLI::App* gen_grid_scene = generate->add_subcommand("grid", "integer grid scene with heavy coincidences");
+  CLI::App* gen_rays = generate->add_subcommand("rays", "the paper's grid x grid ray origins, random directions");
+  CLI::App* gen_grid_rays = generate->add_subcommand("grid-rays", "integer rays for grid scenes (corners, sides)");
+  for (CLI::App* g : {gen_paper, gen_grid_scene, gen_rays, gen_grid_rays}) {
+    g->add_option("--seed", gen_seed, "random seed")->capture_default_str();
+    g->add_option("--out", gen_out, "output file (default: stdout; a .json scene carries its box)");
+  }
+  gen_paper->add_option("--n", gen_n, "number of rectangles")->capture_default_str();
+  gen_paper->add_option("--scale", gen_scale, "side-length scale c: sides U(0, c/n)")->capture_default_str();
+  gen_grid_scene->add_option("--n", gen_n, "number of rectangles")->capture_default_str();
+  gen_grid_scene->add_option("--size", gen_size, "grid size G: coordinates in [0, G]")->capture_default_str();
+  gen_rays->add_option("--scene", gen_scene, "scene whose box the origins cover")->required();
+  gen_rays->add_option("--grid", gen_grid, "origins per axis")->capture_default_str();
+  gen_rays->add_option("--quadrant", gen_quadrant, "x+y- | all")->check(CLI::IsMember({"x+y-", "all"}))->capture_default_str();
+  gen_grid_rays->add_option("--size", gen_size, "grid size G")->capture_default_str();
+  gen_grid_rays->add_option("--count", gen_count, "number of rays")->capture_default_str();
+
+  std::size_t demo_n = 1000;
+  std::uint64_t demo_seed = 1;
+  CLI::App* demo = app.add_subcommand("demo", "trace the paper's 45 x 45 rays with every method and kernel");
+  demo->add_option("--n", demo_n, "number of rectangles")->capture_default_str();
+  demo->add_option("--seed", demo_seed, "random seed")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : input_error_status;
+  }
+
+  try {
+    if (trace->parsed())
+      return dispatch_kernel(targs.kernel, [&](auto k) { return run_trace<decltype(k)>(targs); });
+    if (demo->parsed()) return run_demo_command(demo_n, demo_seed);
+    if (generate->parsed()) {
+      Output_file out(gen_out);
+      if (gen_paper->parsed()) write_scene(out.stream(), staircast::generate_paper_scene(gen_n, gen_seed, gen_scale), ends_with_json(gen_out));
+      if (gen_grid_scene->parsed()) {
+        if (gen_size < 1) throw std::invalid_argument("--size must be at least 1");
+        write_scene(out.stream(), staircast::generate_grid_scene(gen_n, gen_size, gen_seed), ends_with_json(gen_out));
+      }
+      if (gen_rays->parsed()) {
+        const auto scene = staircast::read_scene<double>(gen_scene);
+        write_rays(out.stream(), staircast::generate_paper_rays(scene.box(), gen_grid, gen_seed,
+                                                                gen_quadrant == "all" ? staircast::Ray_quadrants::all
+                                                                                      : staircast::Ray_quadrants::canonical));
+      }
+      if (gen_grid_rays->parsed()) write_rays(out.stream(), staircast::generate_grid_rays(gen_size, gen_count, gen_seed));
+      out.commit();
+      return 0;
+    }
+  } catch (const staircast::Input_error& e) {
+    std::cerr << e.what() << '\n';
+    return input_error_status;
+  } catch (const std::exception& e) {
+    std::cerr << "staircast: " << e.what() << '\n';
+    return input_error_status;
+  }
+  return 0;
+}

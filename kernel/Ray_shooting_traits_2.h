@@ -1,0 +1,170 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Ray_shooting_traits_2<K>: the geometric traits every staircast algorithm is parameterised by. It inherits
+// the CGAL kernel K and adds only what the algorithms need (docs/concepts/RayShootingTraits_2.md):
+//   Side_of_ray_2            sign(dx*(vy-oy) - dy*(vx-ox)), exact for every exact-predicates kernel
+//   Compare_ray_parameter_2  compare (c - o)/d with a given parameter, exactly
+//   Construct_hit_2          t and the point on a line x = c or y = c (the one construction)
+// Decisions never use constructed values: the ray is kept as its four input numbers, never as a CGAL Ray_2
+// (Epick's Ray_2(point, vector) would store a rounded second point).
+#ifndef STAIRCAST_KERNEL_RAY_SHOOTING_TRAITS_2_H
+#define STAIRCAST_KERNEL_RAY_SHOOTING_TRAITS_2_H
+
+#include <staircast/kernel/internal/filtered_side.h>
+#include <staircast/kernel/internal/number_traits.h>
+#include <staircast/kernel/Query_ray_2.h>
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Lazy_exact_nt.h>
+#include <CGAL/number_utils.h>
+
+#include <type_traits>
+
+namespace staircast {
+
+// How a kernel's number type evaluates the side predicate.
+enum class Side_evaluation {
+  rounded,         // plain double arithmetic (Simple_cartesian<double>): may be wrong near ties
+  filtered_double, // double input, exact: floating-point filter with exact fallback (Epick)
+  lazy_exact,      // Lazy_exact_nt (Epeck): the double filter when the inputs are doubles, else exact
+  native_exact     // an exact number type (Simple_cartesian<Exact_rational>)
+};
+
+namespace internal {
+
+template <class K>
+constexpr Side_evaluation side_evaluation_of()
+{
+  using FT = typename K::FT;
+  if constexpr (std::is_same<FT, double>::value)
+    return K::Has_filtered_predicates ? Side_evaluation::filtered_double : Side_evaluation::rounded;
+  else if constexpr (Is_lazy_exact_nt<FT>::value)
+    return Side_evaluation::lazy_exact;
+  else
+    return Side_evaluation::native_exact;
+}
+
+// Lazy numbers built from doubles carry a point interval; the fast double filter then applies.
+template <class FT>
+bool is_exact_double(const FT& x, double& value)
+{
+  const std::pair<double, double> iv = CGAL::to_interval(x);
+  value = iv.first;
+  return iv.first == iv.second;
+}
+
+template <class FT>
+CGAL::Sign lazy_side_sign(const FT& dx, const FT& dy, const FT& ox, const FT& oy, const FT& vx, const FT& vy)
+{
+  double d[6];
+  if (is_exact_double(dx, d[0]) && is_exact_double(dy, d[1]) && is_exact_double(ox, d[2]) &&
+      is_exact_double(oy, d[3]) && is_exact_double(vx, d[4]) && is_exact_double(vy, d[5]))
+    return filtered_side_sign(d[0], d[1], d[2], d[3], d[4], d[5]);
+  {
+    // Interval filter on the approximations, without growing the lazy DAG.
+    CGAL::Protect_FPU_rounding<true> protection;
+    using I = CGAL::Interval_nt<false>;
+    const I det = I(CGAL::to_interval(dx)) * (I(CGAL::to_interval(vy)) - I(CGAL::to_interval(oy))) -
+                  I(CGAL::to_interval(dy)) * (I(CGAL::to_interval(vx)) - I(CGAL::to_interval(ox)));
+    if (det.inf() > 0) return CGAL::POSITIVE;
+    if (det.sup() < 0) return CGAL::NEGATIVE;
+  }
+  return CGAL::sign(CGAL::exact(dx) * (CGAL::exact(vy) - CGAL::exact(oy)) -
+                    CGAL::exact(dy) * (CGAL::exact(vx) - CGAL::exact(ox)));
+}
+
+// sign(a - b - t*d) exactly for doubles: interval filter, then exact.
+inline CGAL::Sign filtered_sign_of_difference(double a, double b, double t, double d)
+{
+  {
+    CGAL::Protect_FPU_rounding<true> protection;
+    using I = CGAL::Interval_nt<false>;
+    const I v = (I(a) - I(b)) - I(t) * I(d);
+    if (v.inf() > 0) return CGAL::POSITIVE;
+    if (v.sup() < 0) return CGAL::NEGATIVE;
+    if (v.inf() == 0 && v.sup() == 0) return CGAL::ZERO;
+  }
+#ifdef CGAL_HAS_MPZF
+  using Exact = CGAL::Mpzf;
+#else
+  using Exact = CGAL::Exact_rational;
+#endif
+  return CGAL::sign((Exact(a) - Exact(b)) - Exact(t) * Exact(d));
+}
+
+}  // namespace internal
+
+template <class K>
+class Ray_shooting_traits_2 : public K {
+ public:
+  using Kernel = K;
+  using FT = typename K::FT;
+  using Point_2 = typename K::Point_2;
+  using Ray = Query_ray_2<FT>;
+
+  static constexpr Side_evaluation side_evaluation = internal::side_evaluation_of<K>();
+  // True when every decision of the algorithms is exact on the input numbers.
+  static constexpr bool has_exact_predicates = side_evaluation != Side_evaluation::rounded;
+  // True when t and the hit point are exact too.
+  static constexpr bool has_exact_constructions =
+      side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact;
+
+  Ray_shooting_traits_2() = default;
+  explicit Ray_shooting_traits_2(const K& k) : K(k) {}
+
+  // Side_of_ray_2: sign(dx*(vy - oy) - dy*(vx - ox)). POSITIVE when v is to the left of the ray's line
+  // (counterclockwise from d), NEGATIVE to the right, ZERO on it. Precondition: none (d may be zero).
+  struct Side_of_ray_2 {
+    CGAL::Sign operator()(const Ray& r, const FT& vx, const FT& vy) const
+    {
+      if constexpr (side_evaluation == Side_evaluation::filtered_double)
+        return internal::filtered_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy);
+      else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
+        return internal::lazy_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy);
+      else
+        return CGAL::sign(r.dx * (vy - r.oy) - r.dy * (vx - r.ox));
+    }
+  };
+  Side_of_ray_2 side_of_ray_2_object() const { return Side_of_ray_2(); }
+
+  // Compare_ray_parameter_2: compares the parameter t = (c - o)/d at which a ray coordinate o + t*d reaches
+  // c with the given t_max. Precondition: d != 0. Exact for exact-predicates kernels.
+  struct Compare_ray_parameter_2 {
+    CGAL::Comparison_result operator()(const FT& c, const FT& o, const FT& d, const FT& t_max) const
+    {
+      CGAL::Sign s;
+      if constexpr (side_evaluation == Side_evaluation::filtered_double)
+        s = internal::filtered_sign_of_difference(c, o, t_max, d);
+      else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
+        s = CGAL::sign((CGAL::exact(c) - CGAL::exact(o)) - CGAL::exact(t_max) * CGAL::exact(d));
+      else
+        s = CGAL::sign((c - o) - t_max * d);
+      // (c - o)/d - t_max has the sign of ((c - o) - t_max*d) * sign(d).
+      return static_cast<CGAL::Comparison_result>(CGAL::sign(d) == CGAL::NEGATIVE ? -s : s);
+    }
+  };
+  Compare_ray_parameter_2 compare_ray_parameter_2_object() const { return Compare_ray_parameter_2(); }
+
+  // Construct_hit_2: the parameter and point where the ray meets the line x = c (vertical == true) or
+  // y = c. The point's coordinate on the line is c itself, so it lies exactly on the side that was hit.
+  // Precondition: the ray's component across the line is non-zero.
+  struct Construct_hit_2 {
+    void operator()(const Ray& r, bool vertical, const FT& c, FT& t, FT& x, FT& y) const
+    {
+      if (vertical) {
+        t = (c - r.ox) / r.dx;
+        x = c;
+        y = r.oy + t * r.dy;
+      } else {
+        t = (c - r.oy) / r.dy;
+        x = r.ox + t * r.dx;
+        y = c;
+      }
+    }
+  };
+  Construct_hit_2 construct_hit_2_object() const { return Construct_hit_2(); }
+};
+
+}  // namespace staircast
+
+#endif

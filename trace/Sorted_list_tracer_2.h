@@ -1,0 +1,142 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// TR3 (ALGORITHM.md section 8): the rectangles sorted by their near x side and by their near y side, for each
+// quadrant. A query scans the x list from the origin while the near x side is not beyond the best entry so
+// far (t grows with canonical x), then the y list likewise. O(n log n) preprocessing, O(log n + scanned) per
+// ray, Theta(n) in the paper's setting with a small constant.
+#ifndef STAIRCAST_TRACE_SORTED_LIST_TRACER_2_H
+#define STAIRCAST_TRACE_SORTED_LIST_TRACER_2_H
+
+#include <staircast/trace/Ray_tracer_concept.h>
+#include <staircast/trace/internal/Canonical_query_2.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace staircast {
+
+template <class Traits_>
+class Sorted_list_tracer_2 {
+ public:
+  using Traits = Traits_;
+  using FT = typename Traits::FT;
+  using Ray = Query_ray_2<FT>;
+  using Hit = Ray_hit_2<FT>;
+  using Scene = Scene_2<FT>;
+  static_assert(internal::is_ray_shooting_traits<Traits>::value, STAIRCAST_TRAITS_CONCEPT_MESSAGE);
+
+  // O(n log n): four sorted lists serve the four quadrants (a canonical near side is xmin or xmax, ymax or ymin).
+  explicit Sorted_list_tracer_2(Scene scene, const Traits& traits = Traits()) : scene_(std::move(scene)), traits_(traits)
+  {
+    const auto& r = scene_.rectangles();
+    const auto by = [&](auto key, bool ascending) {
+      std::vector<std::uint32_t> order(r.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+      std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return ascending ? key(r[a]) < key(r[b]) : key(r[b]) < key(r[a]);
+      });
+      return order;
+    };
+    by_xmin_ascending_ = by([](const auto& x) -> const FT& { return x.xmin; }, true);
+    by_xmax_descending_ = by([](const auto& x) -> const FT& { return x.xmax; }, false);
+    by_ymax_descending_ = by([](const auto& x) -> const FT& { return x.ymax; }, false);
+    by_ymin_ascending_ = by([](const auto& x) -> const FT& { return x.ymin; }, true);
+  }
+
+  const Scene& scene() const { return scene_; }
+  static constexpr const char* name() { return "tr3"; }
+
+  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
+  {
+    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Entry<FT> exit = q.box_exit(scene_.box());
+    if (!exit.valid()) return Hit::make_miss();
+    if (mode == Origin_mode::closed) {
+      const std::size_t stabbed = least_rectangle_containing_origin(ray);
+      if (stabbed != Hit::no_rectangle) return q.make_inside(stabbed);
+    }
+    const internal::Entry<FT> best = first_entry(q, exit);
+    return q.make_hit(best.valid() ? best : exit);
+  }
+
+  bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
+  {
+    if (mode == Origin_mode::closed && least_rectangle_containing_origin(ray) != Hit::no_rectangle) return true;
+    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Entry<FT> best = first_entry(q, internal::Entry<FT>());
+    return best.valid() && best.index != Hit::no_rectangle &&
+           internal::entry_not_after(q, traits_.compare_ray_parameter_2_object(), best, t_max);
+  }
+
+ private:
+  using Sides = Canonical_sides<FT>;
+
+  // The least (t, index) entry among rectangles that do not contain the origin, starting from `bound` (the
+  // box exit, or nothing). Only rectangles whose near x side is strictly ahead of the origin can be entered
+  // through it, and likewise for y, so neither scan ever sees a rectangle that contains the origin.
+  internal::Entry<FT> first_entry(const internal::Canonical_query_2<Traits>& q, internal::Entry<FT> best) const
+  {
+    const auto& rects = scene_.rectangles();
+    const Quadrant_2 quad = q.quadrant();
+    const Ray& ray = q.ray();
+    if (q.moves_x()) {
+      const std::vector<std::uint32_t>& list = quad.flip_x() ? by_xmax_descending_ : by_xmin_ascending_;
+      auto it = std::partition_point(list.begin(), list.end(), [&](std::uint32_t i) {
+        return q.compare_x(Sides::near_x(rects[i], quad), ray.ox) != CGAL::LARGER;
+      });
+      for (; it != list.end(); ++it) {
+        const FT& near_x = Sides::near_x(rects[*it], quad);
+        if (best.valid() && !q.vertical_line_not_after(near_x, best)) break;  // early exit: t only grows
+        const internal::Entry<FT> e = q.entry(rects[*it], *it);
+        if (q.before(e, best)) best = e;
+      }
+    }
+    if (q.moves_y()) {
+      const std::vector<std::uint32_t>& list = quad.flip_y() ? by_ymin_ascending_ : by_ymax_descending_;
+      auto it = std::partition_point(list.begin(), list.end(), [&](std::uint32_t i) {
+        return q.compare_y(Sides::near_y(rects[i], quad), ray.oy) != CGAL::SMALLER;
+      });
+      for (; it != list.end(); ++it) {
+        const FT& near_y = Sides::near_y(rects[*it], quad);
+        if (best.valid() && !q.horizontal_line_not_after(near_y, best)) break;
+        const internal::Entry<FT> e = q.entry(rects[*it], *it);
+        if (q.before(e, best)) best = e;
+      }
+    }
+    return best;
+  }
+
+  // Every rectangle containing o lies in all four prefixes {xmin <= ox}, {xmax >= ox}, {ymin <= oy},
+  // {ymax >= oy}; scan the shortest one.
+  std::size_t least_rectangle_containing_origin(const Ray& ray) const
+  {
+    const auto& rects = scene_.rectangles();
+    const auto prefix = [&](const std::vector<std::uint32_t>& list, auto in_prefix) {
+      return static_cast<std::size_t>(std::partition_point(list.begin(), list.end(), in_prefix) - list.begin());
+    };
+    const std::vector<std::uint32_t>* lists[4] = {&by_xmin_ascending_, &by_xmax_descending_, &by_ymin_ascending_,
+                                                  &by_ymax_descending_};
+    const std::size_t lengths[4] = {
+        prefix(by_xmin_ascending_, [&](std::uint32_t i) { return !(ray.ox < rects[i].xmin); }),
+        prefix(by_xmax_descending_, [&](std::uint32_t i) { return !(rects[i].xmax < ray.ox); }),
+        prefix(by_ymin_ascending_, [&](std::uint32_t i) { return !(ray.oy < rects[i].ymin); }),
+        prefix(by_ymax_descending_, [&](std::uint32_t i) { return !(rects[i].ymax < ray.oy); })};
+    const std::size_t shortest = static_cast<std::size_t>(std::min_element(lengths, lengths + 4) - lengths);
+    std::size_t least = Hit::no_rectangle;
+    const std::vector<std::uint32_t>& list = *lists[shortest];
+    for (std::size_t k = 0; k < lengths[shortest]; ++k) {
+      const std::uint32_t i = list[k];
+      if (i < least && rects[i].contains(ray.ox, ray.oy)) least = i;
+    }
+    return least;
+  }
+
+  Scene scene_;
+  Traits traits_;
+  std::vector<std::uint32_t> by_xmin_ascending_, by_xmax_descending_, by_ymax_descending_, by_ymin_ascending_;
+};
+
+}  // namespace staircast
+
+#endif

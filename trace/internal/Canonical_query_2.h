@@ -1,0 +1,192 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One ray seen in its canonical (x+, y-) frame: the predicates every tracer shares (ALGORITHM.md sections 3,
+// 8, 10 and 13), written with Side_of_ray_2 and coordinate comparisons only. The hot loops produce cheap
+// Entry records; the rich Ray_hit_2 (t and point, the only constructions) is built once, for the winner.
+#ifndef STAIRCAST_TRACE_INTERNAL_CANONICAL_QUERY_2_H
+#define STAIRCAST_TRACE_INTERNAL_CANONICAL_QUERY_2_H
+
+#include <staircast/kernel/Quadrant_2.h>
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/trace/Ray_hit_2.h>
+#include <staircast/trace/Scene_2.h>
+
+#include <cstddef>
+
+namespace staircast {
+namespace internal {
+
+// Where a ray first meets a closed rectangle (or leaves the box): on the canonical vertical line x = *line
+// (the near x side) or on the horizontal line y = *line (the near y side). `at_near_corner` records that the
+// point is the canonical top-left corner P (the crossing of both near sides).
+template <class FT>
+struct Entry {
+  const Rectangle_2<FT>* rect = nullptr;
+  const FT* line = nullptr;
+  std::size_t index = Ray_hit_2<FT>::no_rectangle;  // the box exit carries no_rectangle: it loses every tie
+  bool vertical = false;
+  bool at_near_corner = false;
+
+  bool valid() const { return rect != nullptr; }
+};
+
+template <class Traits>
+class Canonical_query_2 {
+ public:
+  using FT = typename Traits::FT;
+  using Ray = Query_ray_2<FT>;
+  using Rect = Rectangle_2<FT>;
+  using Sides = Canonical_sides<FT>;
+  using Hit = Ray_hit_2<FT>;
+
+  Canonical_query_2(const Traits& traits, const Ray& ray)
+      : ray_(ray), quadrant_(Quadrant_2::of(ray)), side_(traits.side_of_ray_2_object()),
+        construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)), moves_y_(!CGAL::is_zero(ray.dy))
+  {
+  }
+
+  const Ray& ray() const { return ray_; }
+  Quadrant_2 quadrant() const { return quadrant_; }
+  bool moves_x() const { return moves_x_; }  // canonical dx > 0
+  bool moves_y() const { return moves_y_; }  // canonical dy < 0
+
+  // Canonical side of the point (vx, vy) given in original coordinates.
+  CGAL::Sign side(const FT& vx, const FT& vy) const
+  {
+    const CGAL::Sign s = side_(ray_, vx, vy);
+    return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
+  }
+  CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return canonical_compare_x(a, b, quadrant_); }
+  CGAL::Comparison_result compare_y(const FT& a, const FT& b) const { return canonical_compare_y(a, b, quadrant_); }
+
+  bool origin_in(const Rect& r) const { return r.contains(ray_.ox, ray_.oy); }
+
+  // AN section 3 with the closed-set algebra: for a rectangle that does not contain the origin, the ray meets
+  // it iff the rectangle is not behind the origin and the ray's line passes between the canonical corners
+  // V (bottom-left) and H (top-right), both included. The entry is on the near x side when P is strictly
+  // left of the ray, on the near y side when strictly right, at P when on it.
+  // Precondition: !origin_in(r).
+  Entry<FT> entry(const Rect& r, std::size_t index) const
+  {
+    Entry<FT> e;
+    const FT& nx = Sides::near_x(r, quadrant_);
+    const FT& fx = Sides::far_x(r, quadrant_);
+    const FT& ny = Sides::near_y(r, quadrant_);
+    const FT& fy = Sides::far_y(r, quadrant_);
+    if (compare_x(fx, ray_.ox) == CGAL::SMALLER || compare_y(fy, ray_.oy) == CGAL::LARGER) return e;  // behind
+    if (side(nx, fy) == CGAL::POSITIVE || side(fx, ny) == CGAL::NEGATIVE) return e;  // passes beside
+    const CGAL::Sign at_p = side(nx, ny);
+    e.rect = &r;
+    e.index = index;
+    e.at_near_corner = at_p == CGAL::ZERO;
+    // At P either line gives the same t; use one whose crossing parameter is defined.
+    e.vertical = at_p == CGAL::POSITIVE || (at_p == CGAL::ZERO && moves_x_);
+    e.line = e.vertical ? &nx : &ny;
+    return e;
+  }
+
+  // Compares the ray parameters at which two entries are reached (not the indices).
+  CGAL::Comparison_result compare_parameter(const Entry<FT>& a, const Entry<FT>& b) const
+  {
+    if (a.vertical && b.vertical) return compare_x(*a.line, *b.line);
+    if (!a.vertical && !b.vertical) return compare_y(*b.line, *a.line);  // higher line is reached first
+    // Vertical x = c against horizontal y = c': the side of (c, c') tells which line comes first; side > 0
+    // means the horizontal line is reached before the vertical one.
+    const CGAL::Sign s = a.vertical ? side(*a.line, *b.line) : side(*b.line, *a.line);
+    const CGAL::Comparison_result vertical_vs_horizontal = static_cast<CGAL::Comparison_result>(s);
+    return a.vertical ? vertical_vs_horizontal : static_cast<CGAL::Comparison_result>(-vertical_vs_horizontal);
+  }
+
+  // Lexicographic (t, index): true when a comes strictly before b. An invalid b loses to everything.
+  bool before(const Entry<FT>& a, const Entry<FT>& b) const
+  {
+    if (!b.valid()) return a.valid();
+    if (!a.valid()) return false;
+    const CGAL::Comparison_result c = compare_parameter(a, b);
+    return c == CGAL::SMALLER || (c == CGAL::EQUAL && a.index < b.index);
+  }
+
+  // Is the near vertical line x = c reached no later than entry b (ties count)?
+  bool vertical_line_not_after(const FT& c, const Entry<FT>& b) const
+  {
+    if (b.vertical) return compare_x(c, *b.line) != CGAL::LARGER;
+    return side(c, *b.line) != CGAL::POSITIVE;
+  }
+  // Is the near horizontal line y = c reached no later than entry b?
+  bool horizontal_line_not_after(const FT& c, const Entry<FT>& b) const
+  {
+    if (!b.vertical) return compare_y(c, *b.line) != CGAL::SMALLER;
+    return side(*b.line, c) != CGAL::NEGATIVE;
+  }
+
+  // Where the ray leaves the closed box, or an invalid entry when it never meets the box. In the canonical
+  // frame it leaves through the far x side or the far y side; the side of the far corner O2 decides.
+  Entry<FT> box_exit(const Rect& box) const
+  {
+    Entry<FT> e;
+    const FT& fx = Sides::far_x(box, quadrant_);
+    const FT& fy = Sides::far_y(box, quadrant_);
+    if (compare_x(ray_.ox, fx) == CGAL::LARGER || compare_y(ray_.oy, fy) == CGAL::SMALLER) return e;
+    if (!origin_in(box)) {
+      const FT& nx = Sides::near_x(box, quadrant_);
+      const FT& ny = Sides::near_y(box, quadrant_);
+      if (side(nx, fy) == CGAL::POSITIVE || side(fx, ny) == CGAL::NEGATIVE) return e;
+    }
+    const CGAL::Sign at_o2 = side(fx, fy);
+    e.rect = &box;
+    e.vertical = at_o2 == CGAL::NEGATIVE || (at_o2 == CGAL::ZERO && moves_x_);
+    e.line = e.vertical ? &fx : &fy;
+    return e;
+  }
+
+  // The rich record, built once: t, the point, and the feature in original side names.
+  Hit make_hit(const Entry<FT>& e) const
+  {
+    FT t, x, y;
+    construct_(ray_, e.vertical, *e.line, t, x, y);
+    if (e.index == Hit::no_rectangle) {
+      clamp_into(*e.rect, x, y);
+      return Hit::make_exit(std::move(t), std::move(x), std::move(y));
+    }
+    clamp_into(*e.rect, x, y);
+    return Hit::make_hit(e.index, feature_of(e), std::move(t), std::move(x), std::move(y));
+  }
+
+  Hit make_inside(std::size_t index) const { return Hit::make_hit(index, Hit_feature::inside, FT(0), ray_.ox, ray_.oy); }
+
+ private:
+  // The exact point lies on the rectangle's boundary; a rounded construction is brought back onto it, which
+  // can only reduce its error (and keeps a double result inside the box).
+  static void clamp_into(const Rect& r, FT& x, FT& y)
+  {
+    if (x < r.xmin) x = r.xmin;
+    if (r.xmax < x) x = r.xmax;
+    if (y < r.ymin) y = r.ymin;
+    if (r.ymax < y) y = r.ymax;
+  }
+
+  Hit_feature feature_of(const Entry<FT>& e) const
+  {
+    if (e.at_near_corner) return Hit_feature::corner;
+    const Rect& r = *e.rect;
+    if (e.vertical) {
+      // On the near x side: a corner if the ray passes through the canonical bottom-left corner V.
+      if (side(Sides::near_x(r, quadrant_), Sides::far_y(r, quadrant_)) == CGAL::ZERO) return Hit_feature::corner;
+      return quadrant_.flip_x() ? Hit_feature::right : Hit_feature::left;
+    }
+    // On the near y side: a corner if the ray passes through the canonical top-right corner H.
+    if (side(Sides::far_x(r, quadrant_), Sides::near_y(r, quadrant_)) == CGAL::ZERO) return Hit_feature::corner;
+    return quadrant_.flip_y() ? Hit_feature::bottom : Hit_feature::top;
+  }
+
+  const Ray& ray_;
+  Quadrant_2 quadrant_;
+  typename Traits::Side_of_ray_2 side_;
+  typename Traits::Construct_hit_2 construct_;
+  bool moves_x_, moves_y_;
+};
+
+}  // namespace internal
+}  // namespace staircast
+
+#endif
