@@ -14,6 +14,7 @@ option(STAIRCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 # include(CTest) must come before find_package(CGAL): CGAL 5.5 otherwise switches testing off silently.
 if(STAIRCAST_BUILD_TESTS)
   include(CTest)
+  enable_testing()  # also when a cached BUILD_TESTING=OFF (left by CGAL in an older build tree) says otherwise
 endif()
 
 find_package(CGAL 5.5 REQUIRED)

@@ -159,8 +159,9 @@ int main(int argc, char** argv)
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : input_error_status;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "staircast: " << e.what() << " (see --help)\n";  // one line, like every other error
+    return input_error_status;
   }
 
   try {

@@ -1,1 +1,30 @@
+# The test suite: one Catch2 executable (few translation units: each CGAL kernel instantiation is costly),
+# registered with CTest as named groups, one test per degenerate fixture, plus CLI and install tests.
+find_package(Catch2 2 REQUIRED)
 
+add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp)
+target_link_libraries(staircast_tests PRIVATE staircast::staircast Catch2::Catch2)
+target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
+
+foreach(group kernel io data oracle cross double)
+  add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]")
+endforeach()
+
+file(GLOB fixtures CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/degenerate/*.json")
+foreach(f IN LISTS fixtures)
+  get_filename_component(name "${f}" NAME_WE)
+  add_test(NAME fixture.${name} COMMAND staircast_tests "[fixture]" --fixture ${name})
+endforeach()
+
+if(TARGET staircast_cli)
+  add_test(NAME cli.bad_input COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh" $<TARGET_FILE:staircast_cli>
+                                      "${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME cli.trace_methods_agree COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_trace_agree.sh"
+                                                $<TARGET_FILE:staircast_cli>)
+endif()
+
+# Install the package into a scratch prefix and build a small outside project against it.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Every kind of bad input gets exactly one error line "FILE:LINE: problem" (or "FILE: problem" for a whole
+# file), exit status 2, and no output file left behind.
+set -u
+cli=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+printf 'ox,oy,dx,dy\n0,0,1,-1\n' > "$dir/rays.csv"
+printf 'xmin,ymin,xmax,ymax\n0,0,1,1\n' > "$dir/scene.csv"
+
+# expect NAME EXPECTED_PREFIX -- command...
+expect() {
+  local name=$1 prefix=$2
+  shift 3
+  rm -f "$dir/out.csv"
+  "$@" > "$dir/stdout" 2> "$dir/stderr"
+  local rc=$? lines
+  lines=$(wc -l < "$dir/stderr")
+  if [ "$rc" -ne 2 ]; then echo "FAIL $name: exit status $rc, expected 2"; failures=$((failures+1)); return; fi
+  if [ "$lines" -ne 1 ]; then echo "FAIL $name: $lines error lines"; cat "$dir/stderr"; failures=$((failures+1)); return; fi
+  if ! grep -q -F -- "$prefix" "$dir/stderr"; then
+    echo "FAIL $name: error '$(cat "$dir/stderr")' lacks '$prefix'"; failures=$((failures+1)); return
+  fi
+  if [ -s "$dir/stdout" ]; then echo "FAIL $name: partial output on stdout"; failures=$((failures+1)); return; fi
+  if ls "$dir"/out.csv* > /dev/null 2>&1; then echo "FAIL $name: output file left behind"; failures=$((failures+1)); return; fi
+  echo "ok   $name: $(cat "$dir/stderr")"
+}
+
+scene_case() {  # NAME CONTENT EXPECTED
+  printf "$2" > "$dir/$1"
+  expect "$1" "$dir/$1:$3" -- "$cli" trace "$dir/$1" --rays "$dir/rays.csv" --out "$dir/out.csv"
+}
+scene_case malformed.csv 'xmin,ymin,xmax,ymax\n0,0,1,1\n0,0,1x,1\n' '3: column xmax: malformed number'
+scene_case columns.csv '0,0,1,1\n0,0,1\n' '2: expected 4 columns, found 3'
+scene_case nan.csv '0,0,1,1\n0,nan,1,1\n' '2: column ymin: not a number'
+scene_case inf.csv '0,0,1,1\n0,0,inf,1\n' '2: column xmax: infinite number'
+scene_case inverted.csv '0,0,1,1\n2,0,1,1\n' '2: rectangle has xmin > xmax'
+scene_case syntax.json '{"rectangles": [\n [0,0,1,1],\n [0,0,1,1\n]}\n' '4: JSON'
+scene_case outside.json '{"box": [0,0,1,1],\n "rectangles": [\n [0,0,2,1]]}\n' '3: rectangle 0 is not inside the box'
+printf '' > "$dir/empty.csv"
+expect empty.csv "$dir/empty.csv: the scene has no rectangles" -- "$cli" trace "$dir/empty.csv" --rays "$dir/rays.csv" --out "$dir/out.csv"
+expect unreadable "$dir/missing.csv: cannot open file for reading" -- "$cli" trace "$dir/missing.csv" --rays "$dir/rays.csv" --out "$dir/out.csv"
+
+printf 'ox,oy,dx,dy\n0,0,1,1\n0,0,0,0\n' > "$dir/zero.csv"
+expect zero_direction "$dir/zero.csv:3: zero direction" -- "$cli" trace "$dir/scene.csv" --rays "$dir/zero.csv" --out "$dir/out.csv"
+printf '0,0,1,1\n0,0,1e999,1\n' > "$dir/big.csv"
+expect out_of_range "$dir/big.csv:2: column dx: number out of double range" -- "$cli" trace "$dir/scene.csv" --rays "$dir/big.csv" --out "$dir/out.csv"
+printf '0,0,1,-1\n' > "$dir/fine.csv"
+expect exact_input_double "exact input needs an exact kernel" -- "$cli" trace "$dir/scene.csv" --rays "$dir/fine.csv" --kernel epick --exact-input --out "$dir/out.csv"
+expect unknown_kernel "--kernel" -- "$cli" trace "$dir/scene.csv" --rays "$dir/fine.csv" --kernel float --out "$dir/out.csv"
+# The bad file is the rays file; the error is written before anything else, to stdout nothing.
+expect bad_rays_stdout "$dir/zero.csv:3" -- "$cli" trace "$dir/scene.csv" --rays "$dir/zero.csv"
+
+# A good run does produce the file, and no temporary is left.
+"$cli" trace "$dir/scene.csv" --rays "$dir/fine.csv" --out "$dir/good.csv" || { echo "FAIL good run"; failures=$((failures+1)); }
+[ -s "$dir/good.csv" ] || { echo "FAIL good run wrote nothing"; failures=$((failures+1)); }
+if ls "$dir"/good.csv.tmp* > /dev/null 2>&1; then echo "FAIL temporary left"; failures=$((failures+1)); fi
+
+if [ "$failures" -ne 0 ]; then echo "$failures failures"; exit 1; fi
+echo "all bad-input cases rejected cleanly"

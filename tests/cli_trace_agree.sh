@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# `staircast trace` with tr2 and tr3 gives identical files (rectangle, feature, t, point, exact t) for every
+# exact-predicates kernel on generated degenerate grid scenes, and the three kernels agree on rect and feature.
+set -eu
+cli=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+for seed in 1 2 3 4 5; do
+  "$cli" generate grid --n 60 --size 10 --seed $seed --out "$dir/scene.csv"
+  "$cli" generate grid-rays --size 10 --count 400 --seed $seed --out "$dir/rays.csv"
+  for kernel in epick epeck exact; do
+    for mode in closed exclude-origin; do
+      "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --kernel $kernel --method tr2 --mode $mode --out "$dir/tr2.csv"
+      "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --kernel $kernel --method tr3 --mode $mode --out "$dir/tr3.csv"
+      cmp -s "$dir/tr2.csv" "$dir/tr3.csv" || { echo "tr2 and tr3 differ: seed $seed kernel $kernel mode $mode"; diff "$dir/tr2.csv" "$dir/tr3.csv" | head; exit 1; }
+      cut -d, -f1-3 "$dir/tr2.csv" > "$dir/answers.$kernel.$mode"
+    done
+  done
+  for mode in closed exclude-origin; do
+    cmp -s "$dir/answers.epick.$mode" "$dir/answers.exact.$mode" || { echo "epick and exact differ (seed $seed, $mode)"; exit 1; }
+    cmp -s "$dir/answers.epeck.$mode" "$dir/answers.exact.$mode" || { echo "epeck and exact differ (seed $seed, $mode)"; exit 1; }
+  done
+  lines=$(wc -l < "$dir/tr2.csv")
+  [ "$lines" -eq 401 ] || { echo "expected 401 lines, got $lines"; exit 1; }
+done
+echo "tr2 == tr3 for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes"

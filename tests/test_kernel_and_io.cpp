@@ -1,0 +1,293 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The kernel layer against exact rational arithmetic computed here (not through the code under test), and
+// the file readers against every kind of bad input.
+#include "test_support.h"
+
+#include <staircast/kernel/Quadrant_2.h>
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_io.h>
+#include <staircast/trace/scene_io.h>
+#include <staircast/validate/generators.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace staircast;
+using Q = CGAL::Exact_rational;
+
+namespace {
+
+CGAL::Sign reference_side(double dx, double dy, double ox, double oy, double vx, double vy)
+{
+  return CGAL::sign(Q(dx) * (Q(vy) - Q(oy)) - Q(dy) * (Q(vx) - Q(ox)));
+}
+
+// Inputs that make the filter work: nearly collinear triples built by rounding, 1-ulp perturbations,
+// exact ties, and every magnitude from subnormal to near overflow.
+std::vector<std::array<double, 6>> adversarial_side_inputs()
+{
+  Random_source rng(42);
+  std::vector<std::array<double, 6>> v;
+  for (int k = 0; k < 20000; ++k) {
+    const double ox = rng.uniform() * 2 - 1, oy = rng.uniform() * 2 - 1;
+    const double dx = rng.uniform() * 2 - 1, dy = rng.uniform() * 2 - 1;
+    const double s = rng.uniform() * 4;
+    double vx = ox + s * dx, vy = oy + s * dy;  // on the line up to rounding
+    switch (k % 4) {
+      case 1: vx = std::nextafter(vx, 10.0); break;
+      case 2: vy = std::nextafter(vy, -10.0); break;
+      case 3: vx = ox; vy = oy; break;  // exact tie
+      default: break;
+    }
+    const int e = static_cast<int>(rng.integer(-1074, 1000));
+    const double scale = std::ldexp(1.0, e / 2);
+    if (k % 3 == 0) v.push_back({dx, dy, ox, oy, vx, vy});
+    else v.push_back({dx, dy, ox * scale, oy * scale, vx * scale, vy * scale});
+  }
+  // Overflow of the products, subnormal differences, zeros.
+  v.push_back({1e300, 1e300, 0, 0, 1e300, -1e300});
+  v.push_back({1e-300, 1e-300, 4.9e-324, 0, 0, 4.9e-324});
+  v.push_back({0, 1, 0, 0, 0, 5});
+  v.push_back({1, 0, 0, 0, 5, 0});
+  v.push_back({0x1p-1074, -0x1p-1074, 0x1p-1073, 0, 0, 0x1p-1074});
+  v.push_back({1.7e308, -1.7e308, -1.7e308, 1.7e308, 1.7e308, -1.7e308});
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kernel]")
+{
+  std::size_t zeros = 0;
+  for (const auto& a : adversarial_side_inputs()) {
+    const CGAL::Sign want = reference_side(a[0], a[1], a[2], a[3], a[4], a[5]);
+    zeros += want == CGAL::ZERO;
+    INFO(a[0] << " " << a[1] << " " << a[2] << " " << a[3] << " " << a[4] << " " << a[5]);
+    REQUIRE(internal::filtered_side_sign(a[0], a[1], a[2], a[3], a[4], a[5]) == want);
+    const Ray_shooting_traits_2<Kernel_epick>::Side_of_ray_2 side_epick;
+    REQUIRE(side_epick(Query_ray_2<double>(a[2], a[3], a[0], a[1]), a[4], a[5]) == want);
+    using E = Kernel_epeck::FT;
+    const Ray_shooting_traits_2<Kernel_epeck>::Side_of_ray_2 side_epeck;
+    REQUIRE(side_epeck(Query_ray_2<E>(E(a[2]), E(a[3]), E(a[0]), E(a[1])), E(a[4]), E(a[5])) == want);
+  }
+  CHECK(zeros > 1000);  // the ties really were exercised
+}
+
+TEST_CASE("the lazy side predicate is exact on numbers that are not doubles", "[kernel]")
+{
+  using E = Kernel_epeck::FT;
+  const Ray_shooting_traits_2<Kernel_epeck>::Side_of_ray_2 side;
+  Random_source rng(7);
+  for (int k = 0; k < 2000; ++k) {
+    const Q third(Q(1) / Q(3));
+    const Q ox = Q(rng.integer(-5, 5)) * third, oy = Q(rng.integer(-5, 5)) / Q(7);
+    const Q dx = Q(rng.integer(-3, 3)) / Q(11), dy = Q(rng.integer(-3, 3)) * third;
+    const Q s = Q(rng.integer(0, 9)) / Q(13);
+    Q vx = ox + s * dx, vy = oy + s * dy;  // exactly on the line
+    if (k % 2) vy = vy + Q(1) / Q(1000003);
+    const CGAL::Sign want = CGAL::sign(dx * (vy - oy) - dy * (vx - ox));
+    REQUIRE(side(Query_ray_2<E>(E(ox), E(oy), E(dx), E(dy)), E(vx), E(vy)) == want);
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("Compare_ray_parameter_2 is exact", "[kernel]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  const auto compare = Traits().compare_ray_parameter_2_object();
+  Random_source rng(3);
+  for (int k = 0; k < 5000; ++k) {
+    const double o = rng.uniform() * 10 - 5, d = (rng.uniform() * 2 - 1) * std::ldexp(1.0, int(rng.integer(-20, 20)));
+    if (d == 0) continue;
+    const double c = rng.uniform() * 10 - 5;
+    double t = (c - o) / d;  // rounded: sometimes exact, sometimes 1 ulp off
+    if (k % 3 == 1) t = std::nextafter(t, 1e300);
+    if (k % 3 == 2) t = std::nextafter(t, -1e300);
+    const CGAL::Comparison_result want = CGAL::compare((Q(c) - Q(o)) / Q(d), Q(t));
+    REQUIRE(compare(FT(c), FT(o), FT(d), FT(t)) == want);
+  }
+}
+
+TEST_CASE("Quadrant_2 maps every direction to the canonical quadrant", "[kernel]")
+{
+  const auto q = [](double dx, double dy) { return Quadrant_2::of(Query_ray_2<double>(0, 0, dx, dy)); };
+  CHECK(q(1, -1).index() == 0);
+  CHECK(q(0, -1).index() == 0);  // dx = 0 counts as x+
+  CHECK(q(1, 0).index() == 0);   // dy = 0 counts as y-
+  CHECK(q(-1, -1).index() == 1);
+  CHECK(q(-1, 0).index() == 1);
+  CHECK(q(1, 1).index() == 2);
+  CHECK(q(0, 1).index() == 2);
+  CHECK(q(-1, 1).index() == 3);
+  // The canonical side predicate is the original one times the determinant of the reflection.
+  for (Quadrant_2 quad : Quadrant_2::all()) {
+    const double sx = quad.flip_x() ? -1 : 1, sy = quad.flip_y() ? -1 : 1;
+    const double dx = 0.3, dy = -0.7, vx = 0.9, vy = 0.2;
+    const double original = dx * vy - dy * vx, canonical = (sx * dx) * (sy * vy) - (sy * dy) * (sx * vx);
+    CHECK((canonical > 0) == (quad.side_factor() * original > 0));
+  }
+}
+
+TEST_CASE("numbers are read as the nearest double or exactly", "[io]")
+{
+  double d = 0;
+  CHECK_FALSE(parse_double("0.1", d));
+  CHECK(d == 0.1);
+  CHECK_FALSE(parse_double(" -2.5e-3 ", d));
+  CHECK(d == -2.5e-3);
+  CHECK_FALSE(parse_double("4.9e-324", d));
+  CHECK(d == 0x1p-1074);
+  CHECK(parse_double("nan", d)->find("not a number") != std::string::npos);
+  CHECK(parse_double("-inf", d)->find("infinite") != std::string::npos);
+  CHECK(parse_double("1e400", d)->find("range") != std::string::npos);
+  CHECK(parse_double("1.2.3", d)->find("malformed") != std::string::npos);
+  CHECK(parse_double("12abc", d)->find("malformed") != std::string::npos);
+  CHECK(parse_double("", d)->find("empty") != std::string::npos);
+
+  Q q;
+  CHECK_FALSE(parse_exact_rational("0.1", q));
+  CHECK(q == Q(1) / Q(10));
+  CHECK_FALSE(parse_exact_rational("-1.25e-3", q));
+  CHECK(q == Q(-125) / Q(100000));
+  CHECK_FALSE(parse_exact_rational("3/4", q));
+  CHECK(q == Q(3) / Q(4));
+  CHECK_FALSE(parse_exact_rational("-7/21", q));
+  CHECK(q == Q(-1) / Q(3));
+  CHECK_FALSE(parse_exact_rational("12e2", q));
+  CHECK(q == Q(1200));
+  CHECK(parse_exact_rational("1/0", q)->find("zero denominator") != std::string::npos);
+  CHECK(parse_exact_rational("1.5/2", q));
+  CHECK(parse_exact_rational("x", q));
+}
+
+TEST_CASE("exact numbers are written as the nearest double and as fractions", "[io]")
+{
+  CHECK(exact_fraction(Q(Q(1) / Q(3))) == "1/3");
+  CHECK(exact_fraction(Q(Q(-5) / Q(2))) == "-5/2");
+  CHECK(exact_fraction(Q(7)) == "7");
+  CHECK(exact_fraction(Kernel_epeck::FT(0.5)) == "1/2");
+  CHECK(shortest_decimal(0.1) == "0.1");
+  CHECK(shortest_decimal(1.0 / 3.0) == "0.3333333333333333");
+  // nearest_double: no neighbouring double is closer (checked in exact arithmetic).
+  Random_source rng(11);
+  for (int k = 0; k < 3000; ++k) {
+    const Q x = Q(rng.integer(-1000000007, 1000000007)) / Q(rng.integer(1, 999999937));
+    const double d = nearest_double(x);
+    const Q err = CGAL::abs(Q(d) - x);
+    REQUIRE(CGAL::abs(Q(std::nextafter(d, 1e300)) - x) >= err);
+    REQUIRE(CGAL::abs(Q(std::nextafter(d, -1e300)) - x) >= err);
+  }
+  // Exactly half-way between two doubles: ties to even.
+  const Q half_way = (Q(1.0) + Q(std::nextafter(1.0, 2.0))) / Q(2);
+  CHECK(nearest_double(half_way) == 1.0);
+}
+
+// ---- bad input: one error naming file and line ------------------------------------------------------------
+
+namespace {
+
+struct Temp_file {
+  explicit Temp_file(const std::string& name, const std::string& text)
+      : path((std::filesystem::temp_directory_path() / ("staircast_test_" + name)).string())
+  {
+    std::ofstream(path) << text;
+  }
+  ~Temp_file() { std::remove(path.c_str()); }
+  std::string path;
+};
+
+template <class F>
+void require_input_error(F f, const std::string& path, int line, const std::string& fragment)
+{
+  try {
+    f();
+    FAIL("no error for " << path);
+  } catch (const Input_error& e) {
+    INFO(e.what());
+    CHECK(e.file() == path);
+    CHECK(e.line() == line);
+    CHECK(e.message().find(fragment) != std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("bad rectangle and ray files are rejected with file and line", "[io]")
+{
+  struct Case {
+    const char* name;
+    const char* text;
+    int line;
+    const char* fragment;
+  };
+  const Case scenes[] = {
+      {"malformed.csv", "xmin,ymin,xmax,ymax\n0,0,1,1\n0,0,1x,1\n", 3, "malformed number"},
+      {"columns.csv", "0,0,1,1\n0,0,1\n", 2, "expected 4 columns, found 3"},
+      {"nan.csv", "0,0,1,1\n0,nan,1,1\n", 2, "not a number"},
+      {"inf.csv", "0,0,1,1\n\n0,0,inf,1\n", 3, "infinite"},
+      {"inverted_x.csv", "2,0,1,1\n", 1, "xmin > xmax"},
+      {"inverted_y.csv", "0,0,1,1\n0,3,1,1\n", 2, "ymin > ymax"},
+      {"empty.csv", "", 0, "no rectangles"},
+      {"header_only.csv", "xmin,ymin,xmax,ymax\n", 0, "no rectangles"},
+      {"bad_header.csv", "x0,y0,x1,y1\n0,0,1,1\n", 1, "unexpected header"},
+      {"syntax.json", "{\"rectangles\": [\n [0,0,1,1],\n [0,0,1,1\n]}\n", 4, "JSON"},
+      {"unknown_key.json", "{\"rectangles\": [[0,0,1,1]],\n \"colour\": 3}\n", 2, "unknown key 'colour'"},
+      {"not_number.json", "{\"rectangles\": [\n [0,0,\"1\",1]]}\n", 2, "not a number"},
+      {"inverted.json", "{\"rectangles\": [\n [0,0,1,1],\n [5,0,1,1]]}\n", 3, "xmin > xmax"},
+      {"outside.json", "{\"box\": [0,0,1,1],\n \"rectangles\": [\n [0,0,1,1],\n [0,0,2,1]]}\n", 4, "not inside the box"},
+      {"empty.json", "{\"rectangles\": []}\n", 1, "no rectangles"},
+      {"missing.json", "{\"box\": [0,0,1,1]}\n", 1, "missing key 'rectangles'"},
+  };
+  for (const Case& c : scenes) {
+    Temp_file f(c.name, c.text);
+    require_input_error([&] { read_scene<double>(f.path); }, f.path, c.line, c.fragment);
+    require_input_error([&] { read_scene<Kernel_epeck::FT>(f.path); }, f.path, c.line, c.fragment);
+  }
+  const Case rays[] = {
+      {"zero_dir.csv", "ox,oy,dx,dy\n0,0,1,1\n0,0,0,0\n", 3, "zero direction"},
+      {"ray_nan.csv", "0,0,NaN,1\n", 1, "not a number"},
+      {"ray_cols.csv", "0,0,1,1,5\n", 1, "expected 4 columns, found 5"},
+      {"no_rays.csv", "ox,oy,dx,dy\n", 0, "no rays"},
+  };
+  for (const Case& c : rays) {
+    Temp_file f(c.name, c.text);
+    require_input_error([&] { read_rays<double>(f.path); }, f.path, c.line, c.fragment);
+  }
+  require_input_error([] { read_scene<double>("/nonexistent/scene.csv"); }, "/nonexistent/scene.csv", 0, "cannot open");
+  Temp_file exact("exact_double.csv", "0,0,1,1\n");
+  require_input_error([&] { read_scene<double>(exact.path, Number_reading::exact); }, exact.path, 1, "exact kernel");
+}
+
+TEST_CASE("exact input reads decimal and fraction literals exactly", "[io]")
+{
+  Temp_file f("exact.json", "{\"rectangles\": [[0.1, 1/3, 0.3, 2/3]]}\n");
+  // 1/3 is not JSON: a fraction is accepted in CSV only.
+  CHECK_THROWS_AS(read_scene<Kernel_exact::FT>(f.path, Number_reading::exact), Input_error);
+  Temp_file g("exact.csv", "0.1,1/3,0.3,2/3\n");
+  const auto s = read_scene<Kernel_exact::FT>(g.path, Number_reading::exact);
+  CHECK(s.rectangle(0).xmin == Q(1) / Q(10));
+  CHECK(s.rectangle(0).ymin == Q(1) / Q(3));
+  Temp_file h("decimal.csv", "0.1,0.2,0.3,0.4\n");
+  const auto nearest = read_scene<Kernel_exact::FT>(h.path, Number_reading::nearest_double);
+  CHECK(nearest.rectangle(0).xmin == Q(0.1));  // the double nearest to 0.1, exactly
+  CHECK(nearest.rectangle(0).xmin != Q(1) / Q(10));
+}
+
+TEST_CASE("the real VLSI scenes load", "[io][data]")
+{
+  const std::filesystem::path dir = std::filesystem::path(staircast_test::data_dir()) / ".." / ".." / ".." / "shared" / "data";
+  std::size_t loaded = 0;
+  if (std::filesystem::exists(dir))
+    for (const char* name : {"asap7_aes_placed.csv", "gcd_nangate45_routed_metal2.csv", "gcd_nangate45_routed_metal3.csv"}) {
+      const auto s = read_scene<double>((dir / name).string());
+      CHECK(s.size() > 700);
+      ++loaded;
+    }
+  if (loaded == 0) WARN("../shared/data not found beside the checkout; real scenes not loaded");
+}

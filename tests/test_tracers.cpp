@@ -1,0 +1,284 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The tracers against expectations derived without them: hand-worked fixtures (tests/data/degenerate/, each
+// ray with its answer worked out on paper) and the exact slab oracle (tests/slab_oracle.h) on generated
+// scenes full of ties. TR2 and TR3 are also compared with each other on thousands of scenes.
+#include "slab_oracle.h"
+#include "test_support.h"
+
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_io.h>
+#include <staircast/trace/Brute_force_tracer_2.h>
+#include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/scene_io.h>
+#include <staircast/validate/generators.h>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+using namespace staircast;
+using staircast_test::Q;
+
+namespace {
+
+template <class FT>
+std::vector<Query_ray_2<FT>> convert_rays(const std::vector<Query_ray_2<double>>& rays)
+{
+  std::vector<Query_ray_2<FT>> out;
+  for (const auto& r : rays) out.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+  return out;
+}
+
+Q parse_q(const std::string& s)
+{
+  Q q;
+  const auto err = parse_exact_rational(s, q);
+  REQUIRE_FALSE(err);
+  return q;
+}
+
+Hit_feature feature_named(const std::string& s)
+{
+  for (Hit_feature f : {Hit_feature::left, Hit_feature::right, Hit_feature::bottom, Hit_feature::top,
+                        Hit_feature::corner, Hit_feature::inside, Hit_feature::exit, Hit_feature::miss})
+    if (s == to_string(f)) return f;
+  FAIL("unknown feature name in fixture: " << s);
+  return Hit_feature::miss;
+}
+
+// t and the point: exactly equal for exact constructions; within a few ulps otherwise (Epick rounds once
+// per construction, and each of t, x, y is at most two operations away from the input).
+template <class Traits>
+void check_number(const typename Traits::FT& computed, const Q& expected)
+{
+  if constexpr (Traits::has_exact_constructions) {
+    CHECK(Q(internal::exact_value(computed)) == expected);
+  } else {
+    const double e = CGAL::to_double(expected);
+    CHECK(std::fabs(computed - e) <= 1e-14 * std::max(1.0, std::fabs(e)));
+  }
+}
+
+template <class Traits, class Tracer>
+void check_fixture_ray(const Tracer& tracer, const Query_ray_2<typename Traits::FT>& ray, Origin_mode mode,
+                       const nlohmann::json& expect)
+{
+  const auto h = tracer.first_hit(ray, mode);
+  const long long rect = expect.at("rect").get<long long>();
+  const Hit_feature feature = feature_named(expect.at("feature").get<std::string>());
+  CHECK(to_string(h.feature()) == std::string(to_string(feature)));
+  if (feature == Hit_feature::miss) {
+    CHECK(h.is_miss());
+    return;
+  }
+  if (feature == Hit_feature::exit) CHECK(h.is_exit());
+  else {
+    REQUIRE(h.is_hit());
+    CHECK(static_cast<long long>(h.rectangle()) == rect);
+  }
+  check_number<Traits>(h.t(), parse_q(expect.at("t").get<std::string>()));
+}
+
+}  // namespace
+
+// One ctest per fixture file: `staircast_tests [fixture] --fixture NAME` (see tests/CMakeLists.txt).
+TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  for (const std::string& path : staircast_test::fixture_paths()) {
+    INFO("fixture " << path);
+    const Scene_2<FT> scene = read_scene<FT>(path);
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    const Sorted_list_tracer_2<Traits> tr3(scene);
+    std::ifstream in(path);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    REQUIRE(doc.contains("rays"));
+    for (const auto& item : doc.at("rays")) {
+      const auto r = item.at("ray");
+      const Query_ray_2<FT> ray(FT(r[0].get<double>()), FT(r[1].get<double>()), FT(r[2].get<double>()),
+                                FT(r[3].get<double>()));
+      const Origin_mode mode = item.value("mode", std::string("closed")) == "exclude-origin" ? Origin_mode::exclude_origin
+                                                                                             : Origin_mode::closed;
+      INFO("ray " << r.dump() << " mode " << item.value("mode", std::string("closed")) << " " << item.value("why", ""));
+      check_fixture_ray<Traits>(tr2, ray, mode, item.at("expect"));
+      check_fixture_ray<Traits>(tr3, ray, mode, item.at("expect"));
+    }
+  }
+}
+
+// The slab oracle is computed once per ray and compared with TR2 and TR3 under every exact-predicates kernel:
+// kind, rectangle, feature, and t (exactly for the exact-construction kernels).
+template <class K>
+void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0,
+                          const std::vector<std::vector<staircast_test::Oracle_answer>>& oracle)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename Traits::FT;
+  const Scene_2<FT> scene = convert_scene<FT>(scene0);
+  const auto rays = convert_rays<FT>(rays0);
+  const Brute_force_tracer_2<Traits> tr2(scene);
+  const Sorted_list_tracer_2<Traits> tr3(scene);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    for (int m = 0; m < 2; ++m) {
+      const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
+      const auto& want = oracle[i][m];
+      for (const auto& h : {tr2.first_hit(rays[i], mode), tr3.first_hit(rays[i], mode)}) {
+        const bool same = h.kind() == want.kind && h.feature() == want.feature &&
+                          (!h.is_hit() || h.rectangle() == want.rect);
+        if (!same) {
+          FAIL_CHECK(Kernel_name<K>::value << ": ray " << i << " (" << rays0[i].ox << "," << rays0[i].oy << ") d ("
+                                           << rays0[i].dx << "," << rays0[i].dy << ") mode " << m << ": got "
+                                           << to_string(h.feature()) << " rect "
+                                           << (h.is_hit() ? (long long)h.rectangle() : -1LL) << ", oracle "
+                                           << to_string(want.feature) << " rect " << (long long)want.rect);
+          continue;
+        }
+        if (!h.is_miss() && Traits::has_exact_constructions) {
+          CHECK(Q(internal::exact_value(h.t())) == want.t);
+          CHECK(Q(internal::exact_value(h.x())) == want.x);
+          CHECK(Q(internal::exact_value(h.y())) == want.y);
+        }
+      }
+    }
+  }
+}
+
+template <class K>
+void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0,
+                                  const std::vector<std::vector<staircast_test::Oracle_answer>>& oracle)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename Traits::FT;
+  const Scene_2<FT> scene = convert_scene<FT>(scene0);
+  const auto rays = convert_rays<FT>(rays0);
+  const Brute_force_tracer_2<Traits> tr2(scene);
+  const Sorted_list_tracer_2<Traits> tr3(scene);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    for (int m = 0; m < 2; ++m) {
+      const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
+      const auto& want = oracle[i][m];
+      // Bounds exactly at the hit parameter (as a double), just below it, and far away.
+      std::vector<double> bounds = {0.0, 1e9};
+      if (want.kind == Hit_kind::hit) {
+        const double t = nearest_double(want.t);
+        bounds.push_back(t);
+        bounds.push_back(std::nextafter(t, 0.0));
+        bounds.push_back(std::nextafter(t, 1e300));
+      }
+      for (double b : bounds) {
+        const bool expected = want.kind == Hit_kind::hit && !(Q(b) < want.t);
+        CHECK(tr2.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tr3.any_hit(rays[i], FT(b), mode) == expected);
+      }
+    }
+  }
+}
+
+namespace {
+
+std::vector<std::vector<staircast_test::Oracle_answer>> oracle_answers(const Scene_2<double>& scene,
+                                                                        const std::vector<Query_ray_2<double>>& rays)
+{
+  std::vector<std::vector<staircast_test::Oracle_answer>> out;
+  for (const auto& r : rays)
+    out.push_back({staircast_test::slab_oracle(scene, r, Origin_mode::closed),
+                   staircast_test::slab_oracle(scene, r, Origin_mode::exclude_origin)});
+  return out;
+}
+
+void check_all_exact_kernels(const Scene_2<double>& scene, const std::vector<Query_ray_2<double>>& rays)
+{
+  const auto oracle = oracle_answers(scene, rays);
+  check_against_oracle<Kernel_epick>(scene, rays, oracle);
+  check_against_oracle<Kernel_epeck>(scene, rays, oracle);
+  check_against_oracle<Kernel_exact>(scene, rays, oracle);
+}
+
+}  // namespace
+
+TEST_CASE("TR2 and TR3 equal the exact slab oracle on degenerate grid scenes", "[oracle]")
+{
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 9);
+    const Scene_2<double> scene = generate_grid_scene(1 + seed % 24, size, seed);
+    check_all_exact_kernels(scene, generate_grid_rays(size, 24, seed + 1000));
+  }
+}
+
+TEST_CASE("TR2 and TR3 equal the exact slab oracle on paper scenes", "[oracle]")
+{
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    const Scene_2<double> scene = generate_paper_scene(1 + seed * 3, seed);
+    check_all_exact_kernels(scene, generate_paper_rays(scene.box(), 6, seed + 7, Ray_quadrants::all));
+  }
+}
+
+TEST_CASE("any_hit agrees with the exact first-hit parameter", "[oracle][any_hit]")
+{
+  for (std::uint64_t seed = 0; seed < 80; ++seed) {
+    const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 7);
+    const Scene_2<double> scene = generate_grid_scene(1 + seed % 16, size, seed);
+    const auto rays = generate_grid_rays(size, 16, seed + 77);
+    const auto oracle = oracle_answers(scene, rays);
+    check_any_hit_against_oracle<Kernel_epick>(scene, rays, oracle);
+    check_any_hit_against_oracle<Kernel_epeck>(scene, rays, oracle);
+    check_any_hit_against_oracle<Kernel_exact>(scene, rays, oracle);
+  }
+}
+
+// TR3 == TR2 ray by ray, on thousands of scenes, in both modes; cheaper than the oracle, so many more.
+TEMPLATE_LIST_TEST_CASE("TR3 equals TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  const bool slow_kernel = std::is_same<TestType, Kernel_exact>::value;
+  const std::uint64_t grid_scenes = slow_kernel ? 1000 : 2000, paper_scenes = slow_kernel ? 500 : 1000;
+  std::size_t compared = 0;
+  const auto compare = [&](const Scene_2<double>& s0, const std::vector<Query_ray_2<double>>& r0) {
+    const Scene_2<FT> scene = convert_scene<FT>(s0);
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    const Sorted_list_tracer_2<Traits> tr3(scene);
+    for (const auto& ray : convert_rays<FT>(r0))
+      for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+        const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode);
+        ++compared;
+        if (!a.same_answer(b)) FAIL_CHECK("TR3 differs from TR2: " << to_string(a.feature()) << " vs " << to_string(b.feature()));
+        else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == b.t());
+      }
+  };
+  for (std::uint64_t seed = 0; seed < grid_scenes; ++seed) {
+    const std::int64_t size = 1 + static_cast<std::int64_t>(seed % 12);
+    compare(generate_grid_scene(1 + seed % 40, size, seed), generate_grid_rays(size, 10, seed + 5));
+  }
+  for (std::uint64_t seed = 0; seed < paper_scenes; ++seed) {
+    const Scene_2<double> s = generate_paper_scene(1 + seed % 80, seed);
+    compare(s, generate_paper_rays(s.box(), 3, seed, Ray_quadrants::all));
+  }
+  CHECK(compared >= (slow_kernel ? 29000u : 58000u));  // every ray of every scene, both modes
+}
+
+// The double kernel may answer wrongly near ties (that is measured, not asserted), but it must always give
+// a well-formed answer: finite numbers, a point inside the box, a valid rectangle index.
+TEST_CASE("the double kernel gives well-formed answers on degenerate scenes", "[double]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_double>;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 9);
+    const Scene_2<double> scene = generate_grid_scene(1 + seed % 30, size, seed);
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    const Sorted_list_tracer_2<Traits> tr3(scene);
+    for (const auto& ray : generate_grid_rays(size, 20, seed))
+      for (const auto& h : {tr2.first_hit(ray), tr3.first_hit(ray)}) {
+        if (h.is_miss()) continue;
+        REQUIRE(std::isfinite(h.t()));
+        REQUIRE(h.t() >= 0);
+        REQUIRE(scene.box().contains(h.x(), h.y()));
+        if (h.is_hit()) REQUIRE(h.rectangle() < scene.size());
+      }
+  }
+}
