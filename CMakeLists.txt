@@ -49,7 +49,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(STAIRCAST_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_executable(staircast_cli apps/main.cpp apps/kernel_double.cpp apps/kernel_epick.cpp apps/kernel_epeck.cpp
-                               apps/kernel_exact.cpp)
+                               apps/kernel_exact.cpp apps/verify.cpp)
   set_target_properties(staircast_cli PROPERTIES OUTPUT_NAME staircast)
   target_link_libraries(staircast_cli PRIVATE staircast::staircast CLI11::CLI11)
   target_compile_options(staircast_cli PRIVATE -Wall -Wextra)

@@ -10,6 +10,7 @@
 #include <staircast/trace/Scene_2.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,16 @@ struct Demo_input {
   staircast::Scene_2<double> scene;
   std::vector<staircast::Query_ray_2<double>> rays;
 };
+
+struct Verify_args {
+  std::vector<std::string> scenes;
+  std::string generate;  // "", "paper" or "grid"
+  std::size_t n = 1000;
+  std::uint64_t seeds = 1;
+  std::int64_t grid_size = 64;
+  bool json = false;
+};
+int run_verify(const Verify_args& args);  // apps/verify.cpp
 
 template <class K> int run_trace(const Trace_args& args);
 template <class K> std::vector<Demo_row> run_demo(const Demo_input& input);

@@ -156,6 +156,16 @@ int main(int argc, char** argv)
   demo->add_option("--n", demo_n, "number of rectangles")->capture_default_str();
   demo->add_option("--seed", demo_seed, "random seed")->capture_default_str();
 
+  Verify_args vargs;
+  CLI::App* verify = app.add_subcommand("verify", "check the partition against the formulas and CGAL's Arrangement_2");
+  verify->add_option("scenes", vargs.scenes, "scene files (rectangles CSV or scene JSON)");
+  verify->add_option("--generate", vargs.generate, "also verify generated scenes: paper | grid")
+      ->check(CLI::IsMember({"paper", "grid"}));
+  verify->add_option("--n", vargs.n, "rectangles per generated scene")->capture_default_str();
+  verify->add_option("--seeds", vargs.seeds, "number of generated scenes (seeds 0..K-1)")->capture_default_str();
+  verify->add_option("--size", vargs.grid_size, "grid size for --generate grid")->capture_default_str();
+  verify->add_flag("--json", vargs.json, "one JSON object per line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -168,6 +178,7 @@ int main(int argc, char** argv)
     if (trace->parsed())
       return dispatch_kernel(targs.kernel, [&](auto k) { return run_trace<decltype(k)>(targs); });
     if (demo->parsed()) return run_demo_command(demo_n, demo_seed);
+    if (verify->parsed()) return run_verify(vargs);
     if (generate->parsed()) {
       Output_file out(gen_out);
       if (gen_paper->parsed()) write_scene(out.stream(), staircast::generate_paper_scene(gen_n, gen_seed, gen_scale), ends_with_json(gen_out));

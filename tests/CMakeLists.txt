@@ -2,12 +2,12 @@
 # registered with CTest as named groups, one test per degenerate fixture, plus CLI and install tests.
 find_package(Catch2 2 REQUIRED)
 
-add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp)
+add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp test_partition.cpp)
 target_link_libraries(staircast_tests PRIVATE staircast::staircast Catch2::Catch2)
 target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
 
-foreach(group kernel io data oracle cross double)
+foreach(group kernel io data oracle cross double al1 arrangement kernels mf)
   add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]")
 endforeach()
 
@@ -20,6 +20,12 @@ endforeach()
 if(TARGET staircast_cli)
   add_test(NAME cli.bad_input COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh" $<TARGET_FILE:staircast_cli>
                                       "${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME cli.verify_generated COMMAND staircast_cli verify --generate grid --n 300 --size 24 --seeds 20)
+  add_test(NAME cli.verify_paper COMMAND staircast_cli verify --generate paper --n 2000 --seeds 5 --json)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/data/asap7_aes_placed.csv")
+    file(GLOB real_scenes "${PROJECT_SOURCE_DIR}/../shared/data/*.csv")
+    add_test(NAME cli.verify_real_scenes COMMAND staircast_cli verify ${real_scenes})
+  endif()
   add_test(NAME cli.trace_methods_agree COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_trace_agree.sh"
                                                 $<TARGET_FILE:staircast_cli>)
 endif()

@@ -9,6 +9,7 @@
 #include <staircast/trace/Scene_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -80,6 +81,39 @@ inline Scene_2<double> generate_grid_scene(std::size_t n, std::int64_t size, std
     const std::int64_t y0 = rng.integer(0, size - std::min(h, size));
     rects.push_back(Rectangle_2<double>{double(x0), double(y0), double(std::min(x0 + w, size)),
                                         double(std::min(y0 + h, size))});
+  }
+  return Scene_2<double>(std::move(rects), Rectangle_2<double>{0.0, 0.0, double(size), double(size)});
+}
+
+// Nested and overlapping rectangles with shared sides: each new rectangle is either free or cut from an
+// earlier one (sharing some of its sides exactly). Integer coordinates in [0, size]; box [0, size]^2.
+inline Scene_2<double> generate_nested_scene(std::size_t n, std::int64_t size, std::uint64_t seed)
+{
+  Random_source rng(seed);
+  std::vector<Rectangle_2<double>> rects;
+  rects.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (rects.empty() || rng.chance(0.3)) {
+      std::int64_t x0 = rng.integer(0, size), x1 = rng.integer(0, size), y0 = rng.integer(0, size), y1 = rng.integer(0, size);
+      if (x1 < x0) std::swap(x0, x1);
+      if (y1 < y0) std::swap(y0, y1);
+      rects.push_back({double(x0), double(y0), double(x1), double(y1)});
+      continue;
+    }
+    const Rectangle_2<double> outer = rects[static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(rects.size()) - 1))];
+    const auto inside = [&](double lo, double hi) { return lo + std::floor(rng.uniform() * (hi - lo + 1)); };
+    double x0 = rng.chance(0.4) ? outer.xmin : inside(outer.xmin, outer.xmax);
+    double x1 = rng.chance(0.4) ? outer.xmax : inside(x0, outer.xmax);
+    double y0 = rng.chance(0.4) ? outer.ymin : inside(outer.ymin, outer.ymax);
+    double y1 = rng.chance(0.4) ? outer.ymax : inside(y0, outer.ymax);
+    x1 = std::min(std::max(x1, x0), outer.xmax);
+    y1 = std::min(std::max(y1, y0), outer.ymax);
+    // Sometimes shift it so that it overlaps the outer one instead of nesting in it.
+    if (rng.chance(0.3)) {
+      const double dx = double(rng.integer(-2, 2));
+      if (x0 + dx >= 0 && x1 + dx <= double(size)) { x0 += dx; x1 += dx; }
+    }
+    rects.push_back({x0, y0, x1, y1});
   }
   return Scene_2<double>(std::move(rects), Rectangle_2<double>{0.0, 0.0, double(size), double(size)});
 }

@@ -1,0 +1,397 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Staircase_partition_2: the space partition of Taguchi & Iijima (1986) for one direction quadrant, in its
+// canonical (x+, y-) frame (docs/partition.md; ALGORITHM.md sections 4 to 7, 10, 11).
+//   AL1     one sweep over the rectangles by near x rank, O(n log n + n1)
+//   graph   vertices (x rank, y rank) with N/E/S/W neighbours, linked while the sweep runs
+//   AL2     the regions as staircase polygons: upper chain Eu(k), lower chain El(k); per edge the region
+//           below/right (B_e), the region above/left and the owner R_e, O(m_e)
+//   Mf      per upper edge, the breakpoints where the candidate range [s, t] of El changes, O(m_e)
+// All decisions compare integer ranks of symbolic keys (Symbolic_keys_2): exact for every kernel.
+#ifndef STAIRCAST_PARTITION_STAIRCASE_PARTITION_2_H
+#define STAIRCAST_PARTITION_STAIRCASE_PARTITION_2_H
+
+#include <staircast/partition/Symbolic_keys_2.h>
+#include <staircast/partition/internal/Rank_set.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace staircast {
+
+// The build found its own structure inconsistent (possible only with a broken comparison, never with a
+// total order of keys); raised instead of returning garbage.
+class Partition_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Direction : std::uint8_t { north = 0, east = 1, south = 2, west = 3 };
+
+struct Partition_counters {
+  std::size_t n = 0;       // rectangles
+  std::size_t n1 = 0;      // crossings of a top side with a left side (AL1 step 2)
+  std::size_t n2 = 0;      // drops that land in free space (AL1 step 4, type D)
+  std::size_t chains = 0;  // drops that reach the bottom side
+  std::size_t m_p = 0, m_e = 0, m_b = 0;  // vertices, edges, bounded regions
+  double mean_candidate_range = 0;        // mean of t - s + 1 over all Mf pieces
+
+  std::size_t formula_m_p() const { return 3 * n + n1 - n2 + 4; }
+  std::size_t formula_m_e() const { return 4 * n + 2 * n1 - 2 * n2 + 4; }
+  std::size_t formula_m_b() const { return n + n1 - n2 + 1; }
+};
+
+template <class FT_>
+class Staircase_partition_2 {
+ public:
+  using FT = FT_;
+  using Rank = std::int32_t;
+  using Index = std::int32_t;
+  using Keys = Symbolic_keys_2<FT>;
+  static constexpr Index none = -1;
+  // Owners of edges on the box sides (rectangles own their lines with their index >= 0).
+  static constexpr Index box_bottom = -2, box_right = -3, box_left = -4, box_top = -5;
+
+  // Builds the partition of `scene` for `quadrant`. O(n log n + n1) for the keys and AL1, O(m_e) for AL2
+  // and Mf. The scene must outlive the partition (the keys point into it).
+  Staircase_partition_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : keys_(scene, quadrant)
+  {
+    counters_.n = scene.size();
+    sweep();
+    regions();
+    edge_division();
+  }
+
+  const Keys& keys() const { return keys_; }
+  Quadrant_2 quadrant() const { return keys_.quadrant(); }
+  const Partition_counters& counters() const { return counters_; }
+
+  // ---- vertices ----
+  std::size_t vertex_count() const { return vx_.size(); }
+  Rank vertex_x(Index v) const { return vx_[static_cast<std::size_t>(v)]; }
+  Rank vertex_y(Index v) const { return vy_[static_cast<std::size_t>(v)]; }
+  Index neighbor(Index v, Direction d) const { return adjacency_[4 * static_cast<std::size_t>(v) + static_cast<std::size_t>(d)]; }
+  // The rectangle (or box side) whose horizontal / vertical line passes through v.
+  Index horizontal_owner(Index v) const { return h_owner_[static_cast<std::size_t>(v)]; }
+  Index vertical_owner(Index v) const { return v_owner_[static_cast<std::size_t>(v)]; }
+  Index corner_o1() const { return 0; }  // canonical bottom-left box corner, the start of region 0
+  Index corner_o2() const { return 1; }  // bottom-right
+  Index corner_o3() const { return 2; }  // top-right
+  // P_i, the canonical top-left corner of rectangle i.
+  Index top_left_vertex(std::size_t i) const { return p_vertex_[i]; }
+
+  // ---- edges: the edge leaving v eastwards has id 2v, northwards 2v+1 ----
+  static Index edge_id(Index v, Direction d) { return 2 * v + (d == Direction::north ? 1 : 0); }
+  static Index edge_source(Index e) { return e / 2; }
+  static bool edge_is_vertical(Index e) { return (e & 1) != 0; }
+  bool edge_exists(Index e) const
+  {
+    return neighbor(edge_source(e), edge_is_vertical(e) ? Direction::north : Direction::east) != none;
+  }
+  Index edge_target(Index e) const { return neighbor(edge_source(e), edge_is_vertical(e) ? Direction::north : Direction::east); }
+  // The edge between two consecutive chain vertices u -> w (w north or east of u).
+  Index edge_between(Index u, Index w) const { return edge_id(u, vertex_x(u) == vertex_x(w) ? Direction::north : Direction::east); }
+  Index edge_owner(Index e) const
+  {
+    return edge_is_vertical(e) ? vertical_owner(edge_source(e)) : horizontal_owner(edge_source(e));
+  }
+  bool edge_on_box(Index e) const { return edge_owner(e) < 0; }
+  // B_e: the region right of / below e (e in its upper chain), or none outside the box.
+  Index region_below(Index e) const { return below_[static_cast<std::size_t>(e)]; }
+  // The region left of / above e (e in its lower chain), or none outside the box.
+  Index region_above(Index e) const { return above_[static_cast<std::size_t>(e)]; }
+
+  // ---- regions ----
+  std::size_t region_count() const { return upper_offset_.size() - 1; }
+  // Vertex ids of Eu(k) / El(k), from the start vertex to the end vertex.
+  const Index* upper_begin(Index k) const { return upper_.data() + upper_offset_[static_cast<std::size_t>(k)]; }
+  const Index* upper_end(Index k) const { return upper_.data() + upper_offset_[static_cast<std::size_t>(k) + 1]; }
+  const Index* lower_begin(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k)]; }
+  const Index* lower_end(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k) + 1]; }
+
+  // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
+  //      breakpoint(p + 1); candidate edges El(B_e)[s..t] ----
+  Index piece_begin(Index e) const { return piece_offset_[static_cast<std::size_t>(e)]; }
+  Index piece_end(Index e) const { return piece_offset_[static_cast<std::size_t>(e) + 1]; }
+  // The x rank (horizontal edge) or y rank (vertical edge) where piece p starts; unused for the first piece.
+  Rank piece_breakpoint(Index p) const { return piece_key_[static_cast<std::size_t>(p)]; }
+  Index piece_s(Index p) const { return piece_s_[static_cast<std::size_t>(p)]; }
+  Index piece_t(Index p) const { return piece_t_[static_cast<std::size_t>(p)]; }
+
+  std::size_t bytes() const
+  {
+    const auto v = [](const auto& c) { return c.capacity() * sizeof(typename std::decay_t<decltype(c)>::value_type); };
+    return keys_.bytes() + v(vx_) + v(vy_) + v(adjacency_) + v(h_owner_) + v(v_owner_) + v(p_vertex_) + v(below_) +
+           v(above_) + v(upper_) + v(lower_) + v(upper_offset_) + v(lower_offset_) + v(piece_offset_) + v(piece_key_) +
+           v(piece_s_) + v(piece_t_);
+  }
+
+ private:
+  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
+  {
+    const Index id = static_cast<Index>(vx_.size());
+    vx_.push_back(x);
+    vy_.push_back(y);
+    h_owner_.push_back(h_owner);
+    v_owner_.push_back(v_owner);
+    for (int k = 0; k < 4; ++k) adjacency_.push_back(none);
+    return id;
+  }
+  Index& adj(Index v, Direction d) { return adjacency_[4 * static_cast<std::size_t>(v) + static_cast<std::size_t>(d)]; }
+  // west_v lies west of east_v on one horizontal line
+  void link_east(Index west_v, Index east_v)
+  {
+    adj(west_v, Direction::east) = east_v;
+    adj(east_v, Direction::west) = west_v;
+    ++counters_.m_e;
+  }
+  void link_north(Index south_v, Index north_v)
+  {
+    adj(south_v, Direction::north) = north_v;
+    adj(north_v, Direction::south) = south_v;
+    ++counters_.m_e;
+  }
+
+  // AL1 as one left-to-right sweep (ALGORITHM.md section 11); the graph is linked on the way.
+  void sweep()
+  {
+    const std::size_t n = counters_.n;
+    const Index o1 = add_vertex(keys_.box_near_x(), keys_.box_far_y(), box_bottom, box_left);
+    const Index o2 = add_vertex(keys_.box_far_x(), keys_.box_far_y(), box_bottom, box_right);
+    const Index o3 = add_vertex(keys_.box_far_x(), keys_.box_near_y(), box_top, box_right);
+    const Index o4 = add_vertex(keys_.box_near_x(), keys_.box_near_y(), box_top, box_left);
+    const Rank universe = static_cast<Rank>(keys_.rank_count());
+    std::vector<Index> line_of_y(static_cast<std::size_t>(universe), none);
+    for (std::size_t i = 0; i < n; ++i) line_of_y[static_cast<std::size_t>(keys_.near_y(i))] = static_cast<Index>(i);
+    std::vector<Index> last_on_line(n, none);  // the easternmost vertex so far on h_i
+    p_vertex_.assign(n, none);
+    internal::Rank_set open_lines(universe);
+    Index last_on_bottom = o1;
+
+    for (Rank x = 0; x < universe; ++x) {
+      const Index a = keys_.owner_of_x(x);
+      if (a < 0 || keys_.near_x(static_cast<std::size_t>(a)) != x) continue;  // box or a far side
+      const std::size_t ai = static_cast<std::size_t>(a);
+      const Rank px = x, py = keys_.near_y(ai), vy = keys_.far_y(ai);
+      const Index p = add_vertex(px, py, a, a);
+      p_vertex_[ai] = p;
+      Index last_on_v = p;
+      // Open lines between V_a and P_a meet the left side of a: a crossing while their top side still spans
+      // x (step 2), else the end Qbar_i of their extension (steps 3 and 5). Top to bottom.
+      for (Rank y = open_lines.predecessor(py); y != internal::Rank_set::none && y > vy;) {
+        const Rank next = open_lines.predecessor(y);
+        const Index i = line_of_y[static_cast<std::size_t>(y)];
+        const Index w = add_vertex(px, y, i, a);
+        link_east(last_on_line[static_cast<std::size_t>(i)], w);
+        last_on_line[static_cast<std::size_t>(i)] = w;
+        link_north(w, last_on_v);
+        last_on_v = w;
+        if (px < keys_.far_x(static_cast<std::size_t>(i))) ++counters_.n1;
+        else open_lines.erase(y);
+        y = next;
+      }
+      // Step 4: the drop from V_a lands on the highest open line below V_a, or on the bottom side.
+      const Rank below = open_lines.predecessor(vy);
+      if (below == internal::Rank_set::none) {
+        const Index q = add_vertex(px, keys_.box_far_y(), box_bottom, a);
+        link_east(last_on_bottom, q);
+        last_on_bottom = q;
+        link_north(q, last_on_v);
+        ++counters_.chains;
+      } else {
+        const Index b = line_of_y[static_cast<std::size_t>(below)];
+        const Index q = add_vertex(px, below, b, a);
+        link_east(last_on_line[static_cast<std::size_t>(b)], q);
+        last_on_line[static_cast<std::size_t>(b)] = q;
+        link_north(q, last_on_v);
+        if (px > keys_.far_x(static_cast<std::size_t>(b))) {  // beyond H_b: free space, line b ends here
+          open_lines.erase(below);
+          ++counters_.n2;
+        }
+      }
+      open_lines.insert(py);
+      last_on_line[ai] = p;
+    }
+    // Lines still open end on the right side of the box (step 5 with r_i = none).
+    Index last_on_right = o2;
+    open_lines.for_each_ascending([&](Rank y) {
+      const Index i = line_of_y[static_cast<std::size_t>(y)];
+      const Index w = add_vertex(keys_.box_far_x(), y, i, box_right);
+      link_east(last_on_line[static_cast<std::size_t>(i)], w);
+      link_north(last_on_right, w);
+      last_on_right = w;
+    });
+    link_north(last_on_right, o3);
+    link_east(last_on_bottom, o2);
+    link_north(o1, o4);
+    link_east(o4, o3);
+    counters_.m_p = vx_.size();
+  }
+
+  // AL2 (ALGORITHM.md section 6): from each start vertex, the upper chain turns east whenever it can and
+  // stops on arriving east at a vertex with a south edge; the lower chain turns north whenever it can, stops
+  // on arriving north at a vertex with a west edge, and pushes every vertex where it arrives east and could go
+  // both north and east (a start of the region in that vertex's NE sector).
+  void regions()
+  {
+    const std::size_t slots = 2 * vx_.size();
+    below_.assign(slots, none);
+    above_.assign(slots, none);
+    upper_offset_.assign(1, 0);
+    lower_offset_.assign(1, 0);
+    std::vector<Index> starts = {corner_o1()};
+    const std::size_t step_limit = counters_.m_e + 1;
+    const auto has = [&](Index v, Direction d) { return neighbor(v, d) != none; };
+    while (!starts.empty()) {
+      const Index s = starts.back();
+      starts.pop_back();
+      const Index k = static_cast<Index>(upper_offset_.size() - 1);
+      if (!has(s, Direction::north) || !has(s, Direction::east))
+        throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
+      // Upper chain.
+      upper_.push_back(s);
+      Index v = s;
+      Direction go = Direction::north;
+      for (std::size_t steps = 0;; ++steps) {
+        if (steps > step_limit) throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " does not close");
+        const Index e = edge_id(v, go);
+        if (below_[static_cast<std::size_t>(e)] != none) throw Partition_error("AL2: edge in two upper chains");
+        below_[static_cast<std::size_t>(e)] = k;
+        v = neighbor(v, go);
+        upper_.push_back(v);
+        if (go == Direction::east && has(v, Direction::south)) break;
+        if (has(v, Direction::east)) go = Direction::east;
+        else if (has(v, Direction::north)) go = Direction::north;
+        else throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " is stuck");
+      }
+      const Index upper_end_vertex = v;
+      // Lower chain.
+      lower_.push_back(s);
+      v = s;
+      go = Direction::east;
+      for (std::size_t steps = 0;; ++steps) {
+        if (steps > step_limit) throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " does not close");
+        const Index e = edge_id(v, go);
+        if (above_[static_cast<std::size_t>(e)] != none) throw Partition_error("AL2: edge in two lower chains");
+        above_[static_cast<std::size_t>(e)] = k;
+        const Direction arrived = go;
+        v = neighbor(v, go);
+        lower_.push_back(v);
+        if (arrived == Direction::north && has(v, Direction::west)) break;
+        if (arrived == Direction::east && has(v, Direction::north) && has(v, Direction::east)) starts.push_back(v);
+        if (has(v, Direction::north)) go = Direction::north;
+        else if (has(v, Direction::east)) go = Direction::east;
+        else throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " is stuck");
+      }
+      if (v != upper_end_vertex) throw Partition_error("AL2: the chains of region " + std::to_string(k) + " end apart");
+      upper_offset_.push_back(static_cast<Index>(upper_.size()));
+      lower_offset_.push_back(static_cast<Index>(lower_.size()));
+      if (upper_offset_.size() - 1 > counters_.formula_m_b())
+        throw Partition_error("AL2: more regions than Euler's formula allows");
+    }
+    counters_.m_b = region_count();
+  }
+
+  // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
+  // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
+  void edge_division()
+  {
+    piece_offset_.assign(2 * vx_.size() + 1, 0);
+    // Pass 1: count pieces per edge (stored at offset e + 1), pass 2 fills them; both run the same merge.
+    std::vector<Index> count(2 * vx_.size(), 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        for (std::size_t e = 0; e < count.size(); ++e) piece_offset_[e + 1] = piece_offset_[e] + count[e];
+        const std::size_t total = static_cast<std::size_t>(piece_offset_.back());
+        piece_key_.assign(total, 0);
+        piece_s_.assign(total, 0);
+        piece_t_.assign(total, 0);
+      }
+      double range_sum = 0;
+      for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, pass, count, range_sum);
+      if (pass == 1 && piece_offset_.back() > 0) counters_.mean_candidate_range = range_sum / piece_offset_.back();
+    }
+  }
+
+  void divide_region(Index k, int pass, std::vector<Index>& count, double& range_sum)
+  {
+    const Index* u = upper_begin(k);
+    const std::size_t upper_size = static_cast<std::size_t>(upper_end(k) - u);
+    const Index* w = lower_begin(k);
+    const Index m = static_cast<Index>(lower_end(k) - w) - 1;  // El has edges 0..m-1
+    const auto wx = [&](Index j) { return vertex_x(w[j]); };
+    const auto wy = [&](Index j) { return vertex_y(w[j]); };
+    Index s = 0, t = 0;          // candidate bounds, monotone
+    Index scan_x = 0, scan_y = 0;  // next El vertex to consider as a breakpoint
+    // s = min{ j : w_{j+1}.x >= bound }, t = max{ j : w_j.y < bound }
+    const auto advance_s = [&](Rank bound) { while (s < m - 1 && wx(s + 1) < bound) ++s; };
+    const auto advance_t = [&](Rank bound) { while (t < m - 1 && wy(t + 1) < bound) ++t; };
+    for (std::size_t j = 0; j + 1 < upper_size; ++j) {
+      const Index a = u[j], b = u[j + 1];
+      const Index e = edge_between(a, b);
+      Index piece = pass == 1 ? piece_begin(e) : 0;
+      Index pieces = 0;
+      const auto emit = [&](Rank breakpoint) {
+        if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
+        if (pass == 1) {
+          piece_key_[static_cast<std::size_t>(piece)] = breakpoint;
+          piece_s_[static_cast<std::size_t>(piece)] = s;
+          piece_t_[static_cast<std::size_t>(piece)] = t;
+          range_sum += t - s + 1;
+          ++piece;
+        }
+        ++pieces;
+      };
+      if (edge_is_vertical(e)) {
+        // x = b fixed: s fixed (first El edge reaching beyond b); t changes at El vertex y in (lo, hi).
+        const Rank xb = vertex_x(a), lo = vertex_y(a), hi = vertex_y(b);
+        advance_s(xb + 1);
+        while (scan_y <= m && wy(scan_y) <= lo) ++scan_y;
+        Rank start = lo;
+        advance_t(lo + 1);
+        emit(start);
+        while (scan_y <= m && wy(scan_y) < hi) {
+          start = wy(scan_y);
+          while (scan_y <= m && wy(scan_y) == start) ++scan_y;
+          advance_t(start + 1);
+          emit(start);
+        }
+      } else {
+        // y = c fixed: t fixed (last El vertex below c); s changes at El vertex x in (left, right).
+        const Rank c = vertex_y(a), left = vertex_x(a), right = vertex_x(b);
+        advance_t(c);
+        while (scan_x <= m && wx(scan_x) <= left) ++scan_x;
+        Rank start = left;
+        // The piece (start, next breakpoint or right): s from its right end.
+        const auto next_x = [&]() { return scan_x <= m && wx(scan_x) < right ? wx(scan_x) : right; };
+        advance_s(next_x());
+        emit(start);
+        while (scan_x <= m && wx(scan_x) < right) {
+          start = wx(scan_x);
+          while (scan_x <= m && wx(scan_x) == start) ++scan_x;
+          advance_s(next_x());
+          emit(start);
+        }
+      }
+      if (pass == 0) count[static_cast<std::size_t>(e)] = pieces;
+    }
+  }
+
+  Keys keys_;
+  Partition_counters counters_;
+  std::vector<Rank> vx_, vy_;
+  std::vector<Index> adjacency_;  // 4 per vertex: N, E, S, W
+  std::vector<Index> h_owner_, v_owner_;
+  std::vector<Index> p_vertex_;
+  std::vector<Index> below_, above_;  // per edge slot
+  std::vector<Index> upper_, lower_, upper_offset_, lower_offset_;
+  std::vector<Index> piece_offset_;
+  std::vector<Rank> piece_key_;
+  std::vector<Index> piece_s_, piece_t_;
+};
+
+}  // namespace staircast
+
+#endif
