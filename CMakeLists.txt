@@ -74,3 +74,7 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/staircastConfigVer
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/staircastConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/staircastConfigVersion.cmake"
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)
+
+if(STAIRCAST_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

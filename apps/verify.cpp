@@ -60,7 +60,7 @@ int run_verify(const Verify_args& args)
     for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) {
       Quadrant_result r;
       try {
-        const staircast::Staircase_partition_2<double> part(scene, q);
+        const staircast::Staircase_partition_2<double> part(scene, q, staircast::Partition_options{true});
         r.counters = part.counters();
         r.report = staircast::check_with_arrangement(part);
       } catch (const staircast::Partition_error& e) {

@@ -6,6 +6,7 @@
 #ifndef STAIRCAST_KERNEL_QUERY_RAY_2_H
 #define STAIRCAST_KERNEL_QUERY_RAY_2_H
 
+#include <CGAL/number_type_basic.h>
 #include <CGAL/number_utils.h>
 
 namespace staircast {

@@ -43,6 +43,12 @@ struct Partition_counters {
   std::size_t formula_m_b() const { return n + n1 - n2 + 1; }
 };
 
+// Build options. The planar graph (vertex adjacency, upper chains, per-edge region records) is needed to
+// build the partition and to validate it, not to trace rays; it is freed after the build unless kept.
+struct Partition_options {
+  bool keep_graph = false;  // keep vertices, adjacency, Eu(k), B_e and the above/below records (validation)
+};
+
 template <class FT_>
 class Staircase_partition_2 {
  public:
@@ -55,19 +61,52 @@ class Staircase_partition_2 {
   static constexpr Index box_bottom = -2, box_right = -3, box_left = -4, box_top = -5;
 
   // Builds the partition of `scene` for `quadrant`. O(n log n + n1) for the keys and AL1, O(m_e) for AL2
-  // and Mf. The scene must outlive the partition (the keys point into it).
-  Staircase_partition_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : keys_(scene, quadrant)
+  // and Mf. The partition copies what it needs; the scene need not outlive it.
+  Staircase_partition_2(const Scene_2<FT>& scene, Quadrant_2 quadrant, Partition_options options = Partition_options())
+      : keys_(scene, quadrant)
   {
     counters_.n = scene.size();
     sweep();
     regions();
     edge_division();
+    if (!options.keep_graph) free_graph();
+    shrink();
   }
 
   const Keys& keys() const { return keys_; }
   Quadrant_2 quadrant() const { return keys_.quadrant(); }
   const Partition_counters& counters() const { return counters_; }
 
+  // ================= the traversal structure (always present) =================
+  // Region k's lower chain El(k) is the run of positions [lower_position_begin(k), lower_position_end(k)) of
+  // vertex coordinates; the edge from position j to j+1 carries its records at position j.
+  Index lower_position_begin(Index k) const { return lower_offset_[static_cast<std::size_t>(k)]; }
+  Index lower_position_end(Index k) const { return lower_offset_[static_cast<std::size_t>(k) + 1]; }
+  Rank lower_x(Index pos) const { return lower_x_[static_cast<std::size_t>(pos)]; }
+  Rank lower_y(Index pos) const { return lower_y_[static_cast<std::size_t>(pos)]; }
+  bool lower_edge_is_vertical(Index pos) const { return lower_x(pos) == lower_x(pos + 1); }
+  // B_e of the El edge at pos: the region it leads into (none: the box boundary).
+  Index lower_edge_below(Index pos) const { return lower_below_[static_cast<std::size_t>(pos)]; }
+  // R_e: the rectangle whose line contains the edge, or a box side (< 0).
+  Index lower_edge_owner(Index pos) const { return lower_owner_[static_cast<std::size_t>(pos)]; }
+  // Its Mf pieces (as an upper edge of the region below).
+  Index lower_edge_piece_begin(Index pos) const { return lower_piece_[static_cast<std::size_t>(pos)]; }
+  Index lower_edge_piece_end(Index pos) const { return lower_piece_[static_cast<std::size_t>(pos) + 1]; }
+
+  // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
+  std::size_t bytes() const
+  {
+    return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_below_, lower_owner_, lower_piece_,
+                                          piece_key_, piece_s_, piece_t_);
+  }
+  std::size_t graph_bytes() const
+  {
+    return capacity_bytes(vx_, vy_, adjacency_, h_owner_, v_owner_, p_vertex_, below_, above_, upper_, lower_,
+                          upper_offset_, position_of_edge_);
+  }
+  bool has_graph() const { return has_graph_; }
+
+  // ================= the planar graph (only with Partition_options::keep_graph) =================
   // ---- vertices ----
   std::size_t vertex_count() const { return vx_.size(); }
   Rank vertex_x(Index v) const { return vx_[static_cast<std::size_t>(v)]; }
@@ -104,29 +143,23 @@ class Staircase_partition_2 {
   Index region_above(Index e) const { return above_[static_cast<std::size_t>(e)]; }
 
   // ---- regions ----
-  std::size_t region_count() const { return upper_offset_.size() - 1; }
+  std::size_t region_count() const { return lower_offset_.size() - 1; }
   // Vertex ids of Eu(k) / El(k), from the start vertex to the end vertex.
   const Index* upper_begin(Index k) const { return upper_.data() + upper_offset_[static_cast<std::size_t>(k)]; }
   const Index* upper_end(Index k) const { return upper_.data() + upper_offset_[static_cast<std::size_t>(k) + 1]; }
   const Index* lower_begin(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k)]; }
   const Index* lower_end(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k) + 1]; }
+  // The position in the traversal structure of a graph edge (each edge is in exactly one lower chain).
+  Index position_of_edge(Index e) const { return position_of_edge_[static_cast<std::size_t>(e)]; }
 
   // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
-  //      breakpoint(p + 1); candidate edges El(B_e)[s..t] ----
-  Index piece_begin(Index e) const { return piece_offset_[static_cast<std::size_t>(e)]; }
-  Index piece_end(Index e) const { return piece_offset_[static_cast<std::size_t>(e) + 1]; }
+  //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as offsets from the region's first position ----
+  Index piece_begin(Index e) const { return lower_edge_piece_begin(position_of_edge_[static_cast<std::size_t>(e)]); }
+  Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge_[static_cast<std::size_t>(e)]); }
   // The x rank (horizontal edge) or y rank (vertical edge) where piece p starts; unused for the first piece.
   Rank piece_breakpoint(Index p) const { return piece_key_[static_cast<std::size_t>(p)]; }
   Index piece_s(Index p) const { return piece_s_[static_cast<std::size_t>(p)]; }
   Index piece_t(Index p) const { return piece_t_[static_cast<std::size_t>(p)]; }
-
-  std::size_t bytes() const
-  {
-    const auto v = [](const auto& c) { return c.capacity() * sizeof(typename std::decay_t<decltype(c)>::value_type); };
-    return keys_.bytes() + v(vx_) + v(vy_) + v(adjacency_) + v(h_owner_) + v(v_owner_) + v(p_vertex_) + v(below_) +
-           v(above_) + v(upper_) + v(lower_) + v(upper_offset_) + v(lower_offset_) + v(piece_offset_) + v(piece_key_) +
-           v(piece_s_) + v(piece_t_);
-  }
 
  private:
   Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
@@ -158,6 +191,12 @@ class Staircase_partition_2 {
   void sweep()
   {
     const std::size_t n = counters_.n;
+    // 3n + 4 vertices without crossings (AN section 5); more only where rectangles overlap.
+    vx_.reserve(3 * n + 4);
+    vy_.reserve(3 * n + 4);
+    h_owner_.reserve(3 * n + 4);
+    v_owner_.reserve(3 * n + 4);
+    adjacency_.reserve(4 * (3 * n + 4));
     const Index o1 = add_vertex(keys_.box_near_x(), keys_.box_far_y(), box_bottom, box_left);
     const Index o2 = add_vertex(keys_.box_far_x(), keys_.box_far_y(), box_bottom, box_right);
     const Index o3 = add_vertex(keys_.box_far_x(), keys_.box_near_y(), box_top, box_right);
@@ -242,6 +281,9 @@ class Staircase_partition_2 {
     upper_offset_.assign(1, 0);
     lower_offset_.assign(1, 0);
     std::vector<Index> starts = {corner_o1()};
+    // Each chain holds its start plus one vertex per edge; every edge is in one upper and one lower chain.
+    upper_.reserve(counters_.m_e + counters_.formula_m_b());
+    lower_.reserve(counters_.m_e + counters_.formula_m_b());
     const std::size_t step_limit = counters_.m_e + 1;
     const auto has = [&](Index v, Direction d) { return neighbor(v, d) != none; };
     while (!starts.empty()) {
@@ -292,26 +334,70 @@ class Staircase_partition_2 {
         throw Partition_error("AL2: more regions than Euler's formula allows");
     }
     counters_.m_b = region_count();
+    // The traversal structure: El coordinates and, per El edge, where it leads, who owns it.
+    const std::size_t positions = lower_.size();
+    lower_x_.resize(positions);
+    lower_y_.resize(positions);
+    lower_below_.assign(positions, none);
+    lower_owner_.assign(positions, none);
+    position_of_edge_.assign(slots, none);
+    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) {
+      const Index first = lower_position_begin(k), last = lower_position_end(k) - 1;
+      for (Index pos = first; pos <= last; ++pos) {
+        const Index v = lower_[static_cast<std::size_t>(pos)];
+        lower_x_[static_cast<std::size_t>(pos)] = vertex_x(v);
+        lower_y_[static_cast<std::size_t>(pos)] = vertex_y(v);
+        if (pos == last) continue;
+        const Index e = edge_between(v, lower_[static_cast<std::size_t>(pos) + 1]);
+        position_of_edge_[static_cast<std::size_t>(e)] = pos;
+        lower_below_[static_cast<std::size_t>(pos)] = below_[static_cast<std::size_t>(e)];
+        lower_owner_[static_cast<std::size_t>(pos)] = edge_owner(e);
+      }
+    }
+  }
+
+  void free_graph()
+  {
+    for (auto* v : {&vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
+                    &upper_offset_, &position_of_edge_})
+      std::vector<Index>().swap(*v);
+    has_graph_ = false;
+  }
+
+  void shrink()
+  {
+    for (auto* v : {&lower_offset_, &lower_x_, &lower_y_, &lower_below_, &lower_owner_, &lower_piece_, &piece_key_, &piece_s_,
+                    &piece_t_, &vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
+                    &upper_offset_, &position_of_edge_})
+      v->shrink_to_fit();
+  }
+
+  template <class... V>
+  static std::size_t capacity_bytes(const V&... v)
+  {
+    return ((v.capacity() * sizeof(typename V::value_type)) + ... + 0);
   }
 
   // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
   // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
   void edge_division()
   {
-    piece_offset_.assign(2 * vx_.size() + 1, 0);
-    // Pass 1: count pieces per edge (stored at offset e + 1), pass 2 fills them; both run the same merge.
-    std::vector<Index> count(2 * vx_.size(), 0);
+    // Pieces are stored in the order of the El positions of their edges (each edge is in one El), so that
+    // a tracer crossing El edge j reads its pieces at lower_piece_[j] .. lower_piece_[j + 1].
+    lower_piece_.assign(lower_.size() + 1, 0);
+    // Pass 0 counts the pieces per position, pass 1 fills them; both run the same merge.
+    std::vector<Index> count(lower_.size(), 0);
     for (int pass = 0; pass < 2; ++pass) {
       if (pass == 1) {
-        for (std::size_t e = 0; e < count.size(); ++e) piece_offset_[e + 1] = piece_offset_[e] + count[e];
-        const std::size_t total = static_cast<std::size_t>(piece_offset_.back());
+        for (std::size_t e = 0; e < count.size(); ++e) lower_piece_[e + 1] = lower_piece_[e] + count[e];
+        const std::size_t total = static_cast<std::size_t>(lower_piece_.back());
         piece_key_.assign(total, 0);
         piece_s_.assign(total, 0);
         piece_t_.assign(total, 0);
       }
       double range_sum = 0;
       for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, pass, count, range_sum);
-      if (pass == 1 && piece_offset_.back() > 0) counters_.mean_candidate_range = range_sum / piece_offset_.back();
+      if (pass == 1 && lower_piece_.back() > 0) counters_.mean_candidate_range = range_sum / lower_piece_.back();
     }
   }
 
@@ -331,11 +417,14 @@ class Staircase_partition_2 {
     for (std::size_t j = 0; j + 1 < upper_size; ++j) {
       const Index a = u[j], b = u[j + 1];
       const Index e = edge_between(a, b);
-      Index piece = pass == 1 ? piece_begin(e) : 0;
+      // The box's top and left sides are in Eu(0) but in no lower chain: no ray crosses them from inside,
+      // so they need no pieces (the merge still runs over them to keep its pointers right).
+      const Index pos = position_of_edge_[static_cast<std::size_t>(e)];
+      Index piece = pass == 1 && pos != none ? lower_piece_[static_cast<std::size_t>(pos)] : 0;
       Index pieces = 0;
       const auto emit = [&](Rank breakpoint) {
         if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
-        if (pass == 1) {
+        if (pass == 1 && pos != none) {
           piece_key_[static_cast<std::size_t>(piece)] = breakpoint;
           piece_s_[static_cast<std::size_t>(piece)] = s;
           piece_t_[static_cast<std::size_t>(piece)] = t;
@@ -375,7 +464,7 @@ class Staircase_partition_2 {
           emit(start);
         }
       }
-      if (pass == 0) count[static_cast<std::size_t>(e)] = pieces;
+      if (pass == 0 && pos != none) count[static_cast<std::size_t>(pos)] = pieces;
     }
   }
 
@@ -387,7 +476,11 @@ class Staircase_partition_2 {
   std::vector<Index> p_vertex_;
   std::vector<Index> below_, above_;  // per edge slot
   std::vector<Index> upper_, lower_, upper_offset_, lower_offset_;
-  std::vector<Index> piece_offset_;
+  std::vector<Index> position_of_edge_;  // El position of each edge slot
+  bool has_graph_ = true;
+  // The traversal structure.
+  std::vector<Rank> lower_x_, lower_y_;
+  std::vector<Index> lower_below_, lower_owner_, lower_piece_;
   std::vector<Rank> piece_key_;
   std::vector<Index> piece_s_, piece_t_;
 };

@@ -33,35 +33,37 @@ class Symbolic_keys_2 {
   using Key = Symbolic_key<FT>;
   using Rank = std::int32_t;
 
-  // Keys of `scene` in the canonical frame of `quadrant`. The scene must outlive this object (keys point
-  // into it).
+  // Keys of `scene` in the canonical frame of `quadrant`. Copies the coordinate values it needs (one FT per
+  // key), so the scene need not outlive it.
   Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : quadrant_(quadrant)
   {
     const std::size_t n = scene.size();
     using Sides = Canonical_sides<FT>;
-    x_keys_.reserve(2 * n + 2);
-    y_keys_.reserve(2 * n + 2);
-    // Enlargement: near x (canonical left) -e, far x +e, near y (canonical top) +e', far y (bottom) -e'.
-    x_keys_.push_back({&Sides::near_x(scene.box(), quadrant), -1, 0});
-    x_keys_.push_back({&Sides::far_x(scene.box(), quadrant), +1, 0});
-    y_keys_.push_back({&Sides::near_y(scene.box(), quadrant), +1, 1});
-    y_keys_.push_back({&Sides::far_y(scene.box(), quadrant), -1, 1});
+    std::vector<Key> x_keys, y_keys;
+    x_keys.reserve(2 * n + 2);
+    y_keys.reserve(2 * n + 2);
+    // Slot 0, 1: box near, far; slot 2+2i, 3+2i: rectangle i near, far. Enlargement: near x (canonical
+    // left) -e, far x +e, near y (canonical top) +e', far y (bottom) -e'.
+    x_keys.push_back({&Sides::near_x(scene.box(), quadrant), x_sign(0), x_symbol(0)});
+    x_keys.push_back({&Sides::far_x(scene.box(), quadrant), x_sign(1), x_symbol(1)});
+    y_keys.push_back({&Sides::near_y(scene.box(), quadrant), y_sign(0), y_symbol(0)});
+    y_keys.push_back({&Sides::far_y(scene.box(), quadrant), y_sign(1), y_symbol(1)});
     for (std::size_t i = 0; i < n; ++i) {
       const Rect& r = scene.rectangle(i);
-      const std::uint32_t sx = static_cast<std::uint32_t>(2 + 2 * i), sy = sx + 1;
-      x_keys_.push_back({&Sides::near_x(r, quadrant), -1, sx});
-      x_keys_.push_back({&Sides::far_x(r, quadrant), +1, sx});
-      y_keys_.push_back({&Sides::near_y(r, quadrant), +1, sy});
-      y_keys_.push_back({&Sides::far_y(r, quadrant), -1, sy});
+      const Rank near = static_cast<Rank>(2 + 2 * i), far = near + 1;
+      x_keys.push_back({&Sides::near_x(r, quadrant), x_sign(near), x_symbol(near)});
+      x_keys.push_back({&Sides::far_x(r, quadrant), x_sign(far), x_symbol(far)});
+      y_keys.push_back({&Sides::near_y(r, quadrant), y_sign(near), y_symbol(near)});
+      y_keys.push_back({&Sides::far_y(r, quadrant), y_sign(far), y_symbol(far)});
     }
-    x_rank_ = rank_keys(x_keys_, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_x(a, b, q); },
-                        x_order_);
-    y_rank_ = rank_keys(y_keys_, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_y(a, b, q); },
-                        y_order_);
+    x_rank_ = rank_keys(x_keys, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_x(a, b, q); },
+                        x_order_, x_value_, false);
+    y_rank_ = rank_keys(y_keys, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_y(a, b, q); },
+                        y_order_, y_value_, true);
   }
 
   Quadrant_2 quadrant() const { return quadrant_; }
-  std::size_t rank_count() const { return x_keys_.size(); }  // same for x and y: 2n + 2
+  std::size_t rank_count() const { return x_order_.size(); }  // same for x and y: 2n + 2
 
   // Ranks of the canonical sides of rectangle i and of the box.
   Rank near_x(std::size_t i) const { return x_rank_[2 + 2 * i]; }
@@ -73,39 +75,31 @@ class Symbolic_keys_2 {
   Rank box_near_y() const { return y_rank_[0]; }
   Rank box_far_y() const { return y_rank_[1]; }
 
-  // The key of a rank. y ranks grow upwards in the canonical frame (rank order = canonical y order).
-  const Key& x_key(Rank r) const { return x_keys_[static_cast<std::size_t>(x_order_[static_cast<std::size_t>(r)])]; }
-  const Key& y_key(Rank r) const { return y_keys_[static_cast<std::size_t>(y_order_[static_cast<std::size_t>(r)])]; }
+  // The key of a rank: its original coordinate, infinitesimal sign and index. y ranks grow upwards in the
+  // canonical frame (rank order = canonical y order).
+  const FT& x_value(Rank r) const { return x_value_[static_cast<std::size_t>(r)]; }
+  const FT& y_value(Rank r) const { return y_value_[static_cast<std::size_t>(r)]; }
+  Key x_key(Rank r) const
+  {
+    const Rank slot = x_order_[static_cast<std::size_t>(r)];
+    return {&x_value(r), x_sign(slot), x_symbol(slot)};
+  }
+  Key y_key(Rank r) const
+  {
+    const Rank slot = y_order_[static_cast<std::size_t>(r)];
+    return {&y_value(r), y_sign(slot), y_symbol(slot)};
+  }
 
-  // Which rectangle (or -1 for the box) a rank belongs to, and whether it is its near side.
+  // Which rectangle (or -1 for the box) a rank belongs to.
   std::int32_t owner_of_x(Rank r) const { return owner(x_order_[static_cast<std::size_t>(r)]); }
   std::int32_t owner_of_y(Rank r) const { return owner(y_order_[static_cast<std::size_t>(r)]); }
 
   std::size_t bytes() const
   {
-    return (x_keys_.capacity() + y_keys_.capacity()) * sizeof(Key) +
+    return (x_value_.capacity() + y_value_.capacity()) * sizeof(FT) +
            (x_rank_.capacity() + y_rank_.capacity() + x_order_.capacity() + y_order_.capacity()) * sizeof(Rank);
   }
 
- private:
-  static std::int32_t owner(Rank slot) { return slot < 2 ? -1 : (slot - 2) / 2; }
-
-  // Sorts key slots by (value, then the symbolic rule) and returns rank per slot; `order` gets slot per rank.
-  template <class Compare_value>
-  static std::vector<Rank> rank_keys(const std::vector<Key>& keys, Compare_value compare_value, std::vector<Rank>& order)
-  {
-    order.resize(keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) order[i] = static_cast<Rank>(i);
-    std::sort(order.begin(), order.end(), [&](Rank a, Rank b) {
-      return compare_keys(keys[static_cast<std::size_t>(a)], keys[static_cast<std::size_t>(b)], compare_value) ==
-             CGAL::SMALLER;
-    });
-    std::vector<Rank> rank(keys.size());
-    for (std::size_t r = 0; r < order.size(); ++r) rank[static_cast<std::size_t>(order[r])] = static_cast<Rank>(r);
-    return rank;
-  }
-
- public:
   // The total order of keys (AN section 10): by value; on equal values the infinitesimal of smaller index
   // decides by its sign; on the same index (two sides of one rectangle) the signs decide.
   template <class Compare_value>
@@ -119,10 +113,47 @@ class Symbolic_keys_2 {
   }
 
  private:
+  static std::int32_t owner(Rank slot) { return slot < 2 ? -1 : (slot - 2) / 2; }
+  // Slots alternate near (even) and far (odd). x: near -e, far +e; y: near (top) +e', far (bottom) -e'.
+  static std::int8_t x_sign(Rank slot) { return slot % 2 == 0 ? -1 : +1; }
+  static std::int8_t y_sign(Rank slot) { return slot % 2 == 0 ? +1 : -1; }
+  static std::uint32_t x_symbol(Rank slot) { return slot < 2 ? 0u : static_cast<std::uint32_t>(2 + 2 * ((slot - 2) / 2)); }
+  static std::uint32_t y_symbol(Rank slot) { return x_symbol(slot) + 1; }
+
+  // Sorts the keys (value copies with their slots, contiguous: no indirection while sorting) and returns
+  // the rank per slot; fills the slot and the value per rank.
+  template <class Compare_value>
+  static std::vector<Rank> rank_keys(const std::vector<Key>& keys, Compare_value compare_value, std::vector<Rank>& order,
+                                     std::vector<FT>& values, bool y_axis)
+  {
+    struct Item {
+      FT value;
+      Rank slot;
+    };
+    std::vector<Item> items;
+    items.reserve(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) items.push_back({*keys[i].value, static_cast<Rank>(i)});
+    std::sort(items.begin(), items.end(), [&](const Item& a, const Item& b) {
+      const Key ka{&a.value, y_axis ? y_sign(a.slot) : x_sign(a.slot), y_axis ? y_symbol(a.slot) : x_symbol(a.slot)};
+      const Key kb{&b.value, y_axis ? y_sign(b.slot) : x_sign(b.slot), y_axis ? y_symbol(b.slot) : x_symbol(b.slot)};
+      return compare_keys(ka, kb, compare_value) == CGAL::SMALLER;
+    });
+    std::vector<Rank> rank(keys.size());
+    order.resize(keys.size());
+    values.clear();
+    values.reserve(keys.size());
+    for (std::size_t r = 0; r < items.size(); ++r) {
+      rank[static_cast<std::size_t>(items[r].slot)] = static_cast<Rank>(r);
+      order[r] = items[r].slot;
+      values.push_back(std::move(items[r].value));
+    }
+    return rank;
+  }
+
   Quadrant_2 quadrant_;
-  std::vector<Key> x_keys_, y_keys_;   // slot 0, 1: box near, far; slot 2+2i, 3+2i: rectangle i near, far
-  std::vector<Rank> x_rank_, y_rank_;  // rank of each slot
-  std::vector<Rank> x_order_, y_order_;  // slot of each rank
+  std::vector<FT> x_value_, y_value_;     // coordinate of each rank
+  std::vector<Rank> x_rank_, y_rank_;     // rank of each slot
+  std::vector<Rank> x_order_, y_order_;   // slot of each rank
 };
 
 }  // namespace staircast

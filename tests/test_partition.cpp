@@ -22,6 +22,10 @@ using namespace staircast;
 using Point = staircast_test::Al1_lists::Point;
 
 namespace {
+const Partition_options keep_graph{true};
+}
+
+namespace {
 
 // Lh(i), Lv(i) and the box-side lists read back from the partition's graph.
 template <class FT>
@@ -86,7 +90,7 @@ TEST_CASE("the sweep gives the naive AL1's lists, list for list", "[partition][a
       const Scene_2<double> scene = gen(seed);
       for (Quadrant_2 q : Quadrant_2::all()) {
         INFO(name << " seed " << seed << " quadrant " << q.name());
-        const Staircase_partition_2<double> part(scene, q);
+        const Staircase_partition_2<double> part(scene, q, keep_graph);
         require_same_lists(staircast_test::naive_al1(part.keys(), scene.size()), lists_of(part));
       }
     }
@@ -99,7 +103,7 @@ TEST_CASE("the partition agrees with Arrangement_2 and the formulas on 1000 scen
     for (std::uint64_t seed = 0; seed < 1000; ++seed) {
       const Scene_2<double> scene = gen(seed);
       for (Quadrant_2 q : Quadrant_2::all()) {
-        const Staircase_partition_2<double> part(scene, q);
+        const Staircase_partition_2<double> part(scene, q, keep_graph);
         const Arrangement_check_report r = check_with_arrangement(part);
         INFO(name << " seed " << seed << " quadrant " << q.name() << ": " << (r.problems.empty() ? "" : r.problems.front()));
         REQUIRE(r.counts_match);
@@ -128,8 +132,8 @@ TEMPLATE_LIST_TEST_CASE("every kernel builds the same partition", "[partition][k
       const Scene_2<FT> converted = convert_scene<FT>(scene);
       for (Quadrant_2 q : Quadrant_2::all()) {
         INFO(name << " seed " << seed << " quadrant " << q.name());
-        const Staircase_partition_2<double> a(scene, q);
-        const Staircase_partition_2<FT> b(converted, q);
+        const Staircase_partition_2<double> a(scene, q, keep_graph);
+        const Staircase_partition_2<FT> b(converted, q, keep_graph);
         REQUIRE(a.vertex_count() == b.vertex_count());
         REQUIRE(a.region_count() == b.region_count());
         for (std::size_t v = 0; v < a.vertex_count(); ++v) {
@@ -153,12 +157,16 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
   for (std::uint64_t seed = 0; seed < 400; ++seed) {
     const Scene_2<double> scene = generators()[seed % 4].second(seed);
     for (Quadrant_2 q : Quadrant_2::all()) {
-      const Staircase_partition_2<double> part(scene, q);
+      const Staircase_partition_2<double> part(scene, q, keep_graph);
       for (std::int32_t k = 0; k < static_cast<std::int32_t>(part.region_count()); ++k) {
         const auto m = static_cast<std::int32_t>(part.lower_end(k) - part.lower_begin(k)) - 1;
         for (auto u = part.upper_begin(k); u + 1 != part.upper_end(k); ++u) {
           const auto e = part.edge_between(u[0], u[1]);
           REQUIRE(part.region_below(e) == k);
+          if (part.edge_owner(e) == Staircase_partition_2<double>::box_top || part.edge_owner(e) == Staircase_partition_2<double>::box_left) {
+            REQUIRE(part.position_of_edge(e) == Staircase_partition_2<double>::none);  // never crossed from inside
+            continue;
+          }
           REQUIRE(part.piece_end(e) > part.piece_begin(e));
           for (auto p = part.piece_begin(e); p < part.piece_end(e); ++p) {
             REQUIRE(0 <= part.piece_s(p));
@@ -198,7 +206,7 @@ TEST_CASE("the real VLSI scenes give consistent partitions in all quadrants", "[
     const Scene_2<double> scene = read_scene<double>((dir / name).string());
     for (Quadrant_2 q : Quadrant_2::all()) {
       INFO(name << " quadrant " << q.name());
-      const Staircase_partition_2<double> part(scene, q);
+      const Staircase_partition_2<double> part(scene, q, keep_graph);
       const Partition_counters& c = part.counters();
       CHECK(c.m_p == c.formula_m_p());
       CHECK(c.m_e == c.formula_m_e());

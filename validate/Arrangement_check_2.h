@@ -12,6 +12,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cstdint>
 #include <string>
 #include <unordered_map>
@@ -41,6 +42,7 @@ Arrangement_check_report check_with_arrangement(const Staircase_partition_2<FT>&
   using Index = typename Staircase_partition_2<FT>::Index;
   constexpr Index none = Staircase_partition_2<FT>::none;
 
+  if (!part.has_graph()) throw std::invalid_argument("check_with_arrangement: build the partition with keep_graph");
   Arrangement_check_report report;
   const auto problem = [&](const std::string& p) {
     if (report.problems.size() < 8) report.problems.push_back(p);

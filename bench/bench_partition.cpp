@@ -1,0 +1,108 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Partition build time and memory on the paper's workload (corners U(0,1)^2, sides U(0, 2.5/n)) for
+// n = 10^3 .. 10^6, per kernel number type, for one quadrant and for all four; the growth per decade of n is
+// printed next to n log n's. Timing: one warm-up build, then the median of several, one thread.
+//
+//   bench_partition [--max-n N] [--reps R]
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/partition/Staircase_partition_2.h>
+#include <staircast/validate/generators.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace staircast;
+
+namespace {
+
+struct Measure {
+  double one_quadrant_s = 0, four_quadrants_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0;
+};
+
+template <class F>
+double median_seconds(int reps, F f)
+{
+  f();  // warm-up
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    const auto b = std::chrono::steady_clock::now();
+    t.push_back(std::chrono::duration<double>(b - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+template <class FT>
+Measure measure(const Scene_2<double>& scene0, int reps)
+{
+  const Scene_2<FT> scene = convert_scene<FT>(scene0);
+  Measure m;
+  std::size_t sink = 0;
+  m.one_quadrant_s = median_seconds(reps, [&] {
+    const Staircase_partition_2<FT> p(scene, Quadrant_2(false, false));
+    sink += p.region_count();
+  });
+  m.four_quadrants_s = median_seconds(reps, [&] {
+    for (Quadrant_2 q : Quadrant_2::all()) {
+      const Staircase_partition_2<FT> p(scene, q);
+      sink += p.region_count();
+    }
+  });
+  const Staircase_partition_2<FT> p(scene, Quadrant_2(false, false), Partition_options{true});
+  m.bytes_per_rect = static_cast<double>(p.bytes()) / static_cast<double>(scene.size());
+  m.graph_bytes_per_rect = static_cast<double>(p.graph_bytes()) / static_cast<double>(scene.size());
+  if (sink == 0) std::cerr << "";
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::size_t max_n = 1000000;
+  int reps = 5;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--max-n")) max_n = std::strtoull(argv[i + 1], nullptr, 10);
+    if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+  }
+  std::cout << "partition build, paper workload, median of " << reps << " builds after a warm-up, one thread\n"
+            << "growth = time(n) / time(n/10); n log n would give " << std::fixed << std::setprecision(2)
+            << 10.0 * std::log(1e4) / std::log(1e3) << " .. " << 10.0 * std::log(1e6) / std::log(1e5) << "\n\n";
+  std::cout << std::left << std::setw(10) << "FT" << std::right << std::setw(9) << "n" << std::setw(13) << "1 quad ms"
+            << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(12)
+            << "B/rect/q" << std::setw(14) << "+graph B/rect" << '\n';
+  const auto row = [&](const char* name, auto tag) {
+    using FT = decltype(tag);
+    double prev1 = 0, prev4 = 0;
+    for (std::size_t n = 1000; n <= max_n; n *= 10) {
+      const Scene_2<double> scene = generate_paper_scene(n, 1);
+      const Measure m = measure<FT>(scene, n >= 1000000 ? std::max(1, reps / 2) : reps);
+      std::cout << std::left << std::setw(10) << name << std::right << std::setw(9) << n << std::setw(13) << std::setprecision(2)
+                << m.one_quadrant_s * 1e3 << std::setw(9);
+      if (prev1 > 0) std::cout << m.one_quadrant_s / prev1; else std::cout << "-";
+      std::cout << std::setw(13) << m.four_quadrants_s * 1e3 << std::setw(9);
+      if (prev4 > 0) std::cout << m.four_quadrants_s / prev4; else std::cout << "-";
+      std::cout << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect << '\n';
+      prev1 = m.one_quadrant_s;
+      prev4 = m.four_quadrants_s;
+    }
+  };
+  row("double", double());  // the FT of both Simple_cartesian<double> and Epick
+  row("epeck", Kernel_epeck::FT());
+  row("exact", Kernel_exact::FT());
+  std::cout << "\n'double' is the number type of both the double and the epick kernels: the partition compares\n"
+               "input coordinates only, so it is the same build for both. B/rect/q: the traversal structure\n"
+               "(keys, lower chains, edge records, Mf pieces) per rectangle and quadrant; +graph: the planar graph\n"
+               "kept only for validation (Partition_options::keep_graph).\n";
+  return 0;
+}
