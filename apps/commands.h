@@ -18,8 +18,9 @@ namespace staircast_app {
 
 struct Trace_args {
   std::string scene, rays, out;
-  std::string kernel = "epick", method = "tr2", mode = "closed";
+  std::string kernel = "epick", method = "tr1", mode = "closed";
   bool exact_input = false;
+  unsigned threads = 0;  // tr1 batches: 0 = all cores
 };
 
 // The kernel-independent part of an answer, to compare kernels and methods with each other.

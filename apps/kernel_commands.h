@@ -12,6 +12,7 @@
 #include <staircast/kernel/number_io.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/scene_io.h>
 
 #include <algorithm>
@@ -67,7 +68,8 @@ int run_trace(const Trace_args& a)
   staircast::Scene_2<FT> scene = staircast::read_scene<FT>(a.scene, reading);
   const std::vector<staircast::Query_ray_2<FT>> rays = staircast::read_rays<FT>(a.rays, reading);
   std::vector<staircast::Ray_hit_2<FT>> hits;
-  if (a.method == "tr2") hits = trace_all(staircast::Brute_force_tracer_2<Traits>(std::move(scene)), rays, mode);
+  if (a.method == "tr1") hits = staircast::Staircase_tracer_2<Traits>(std::move(scene)).trace_batch(rays, mode, a.threads);
+  else if (a.method == "tr2") hits = trace_all(staircast::Brute_force_tracer_2<Traits>(std::move(scene)), rays, mode);
   else if (a.method == "tr3") hits = trace_all(staircast::Sorted_list_tracer_2<Traits>(std::move(scene)), rays, mode);
   else throw std::invalid_argument("unknown method '" + a.method + "'");
   Output_file out(a.out);
@@ -116,6 +118,7 @@ std::vector<Demo_row> run_demo(const Demo_input& in)
   std::vector<staircast::Query_ray_2<FT>> rays;
   for (const auto& r : in.rays) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
   std::vector<Demo_row> rows;
+  rows.push_back(demo_row(name, staircast::Staircase_tracer_2<Traits>(scene), rays));
   rows.push_back(demo_row(name, staircast::Brute_force_tracer_2<Traits>(scene), rays));
   rows.push_back(demo_row(name, staircast::Sorted_list_tracer_2<Traits>(scene), rays));
   return rows;

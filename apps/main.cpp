@@ -115,8 +115,10 @@ int main(int argc, char** argv)
   trace->add_option("--kernel", targs.kernel, "double|epick|epeck|exact")
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
-  trace->add_option("--method", targs.method, "tr2 (brute force) | tr3 (sorted lists)")
-      ->check(CLI::IsMember({"tr2", "tr3"}))
+  trace->add_option("--method", targs.method, "tr1 (staircase partition) | tr2 (brute force) | tr3 (sorted lists)")
+      ->check(CLI::IsMember({"tr1", "tr2", "tr3"}))
+      ->capture_default_str();
+  trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores); answers do not depend on it")
       ->capture_default_str();
   trace->add_option("--mode", targs.mode, "closed | exclude-origin")
       ->check(CLI::IsMember({"closed", "exclude-origin"}))

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `staircast trace` with tr2 and tr3 gives identical files (rectangle, feature, t, point, exact t) for every
+# `staircast trace` with tr1, tr2 and tr3 gives identical files (rectangle, feature, t, point, exact t) for every
 # exact-predicates kernel on generated degenerate grid scenes, and the three kernels agree on rect and feature.
 set -eu
 cli=$1
@@ -12,7 +12,9 @@ for seed in 1 2 3 4 5; do
     for mode in closed exclude-origin; do
       "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --kernel $kernel --method tr2 --mode $mode --out "$dir/tr2.csv"
       "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --kernel $kernel --method tr3 --mode $mode --out "$dir/tr3.csv"
+      "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --kernel $kernel --method tr1 --mode $mode --out "$dir/tr1.csv"
       cmp -s "$dir/tr2.csv" "$dir/tr3.csv" || { echo "tr2 and tr3 differ: seed $seed kernel $kernel mode $mode"; diff "$dir/tr2.csv" "$dir/tr3.csv" | head; exit 1; }
+      cmp -s "$dir/tr2.csv" "$dir/tr1.csv" || { echo "tr2 and tr1 differ: seed $seed kernel $kernel mode $mode"; diff "$dir/tr2.csv" "$dir/tr1.csv" | head; exit 1; }
       cut -d, -f1-3 "$dir/tr2.csv" > "$dir/answers.$kernel.$mode"
     done
   done
@@ -23,4 +25,4 @@ for seed in 1 2 3 4 5; do
   lines=$(wc -l < "$dir/tr2.csv")
   [ "$lines" -eq 401 ] || { echo "expected 401 lines, got $lines"; exit 1; }
 done
-echo "tr2 == tr3 for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes"
+echo "tr1 == tr2 == tr3 for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes"

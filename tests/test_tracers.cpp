@@ -11,6 +11,7 @@
 #include <staircast/kernel/number_io.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/scene_io.h>
 #include <staircast/validate/generators.h>
 
@@ -95,6 +96,7 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
     const Scene_2<FT> scene = read_scene<FT>(path);
     const Brute_force_tracer_2<Traits> tr2(scene);
     const Sorted_list_tracer_2<Traits> tr3(scene);
+    const Staircase_tracer_2<Traits> tr1(scene);
     std::ifstream in(path);
     const nlohmann::json doc = nlohmann::json::parse(in);
     REQUIRE(doc.contains("rays"));
@@ -107,6 +109,7 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
       INFO("ray " << r.dump() << " mode " << item.value("mode", std::string("closed")) << " " << item.value("why", ""));
       check_fixture_ray<Traits>(tr2, ray, mode, item.at("expect"));
       check_fixture_ray<Traits>(tr3, ray, mode, item.at("expect"));
+      check_fixture_ray<Traits>(tr1, ray, mode, item.at("expect"));
     }
   }
 }
@@ -123,15 +126,19 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
   const auto rays = convert_rays<FT>(rays0);
   const Brute_force_tracer_2<Traits> tr2(scene);
   const Sorted_list_tracer_2<Traits> tr3(scene);
+  const Staircase_tracer_2<Traits> tr1(scene);
   for (std::size_t i = 0; i < rays.size(); ++i) {
     for (int m = 0; m < 2; ++m) {
       const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
       const auto& want = oracle[i][m];
-      for (const auto& h : {tr2.first_hit(rays[i], mode), tr3.first_hit(rays[i], mode)}) {
+      int method = 0;
+      for (const auto& h : {tr2.first_hit(rays[i], mode), tr3.first_hit(rays[i], mode), tr1.first_hit(rays[i], mode)}) {
+        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : "tr1";
+        ++method;
         const bool same = h.kind() == want.kind && h.feature() == want.feature &&
                           (!h.is_hit() || h.rectangle() == want.rect);
         if (!same) {
-          FAIL_CHECK(Kernel_name<K>::value << ": ray " << i << " (" << rays0[i].ox << "," << rays0[i].oy << ") d ("
+          FAIL_CHECK(Kernel_name<K>::value << " " << method_name << ": ray " << i << " (" << rays0[i].ox << "," << rays0[i].oy << ") d ("
                                            << rays0[i].dx << "," << rays0[i].dy << ") mode " << m << ": got "
                                            << to_string(h.feature()) << " rect "
                                            << (h.is_hit() ? (long long)h.rectangle() : -1LL) << ", oracle "
@@ -158,6 +165,7 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
   const auto rays = convert_rays<FT>(rays0);
   const Brute_force_tracer_2<Traits> tr2(scene);
   const Sorted_list_tracer_2<Traits> tr3(scene);
+  const Staircase_tracer_2<Traits> tr1(scene);
   for (std::size_t i = 0; i < rays.size(); ++i) {
     for (int m = 0; m < 2; ++m) {
       const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
@@ -174,6 +182,7 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
         const bool expected = want.kind == Hit_kind::hit && !(Q(b) < want.t);
         CHECK(tr2.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tr3.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tr1.any_hit(rays[i], FT(b), mode) == expected);
       }
     }
   }
@@ -232,7 +241,7 @@ TEST_CASE("any_hit agrees with the exact first-hit parameter", "[oracle][any_hit
 }
 
 // TR3 == TR2 ray by ray, on thousands of scenes, in both modes; cheaper than the oracle, so many more.
-TEMPLATE_LIST_TEST_CASE("TR3 equals TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
+TEMPLATE_LIST_TEST_CASE("TR1 and TR3 equal TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
 {
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename Traits::FT;
@@ -243,12 +252,19 @@ TEMPLATE_LIST_TEST_CASE("TR3 equals TR2 on thousands of generated scenes", "[cro
     const Scene_2<FT> scene = convert_scene<FT>(s0);
     const Brute_force_tracer_2<Traits> tr2(scene);
     const Sorted_list_tracer_2<Traits> tr3(scene);
+    const Staircase_tracer_2<Traits> tr1(scene);
     for (const auto& ray : convert_rays<FT>(r0))
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
-        const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode);
+        const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode), c = tr1.first_hit(ray, mode);
         ++compared;
         if (!a.same_answer(b)) FAIL_CHECK("TR3 differs from TR2: " << to_string(a.feature()) << " vs " << to_string(b.feature()));
         else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == b.t());
+        if (!a.same_answer(c))
+          FAIL_CHECK("TR1 differs from TR2: ray (" << ray.ox << "," << ray.oy << ") d (" << ray.dx << "," << ray.dy << ") mode "
+                                                  << int(mode) << ": " << to_string(a.feature()) << " rect "
+                                                  << (a.is_hit() ? (long long)a.rectangle() : -1LL) << " vs "
+                                                  << to_string(c.feature()) << " rect " << (c.is_hit() ? (long long)c.rectangle() : -1LL));
+        else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == c.t());
       }
   };
   for (std::uint64_t seed = 0; seed < grid_scenes; ++seed) {
