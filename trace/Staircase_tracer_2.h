@@ -6,8 +6,10 @@
 // Decisions are signs of Side_of_ray_2 at partition vertices, extended by the symbolic rule of the keys;
 // t and the hit point are constructed once, from the real coordinates of the line crossed.
 //
-// Point location walks the ray's own line from where it enters the box (region 0, B1) and starts reporting
-// once the walk has passed the origin; the origin's t = 0 answer comes from a Stabbing_grid_2.
+// Point location (docs/tr1.md): a grid of anchor points per quadrant, each with its region, precomputed by
+// one horizontal walk per row; a query walks from the anchor up-left of the origin horizontally, then
+// vertically, to the origin: axis-parallel walks, so exact in every kernel. Or, as the paper's prototype did,
+// along the ray's own line from where it enters the box. The t = 0 answer comes from a Stabbing_grid_2.
 // The four quadrant structures are built on first use (thread-safe), or all at once with build_all().
 #ifndef STAIRCAST_TRACE_STAIRCASE_TRACER_2_H
 #define STAIRCAST_TRACE_STAIRCASE_TRACER_2_H
@@ -19,6 +21,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -32,6 +36,17 @@ struct Trace_statistics {
   std::size_t location_regions = 0;   // regions walked before the origin
   std::size_t traversal_regions = 0;  // regions from the origin to the answer
   std::size_t candidate_edges = 0;    // sum of the candidate ranges searched after the origin
+};
+
+enum class Point_location : std::uint8_t {
+  anchor_grid,  // walk from the nearest anchor up-left of the origin (default; O(1) regions expected)
+  line_walk     // walk the ray's line from the box boundary (no extra structure; O(sqrt n) regions)
+};
+
+struct Tracer_options {
+  Point_location location = Point_location::anchor_grid;
+  // Anchors per axis and quadrant = anchor_density * sqrt(n) (at least 1).
+  double anchor_density = 1.0;
 };
 
 template <class Traits_>
@@ -49,11 +64,12 @@ class Staircase_tracer_2 {
 
   // O(n log n) for the stabbing grid; each quadrant's partition is built when a ray of that quadrant first
   // arrives (O(n log n + n1) each).
-  explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits())
-      : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), stabbing_(*scene_),
+  explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits(), Tracer_options options = Tracer_options())
+      : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options), stabbing_(*scene_),
         slots_(std::make_unique<std::array<Slot, 4>>())
   {
   }
+  Staircase_tracer_2(Scene scene, Tracer_options options) : Staircase_tracer_2(std::move(scene), Traits(), options) {}
 
   const Scene& scene() const { return *scene_; }
   static constexpr const char* name() { return "tr1"; }
@@ -73,10 +89,9 @@ class Staircase_tracer_2 {
   // The structure of one quadrant, built on first use. Safe to call from several threads.
   const Partition& partition(Quadrant_2 q) const
   {
-    Slot& slot = (*slots_)[static_cast<std::size_t>(q.index())];
-    std::call_once(slot.once, [&] { slot.partition = std::make_unique<Partition>(*scene_, q); });
-    return *slot.partition;
+    return structure(q).partition;
   }
+  std::size_t bytes(Quadrant_2 q) const { return structure(q).partition.bytes() + structure(q).anchors.bytes(); }
   // Whether a quadrant's structure exists (informational: not synchronised with a build in progress).
   bool is_built(Quadrant_2 q) const { return (*slots_)[static_cast<std::size_t>(q.index())].partition != nullptr; }
 
@@ -91,8 +106,19 @@ class Staircase_tracer_2 {
       const std::size_t stabbed = stabbing_.least_containing(*scene_, ray.ox, ray.oy);
       if (stabbed != Stabbing_grid_2<FT>::none) return q.make_inside(stabbed);
     }
-    const internal::Entry<FT> e = walk(q, partition(q.quadrant()), mode, stats);
+    const internal::Entry<FT> e = trace(q, structure(q.quadrant()), mode, stats);
     return q.make_hit(e.valid() ? e : exit);
+  }
+
+  // Point location alone (for benchmarks and tests): the region of the ray's quadrant structure that
+  // contains the origin, or -1 when the origin is outside the closed box.
+  Index locate_origin(const Ray& ray, Trace_statistics* stats = nullptr) const
+  {
+    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    if (!q.origin_in(scene_->box())) return -1;
+    const Structure& st = structure(q.quadrant());
+    if (options_.location == Point_location::anchor_grid) return locate(q, st, stats);
+    return -1;
   }
 
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
@@ -130,10 +156,33 @@ class Staircase_tracer_2 {
   }
 
  private:
+  // Anchors of one quadrant: canonical columns (ascending) and rows (ascending), the region of each.
+  struct Anchor_grid {
+    std::vector<FT> columns, rows;
+    std::vector<Index> region;  // rows.size() x columns.size(), row-major
+    std::size_t bytes() const { return (columns.capacity() + rows.capacity()) * sizeof(FT) + region.capacity() * sizeof(Index); }
+  };
+  struct Structure {
+    Partition partition;
+    Anchor_grid anchors;
+  };
   struct Slot {
     std::once_flag once;
-    std::unique_ptr<Partition> partition;
+    std::unique_ptr<Structure> structure;
+    const Partition* partition = nullptr;
   };
+
+  const Structure& structure(Quadrant_2 q) const
+  {
+    Slot& slot = (*slots_)[static_cast<std::size_t>(q.index())];
+    std::call_once(slot.once, [&] {
+      auto st = std::unique_ptr<Structure>(new Structure{Partition(*scene_, q), Anchor_grid()});
+      if (options_.location == Point_location::anchor_grid) build_anchors(*st, q);
+      slot.partition = &st->partition;
+      slot.structure = std::move(st);
+    });
+    return *slot.structure;
+  }
 
   // Side of the partition vertex (x rank, y rank) with the symbolic rule (ALGORITHM.md section 13): when
   // the real side is zero, the perturbation term of smaller index decides; in the canonical frame it is
@@ -150,64 +199,168 @@ class Staircase_tracer_2 {
     return sign > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
   }
 
-  // Is the origin before the crossing of the El edge at pos (i.e. has the walk passed the origin)? The
-  // crossing lies on the edge's line, a key; the origin is compared with it (degree 1, exact).
-  static bool origin_before(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
+  // ---- the steps every walk is made of ----
+
+  // The El(k) edge, among candidates lo..hi, that the ray's line crosses: side < 0 at w_lo and > 0 at
+  // w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
+  static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index k, Index lo, Index hi)
   {
-    const auto& keys = p.keys();
-    const auto& r = q.ray();
-    if (p.lower_edge_is_vertical(pos)) {  // line x = key; moving in canonical +x
-      const auto k = keys.x_key(p.lower_x(pos));
-      const CGAL::Comparison_result c = q.compare_x(r.ox, *k.value);
-      return c == CGAL::SMALLER || (c == CGAL::EQUAL && k.sign > 0);
+    const Index base = p.lower_position_begin(k);
+    Index a = lo, b = hi + 1;
+    while (b - a > 1) {
+      const Index mid = a + (b - a) / 2;
+      if (symbolic_side(q, p.keys(), p.lower_x(base + mid), p.lower_y(base + mid)) == CGAL::NEGATIVE) a = mid;
+      else b = mid;
     }
-    const auto k = keys.y_key(p.lower_y(pos));  // line y = key; moving in canonical -y
-    const CGAL::Comparison_result c = q.compare_y(r.oy, *k.value);
-    return c == CGAL::LARGER || (c == CGAL::EQUAL && k.sign < 0);
+    return base + a;
   }
 
-  // The walk: from region 0 along the ray's line; crossings before the origin only locate it. Returns the
-  // wall entry that ends the ray, or an invalid entry when it reaches the box boundary.
-  internal::Entry<FT> walk(const internal::Canonical_query_2<Traits>& q, const Partition& p, Origin_mode mode,
-                           Trace_statistics* stats) const
+  // Through the El edge at pos into the region below it; the candidate range there from the Mf piece that
+  // holds the crossing (the last piece whose breakpoint lies before the crossing).
+  static void enter_below(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index& k, Index& lo,
+                          Index& hi)
   {
+    Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
+    const bool vertical = p.lower_edge_is_vertical(pos);
+    while (pb - pa > 1) {
+      const Index mid = pa + (pb - pa) / 2;
+      const Rank bp = p.piece_breakpoint(mid);
+      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), bp) : symbolic_side(q, p.keys(), bp, p.lower_y(pos));
+      if (s == CGAL::NEGATIVE) pa = mid;
+      else pb = mid;
+    }
+    k = p.lower_edge_below(pos);
+    lo = p.piece_s(pa);
+    hi = p.piece_t(pa);
+  }
+
+  static Index last_candidate(const Partition& p, Index k) { return p.lower_position_end(k) - p.lower_position_begin(k) - 2; }
+
+  // v < key in the canonical order, for a plain (unperturbed) value v.
+  static bool before_key_x(const internal::Canonical_query_2<Traits>& q, const FT& v, const typename Partition::Keys::Key& key)
+  {
+    const CGAL::Comparison_result c = q.compare_x(v, *key.value);
+    return c == CGAL::SMALLER || (c == CGAL::EQUAL && key.sign > 0);
+  }
+  static bool before_key_y(const internal::Canonical_query_2<Traits>& q, const FT& v, const typename Partition::Keys::Key& key)
+  {
+    const CGAL::Comparison_result c = q.compare_y(v, *key.value);
+    return c == CGAL::SMALLER || (c == CGAL::EQUAL && key.sign > 0);
+  }
+
+  // Axis-parallel rays of quadrant q (in original coordinates): canonical +x and canonical -y. The unit
+  // numbers are made once: a lazy-exact number would allocate a node for every FT(1).
+  Ray canonical_east(Quadrant_2 q, const FT& x, const FT& y) const { return Ray(x, y, q.flip_x() ? units_.minus_one : units_.one, units_.zero); }
+  Ray canonical_south(Quadrant_2 q, const FT& x, const FT& y) const { return Ray(x, y, units_.zero, q.flip_y() ? units_.one : units_.minus_one); }
+  struct Units {
+    FT zero = FT(0), one = FT(1), minus_one = FT(-1);
+  };
+
+  // ---- point location by anchors ----
+
+  // Columns at evenly spaced x ranks (the first is the box's near side), rows at evenly spaced y ranks (the
+  // last is the box's near side, the top); every anchor's region from one eastward walk per row. O(G^2 +
+  // G * regions crossed by a row).
+  void build_anchors(Structure& st, Quadrant_2 quadrant) const
+  {
+    const Partition& p = st.partition;
     const auto& keys = p.keys();
+    Anchor_grid& g = st.anchors;
+    const std::size_t ranks = keys.rank_count();
+    const std::size_t count = std::max<std::size_t>(
+        1, std::min(ranks, static_cast<std::size_t>(options_.anchor_density * std::sqrt(static_cast<double>(scene_->size())))));
+    for (std::size_t j = 0; j < count; ++j) g.columns.push_back(keys.x_value(static_cast<Rank>(j * ranks / count)));
+    for (std::size_t j = 1; j <= count; ++j) g.rows.push_back(keys.y_value(static_cast<Rank>(j * ranks / count - (j == count ? 1 : 0))));
+    g.region.assign(g.rows.size() * g.columns.size(), 0);
+    for (std::size_t r = 0; r < g.rows.size(); ++r) {
+      const Ray east = canonical_east(quadrant, g.columns.front(), g.rows[r]);
+      const internal::Canonical_query_2<Traits> q(traits_, east, quadrant);
+      Index k = 0, lo = 0, hi = last_candidate(p, 0);
+      std::size_t c = 0;
+      for (std::size_t step = 0; step <= p.region_count() && c < g.columns.size(); ++step) {
+        const Index pos = crossing_position(q, p, k, lo, hi);
+        const auto key = keys.x_key(p.lower_x(pos));
+        while (c < g.columns.size() && before_key_x(q, g.columns[c], key)) g.region[r * g.columns.size() + c++] = k;
+        if (p.lower_edge_owner(pos) < 0) break;
+        enter_below(q, p, pos, k, lo, hi);
+      }
+    }
+  }
+
+  // The region containing the origin (inside the closed box): from the anchor up-left of it, east along the
+  // anchor's row to the origin's x, then south to the origin.
+  Index locate(const internal::Canonical_query_2<Traits>& q, const Structure& st, Trace_statistics* stats) const
+  {
+    const Partition& p = st.partition;
+    const Anchor_grid& g = st.anchors;
+    const Ray& ray = q.ray();
+    // Last column with x <= o.x, first row with y >= o.y (canonical): both exist for an origin in the box.
+    const std::size_t c = static_cast<std::size_t>(
+        std::partition_point(g.columns.begin(), g.columns.end(), [&](const FT& x) { return q.compare_x(x, ray.ox) != CGAL::LARGER; }) -
+        g.columns.begin() - 1);
+    const std::size_t r = static_cast<std::size_t>(
+        std::partition_point(g.rows.begin(), g.rows.end(), [&](const FT& y) { return q.compare_y(y, ray.oy) == CGAL::SMALLER; }) -
+        g.rows.begin());
+    Index k = g.region[r * g.columns.size() + c];
+    const Ray east = canonical_east(q.quadrant(), g.columns[c], g.rows[r]);
+    const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant());
+    Index lo = 0, hi = last_candidate(p, k);
+    for (std::size_t step = 0; step <= p.region_count(); ++step) {
+      const Index pos = crossing_position(qe, p, k, lo, hi);
+      if (before_key_x(qe, ray.ox, p.keys().x_key(p.lower_x(pos))) || p.lower_edge_owner(pos) < 0) break;
+      enter_below(qe, p, pos, k, lo, hi);
+      if (stats) ++stats->location_regions;
+    }
+    const Ray south = canonical_south(q.quadrant(), ray.ox, g.rows[r]);
+    const internal::Canonical_query_2<Traits> qs(traits_, south, q.quadrant());
+    lo = 0;
+    hi = last_candidate(p, k);
+    for (std::size_t step = 0; step <= p.region_count(); ++step) {
+      const Index pos = crossing_position(qs, p, k, lo, hi);
+      if (!before_key_y(qs, ray.oy, p.keys().y_key(p.lower_y(pos))) || p.lower_edge_owner(pos) < 0) break;
+      enter_below(qs, p, pos, k, lo, hi);
+      if (stats) ++stats->location_regions;
+    }
+    return k;
+  }
+
+  // Is the origin before the crossing of the El edge at pos (line_walk: has the walk passed the origin)?
+  static bool origin_before(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
+  {
+    const auto& r = q.ray();
+    if (p.lower_edge_is_vertical(pos)) return before_key_x(q, r.ox, p.keys().x_key(p.lower_x(pos)));
+    return !before_key_y(q, r.oy, p.keys().y_key(p.lower_y(pos)));
+  }
+
+  // ---- the trace ----
+
+  // From the region of the origin (or region 0 when the origin is outside the box, or for line_walk) to the
+  // wall entry that ends the ray; an invalid entry when the ray reaches the box boundary.
+  internal::Entry<FT> trace(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode,
+                            Trace_statistics* stats) const
+  {
+    const Partition& p = st.partition;
     Index k = 0;
-    Index lo = 0, hi = p.lower_position_end(0) - p.lower_position_begin(0) - 2;  // candidate edges of El(k)
-    bool started = false;
+    bool started = !q.origin_in(scene_->box());  // outside: the ray enters the box in region 0
+    if (!started && options_.location == Point_location::anchor_grid) {
+      k = locate(q, st, stats);
+      started = true;
+    }
+    Index lo = 0, hi = last_candidate(p, k);
     const std::size_t limit = p.region_count() + 2;  // a ray visits each region at most once
     for (std::size_t step = 0; step < limit; ++step) {
-      const Index base = p.lower_position_begin(k);
-      // El(k)[lo..hi] contains the crossing: side < 0 at w_lo, > 0 at w_{hi+1}. Binary search.
-      Index a = lo, b = hi + 1;
-      while (b - a > 1) {
-        const Index mid = a + (b - a) / 2;
-        if (symbolic_side(q, keys, p.lower_x(base + mid), p.lower_y(base + mid)) == CGAL::NEGATIVE) a = mid;
-        else b = mid;
+      const Index pos = crossing_position(q, p, k, lo, hi);
+      if (stats) {
+        (started ? stats->traversal_regions : stats->location_regions) += 1;
+        if (started) stats->candidate_edges += static_cast<std::size_t>(hi - lo + 1);
       }
-      const Index pos = base + a;
-      if (stats) (started ? stats->traversal_regions : stats->location_regions) += 1;
-      if (stats && started) stats->candidate_edges += static_cast<std::size_t>(hi - lo + 1);
       if (!started && origin_before(q, p, pos)) started = true;
       const Index owner = p.lower_edge_owner(pos);
       if (owner < 0) return internal::Entry<FT>();  // the box boundary: the ray exits
       if (started && is_wall_crossing(q, p, pos, owner) &&
           !(mode == Origin_mode::exclude_origin && q.origin_in(scene_->rectangle(static_cast<std::size_t>(owner)))))
         return wall_entry(q, p, pos, owner);
-      // On into the region below; its candidate range from the piece of the edge that holds the crossing.
-      const Index next = p.lower_edge_below(pos);
-      Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
-      const bool vertical = p.lower_edge_is_vertical(pos);
-      while (pb - pa > 1) {  // the last piece whose breakpoint is before the crossing
-        const Index mid = pa + (pb - pa) / 2;
-        const Rank bp = p.piece_breakpoint(mid);
-        const CGAL::Sign s = vertical ? symbolic_side(q, keys, p.lower_x(pos), bp) : symbolic_side(q, keys, bp, p.lower_y(pos));
-        if (s == CGAL::NEGATIVE) pa = mid;
-        else pb = mid;
-      }
-      lo = p.piece_s(pa);
-      hi = p.piece_t(pa);
-      k = next;
+      enter_below(q, p, pos, k, lo, hi);
     }
     return internal::Entry<FT>();  // only an inconsistent (rounded) predicate gets here
   }
@@ -237,6 +390,8 @@ class Staircase_tracer_2 {
 
   std::unique_ptr<Scene> scene_;  // on the heap: the structures' addresses survive moving the tracer
   Traits traits_;
+  Tracer_options options_;
+  Units units_;
   Stabbing_grid_2<FT> stabbing_;
   std::unique_ptr<std::array<Slot, 4>> slots_;
 };

@@ -39,8 +39,13 @@ class Canonical_query_2 {
   using Sides = Canonical_sides<FT>;
   using Hit = Ray_hit_2<FT>;
 
-  Canonical_query_2(const Traits& traits, const Ray& ray)
-      : ray_(ray), quadrant_(Quadrant_2::of(ray)), side_(traits.side_of_ray_2_object()),
+  // The ray must outlive the query (it is kept by reference).
+  Canonical_query_2(const Traits& traits, const Ray& ray) : Canonical_query_2(traits, ray, Quadrant_2::of(ray)) {}
+
+  // With an explicit quadrant, for axis-parallel rays that belong to two quadrants (dx = 0 or dy = 0).
+  // Precondition: the direction lies in the closed quadrant.
+  Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant)
+      : ray_(ray), quadrant_(quadrant), side_(traits.side_of_ray_2_object()),
         construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)), moves_y_(!CGAL::is_zero(ray.dy))
   {
   }
