@@ -1,0 +1,184 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// TR1 on the real VLSI scenes (../shared/data/) against TR2, with the rays that stress them: aimed exactly at
+// cell corners, grazing every row boundary, axis-parallel, from origins on sides, at corners, inside cells and
+// outside the box; both modes; under epick, epeck and exact. Plus: batches equal one-by-one tracing, lazy
+// quadrants, and both point-location schemes.
+#include "test_support.h"
+
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Brute_force_tracer_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/scene_io.h>
+#include <staircast/validate/generators.h>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <set>
+
+using namespace staircast;
+
+namespace {
+
+std::filesystem::path shared_data() { return std::filesystem::path(staircast_test::data_dir()) / ".." / ".." / ".." / "shared" / "data"; }
+
+// Degenerate rays for a scene with integer coordinates (all differences below are exact in doubles).
+std::vector<Query_ray_2<double>> stress_rays(const Scene_2<double>& s, std::size_t per_kind, std::uint64_t seed)
+{
+  Random_source rng(seed);
+  const auto& r = s.rectangles();
+  const auto cell = [&] { return r[static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(r.size()) - 1))]; };
+  const auto corner = [&](const Rectangle_2<double>& c, int k) {
+    return std::make_pair(k & 1 ? c.xmax : c.xmin, k & 2 ? c.ymax : c.ymin);
+  };
+  std::vector<Query_ray_2<double>> rays;
+  const Rectangle_2<double>& box = s.box();
+  // 1. Aimed exactly at a corner of a cell, from a corner of another cell (ties at shared corners).
+  for (std::size_t i = 0; i < per_kind; ++i) {
+    const auto from = corner(cell(), static_cast<int>(rng.integer(0, 3)));
+    const auto to = corner(cell(), static_cast<int>(rng.integer(0, 3)));
+    if (from == to) continue;
+    rays.emplace_back(from.first, from.second, to.first - from.first, to.second - from.second);
+  }
+  // 2. Grazing every row boundary: horizontal rays along each distinct y, from outside the box on both sides.
+  std::set<double> ys;
+  for (const auto& c : r) {
+    ys.insert(c.ymin);
+    ys.insert(c.ymax);
+  }
+  std::size_t k = 0;
+  for (double y : ys)
+    if (k++ % std::max<std::size_t>(1, ys.size() / per_kind) == 0) {
+      rays.emplace_back(box.xmin - 7, y, 1, 0);
+      rays.emplace_back(box.xmax + 7, y, -1, 0);
+    }
+  // 3. Axis-parallel rays from corners and from inside cells; 4. origins on sides and inside cells with
+  //    small integer directions (through further corners); 5. origins outside the box.
+  for (std::size_t i = 0; i < per_kind; ++i) {
+    const auto c = cell();
+    const auto p = corner(c, static_cast<int>(rng.integer(0, 3)));
+    const double dirs[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    const auto& d = dirs[rng.integer(0, 3)];
+    rays.emplace_back(p.first, p.second, d[0], d[1]);
+    const double mx = std::floor((c.xmin + c.xmax) / 2), my = std::floor((c.ymin + c.ymax) / 2);
+    rays.emplace_back(mx, my, d[1], d[0]);                    // inside (or on) the cell, axis-parallel
+    rays.emplace_back(c.xmin, my, double(rng.integer(-4, 4)) * 27, double(rng.integer(1, 4)) * 54);  // on a side
+    rays.emplace_back(box.xmin - double(rng.integer(1, 1000)), box.ymax + double(rng.integer(1, 1000)),
+                      double(rng.integer(1, 9)) * 100, -double(rng.integer(1, 9)) * 100);  // outside, upper left
+    rays.emplace_back(box.xmax + 5, my, -1, double(rng.integer(-2, 2)) / 64);  // outside, right
+  }
+  return rays;
+}
+
+template <class K>
+void compare_on_scene(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0,
+                      const std::vector<Ray_hit_2<double>>& oracle_closed, const std::vector<Ray_hit_2<double>>& oracle_excl)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  const Scene_2<FT> scene = convert_scene<FT>(scene0);
+  const Staircase_tracer_2<Traits> tr1(scene);
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < rays0.size(); ++i) {
+    const Query_ray_2<FT> ray(FT(rays0[i].ox), FT(rays0[i].oy), FT(rays0[i].dx), FT(rays0[i].dy));
+    for (int m = 0; m < 2; ++m) {
+      const auto h = tr1.first_hit(ray, m ? Origin_mode::exclude_origin : Origin_mode::closed);
+      const auto& want = m ? oracle_excl[i] : oracle_closed[i];
+      if (h.kind() != want.kind() || h.feature() != want.feature() || (h.is_hit() && h.rectangle() != want.rectangle())) {
+        if (++mismatches <= 5)
+          FAIL_CHECK(Kernel_name<K>::value << " ray " << i << " (" << rays0[i].ox << "," << rays0[i].oy << ") d (" << rays0[i].dx
+                                           << "," << rays0[i].dy << ") mode " << m << ": tr1 " << to_string(h.feature())
+                                           << " " << (h.is_hit() ? (long long)h.rectangle() : -1LL) << ", tr2 "
+                                           << to_string(want.feature()) << " " << (want.is_hit() ? (long long)want.rectangle() : -1LL));
+      }
+    }
+  }
+  CHECK(mismatches == 0);
+}
+
+}  // namespace
+
+TEST_CASE("TR1 equals TR2 on the real VLSI scenes with degenerate rays", "[tr1][data]")
+{
+  if (!std::filesystem::exists(shared_data())) {
+    WARN("../shared/data not found; skipped");
+    return;
+  }
+  using Oracle = Brute_force_tracer_2<Ray_shooting_traits_2<Kernel_epick>>;  // exact decisions (unit.oracle)
+  std::size_t total = 0;
+  for (const char* name : {"asap7_aes_placed.csv", "gcd_nangate45_routed_metal2.csv", "gcd_nangate45_routed_metal3.csv"}) {
+    INFO(name);
+    const Scene_2<double> scene = read_scene<double>((shared_data() / name).string());
+    const auto rays = stress_rays(scene, 150, 17);
+    const Oracle tr2(scene);
+    std::vector<Ray_hit_2<double>> closed, excl;
+    for (const auto& r : rays) {
+      closed.push_back(tr2.first_hit(r, Origin_mode::closed));
+      excl.push_back(tr2.first_hit(r, Origin_mode::exclude_origin));
+    }
+    compare_on_scene<Kernel_epick>(scene, rays, closed, excl);
+    compare_on_scene<Kernel_epeck>(scene, rays, closed, excl);
+    compare_on_scene<Kernel_exact>(scene, rays, closed, excl);
+    total += rays.size();
+  }
+  CHECK(total > 2000);
+}
+
+TEMPLATE_LIST_TEST_CASE("TR1 batches equal one-by-one tracing", "[tr1][batch]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename TestType::FT;
+  const Scene_2<double> s0 = generate_grid_scene(300, 40, 5);
+  const Scene_2<FT> scene = convert_scene<FT>(s0);
+  std::vector<Query_ray_2<FT>> rays;
+  for (const auto& r : generate_grid_rays(40, 3000, 6)) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+  const Staircase_tracer_2<Traits> sequential(scene), parallel(scene);
+  std::vector<Ray_hit_2<FT>> one_by_one;
+  for (const auto& r : rays) one_by_one.push_back(sequential.first_hit(r));
+  // The parallel tracer builds its quadrants lazily from several threads at once.
+  const auto batch = parallel.trace_batch(rays, Origin_mode::closed, 4);
+  REQUIRE(batch.size() == one_by_one.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    REQUIRE(batch[i].same_answer(one_by_one[i]));
+    if (!batch[i].is_miss()) REQUIRE(batch[i].t() == one_by_one[i].t());
+  }
+  for (Quadrant_2 q : Quadrant_2::all()) CHECK(parallel.is_built(q));
+}
+
+TEST_CASE("TR1 builds only the quadrants its rays need", "[tr1][lazy]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  const Staircase_tracer_2<Traits> tr1(generate_paper_scene(200, 1));
+  tr1.first_hit({0.5, 0.5, 1, -1});
+  tr1.first_hit({0.5, 0.5, 0, -1});  // dx = 0 counts as x+: the same quadrant
+  CHECK(tr1.is_built(Quadrant_2(false, false)));
+  CHECK_FALSE(tr1.is_built(Quadrant_2(true, false)));
+  CHECK_FALSE(tr1.is_built(Quadrant_2(false, true)));
+  CHECK_FALSE(tr1.is_built(Quadrant_2(true, true)));
+  tr1.first_hit({0.5, 0.5, -1, 1});
+  CHECK(tr1.is_built(Quadrant_2(true, true)));
+}
+
+TEST_CASE("both point-location schemes give TR2's answers", "[tr1][location]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epeck>;
+  using FT = Kernel_epeck::FT;
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    const Scene_2<FT> scene = convert_scene<FT>(seed % 2 ? generate_grid_scene(60, 12, seed) : generate_nested_scene(40, 10, seed));
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    for (double density : {0.2, 1.0, 4.0}) {
+      const Staircase_tracer_2<Traits> grid(scene, Tracer_options{Point_location::anchor_grid, density});
+      const Staircase_tracer_2<Traits> walk(scene, Tracer_options{Point_location::line_walk, density});
+      for (const auto& r : generate_grid_rays(12, 100, seed + 3)) {
+        const Query_ray_2<FT> ray(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+        for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+          const auto want = tr2.first_hit(ray, mode);
+          REQUIRE(grid.first_hit(ray, mode).same_answer(want));
+          REQUIRE(walk.first_hit(ray, mode).same_answer(want));
+        }
+      }
+    }
+  }
+}
