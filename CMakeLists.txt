@@ -10,6 +10,7 @@ option(STAIRCAST_BUILD_APPS "Build the staircast command-line tool" ON)
 option(STAIRCAST_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(STAIRCAST_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(STAIRCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STAIRCAST_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # include(CTest) must come before find_package(CGAL): CGAL 5.5 otherwise switches testing off silently.
 if(STAIRCAST_BUILD_TESTS)
@@ -49,9 +50,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(STAIRCAST_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_executable(staircast_cli apps/main.cpp apps/kernel_double.cpp apps/kernel_epick.cpp apps/kernel_epeck.cpp
-                               apps/kernel_exact.cpp apps/verify.cpp)
+                               apps/kernel_exact.cpp apps/verify.cpp
+                               apps/robustness.cpp)
   set_target_properties(staircast_cli PROPERTIES OUTPUT_NAME staircast)
-  target_link_libraries(staircast_cli PRIVATE staircast::staircast CLI11::CLI11)
+  find_package(Threads REQUIRED)
+  target_link_libraries(staircast_cli PRIVATE staircast::staircast CLI11::CLI11 Threads::Threads)
   target_compile_options(staircast_cli PRIVATE -Wall -Wextra)
   install(TARGETS staircast_cli RUNTIME DESTINATION bin)
 endif()

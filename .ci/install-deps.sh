@@ -8,6 +8,8 @@ packages=(
   libcli11-dev                 # command-line arguments
   catch2                       # the test suite
 )
+# --fuzz: also clang-14 with its libFuzzer runtime (CI's fuzzing step).
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

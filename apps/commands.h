@@ -54,6 +54,11 @@ struct Verify_args {
 };
 int run_verify(const Verify_args& args);  // apps/verify.cpp
 
+struct Robustness_args {
+  std::string out_dir = "robustness";
+};
+int run_robustness(const Robustness_args& args);  // apps/robustness.cpp
+
 template <class K> int run_trace(const Trace_args& args);
 template <class K> std::vector<Demo_row> run_demo(const Demo_input& input);
 

@@ -14,6 +14,7 @@
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/scene_io.h>
+#include <staircast/validate/robustness.h>
 
 #include <algorithm>
 #include <chrono>
@@ -127,6 +128,8 @@ std::vector<Demo_row> run_demo(const Demo_input& in)
 }  // namespace staircast_app
 
 #define STAIRCAST_INSTANTIATE_COMMANDS(K)                                                                   \
+  template staircast::Robustness_outcome staircast::run_robustness_case<K>(const staircast::Robustness_case&,  \
+                                                                            const staircast::Robustness_oracle&); \
   template int staircast_app::run_trace<K>(const staircast_app::Trace_args&);                                \
   template std::vector<staircast_app::Demo_row> staircast_app::run_demo<K>(const staircast_app::Demo_input&);
 

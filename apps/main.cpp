@@ -168,6 +168,10 @@ int main(int argc, char** argv)
   verify->add_option("--size", vargs.grid_size, "grid size for --generate grid")->capture_default_str();
   verify->add_flag("--json", vargs.json, "one JSON object per line");
 
+  Robustness_args rargs;
+  CLI::App* robustness = app.add_subcommand("robustness", "wrong answers per kernel on the robustness cases, with PGM maps");
+  robustness->add_option("--out-dir", rargs.out_dir, "folder for the PGM maps (empty: none)")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -181,6 +185,7 @@ int main(int argc, char** argv)
       return dispatch_kernel(targs.kernel, [&](auto k) { return run_trace<decltype(k)>(targs); });
     if (demo->parsed()) return run_demo_command(demo_n, demo_seed);
     if (verify->parsed()) return run_verify(vargs);
+    if (robustness->parsed()) return run_robustness(rargs);
     if (generate->parsed()) {
       Output_file out(gen_out);
       if (gen_paper->parsed()) write_scene(out.stream(), staircast::generate_paper_scene(gen_n, gen_seed, gen_scale), ends_with_json(gen_out));

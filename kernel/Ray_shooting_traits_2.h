@@ -151,13 +151,14 @@ class Ray_shooting_traits_2 : public K {
   struct Construct_hit_2 {
     void operator()(const Ray& r, bool vertical, const FT& c, FT& t, FT& x, FT& y) const
     {
+      // A zero component keeps its coordinate exactly: a rounded t may overflow, and inf * 0 is NaN.
       if (vertical) {
         t = (c - r.ox) / r.dx;
         x = c;
-        y = r.oy + t * r.dy;
+        y = CGAL::is_zero(r.dy) ? r.oy : r.oy + t * r.dy;
       } else {
         t = (c - r.oy) / r.dy;
-        x = r.ox + t * r.dx;
+        x = CGAL::is_zero(r.dx) ? r.ox : r.ox + t * r.dx;
         y = c;
       }
     }

@@ -15,6 +15,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -135,6 +136,10 @@ double nearest_double(const FT& x)
     using ET = std::decay_t<decltype(e)>;
     const std::pair<double, double> iv = CGAL::to_interval(e);
     if (iv.first == iv.second) return iv.first;
+    // Beyond the largest double: IEEE rounds to infinity from half an ulp above DBL_MAX (2^1024 - 2^970).
+    constexpr double max = std::numeric_limits<double>::max();
+    if (!std::isfinite(iv.second)) return e < ET(max) + ET(std::ldexp(1.0, 970)) ? max : iv.second;
+    if (!std::isfinite(iv.first)) return e > ET(-max) - ET(std::ldexp(1.0, 970)) ? -max : iv.first;
     // iv.first < e < iv.second are adjacent doubles (to_interval is tight for rationals).
     const ET mid = (ET(iv.first) + ET(iv.second)) / ET(2);
     const CGAL::Comparison_result c = CGAL::compare(e, mid);

@@ -2,7 +2,7 @@
 # registered with CTest as named groups, one test per degenerate fixture, plus CLI and install tests.
 find_package(Catch2 2 REQUIRED)
 
-add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp test_partition.cpp test_tr1.cpp)
+add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp test_partition.cpp test_tr1.cpp test_robustness.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(staircast_tests PRIVATE staircast::staircast Catch2::Catch2 Threads::Threads)
 target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -10,6 +10,10 @@ target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
 
 foreach(group kernel io data oracle cross double al1 arrangement kernels mf tr1)
   add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]")
+endforeach()
+
+foreach(case ulp_grid ulp_turn side_lines exact_transforms extreme_magnitudes)
+  add_test(NAME robustness.${case} COMMAND staircast_tests "[${case}]")
 endforeach()
 
 file(GLOB fixtures CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/degenerate/*.json")
@@ -27,6 +31,7 @@ if(TARGET staircast_cli)
     file(GLOB real_scenes "${PROJECT_SOURCE_DIR}/../shared/data/*.csv")
     add_test(NAME cli.verify_real_scenes COMMAND staircast_cli verify ${real_scenes})
   endif()
+  add_test(NAME cli.robustness COMMAND staircast_cli robustness --out-dir ${CMAKE_CURRENT_BINARY_DIR}/robustness_maps)
   add_test(NAME cli.trace_methods_agree COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_trace_agree.sh"
                                                 $<TARGET_FILE:staircast_cli>)
 endif()
@@ -35,3 +40,5 @@ endif()
 add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+
+add_subdirectory(fuzz)

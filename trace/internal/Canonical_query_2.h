@@ -145,10 +145,23 @@ class Canonical_query_2 {
   }
 
   // The rich record, built once: t, the point, and the feature in original side names.
-  Hit make_hit(const Entry<FT>& e) const
+  Hit make_hit(Entry<FT> e) const
   {
+    if constexpr (!Traits::has_exact_predicates) {
+      // Rounded predicates can pick a line the ray runs parallel to; t would be infinite. Take the other
+      // side (exact predicates never get here).
+      if (e.vertical != moves_x_ && e.vertical == moves_y_) {
+        e.vertical = !e.vertical;
+        const bool box = e.index == Hit::no_rectangle;
+        e.line = e.vertical ? (box ? &Sides::far_x(*e.rect, quadrant_) : &Sides::near_x(*e.rect, quadrant_))
+                            : (box ? &Sides::far_y(*e.rect, quadrant_) : &Sides::near_y(*e.rect, quadrant_));
+      }
+    }
     FT t, x, y;
     construct_(ray_, e.vertical, *e.line, t, x, y);
+    if constexpr (!Traits::has_exact_predicates) {
+      if (t < FT(0)) t = FT(0);  // a rounded decision may put the hit behind the origin
+    }
     if (e.index == Hit::no_rectangle) {
       clamp_into(*e.rect, x, y);
       return Hit::make_exit(std::move(t), std::move(x), std::move(y));
