@@ -21,7 +21,9 @@ endif()
 find_package(CGAL 5.5 REQUIRED)
 
 if(STAIRCAST_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize=vptr: CGAL 5.5's Arrangement_2 iterators downcast list nodes to the DCEL face type before
+  # the object is complete (Arrangement_2_iterators.h:293), which the vptr check reports inside CGAL's own code.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

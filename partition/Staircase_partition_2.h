@@ -15,6 +15,7 @@
 #include <staircast/partition/internal/Rank_set.h>
 
 #include <cstdint>
+#include <type_traits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,6 +66,19 @@ class Staircase_partition_2 {
   Staircase_partition_2(const Scene_2<FT>& scene, Quadrant_2 quadrant, Partition_options options = Partition_options())
       : keys_(scene, quadrant)
   {
+    build(scene, options);
+  }
+  // The same, with the keys derived from those of another quadrant of the same scene (no sorting).
+  Staircase_partition_2(const Scene_2<FT>& scene, const Keys& reference_keys, Quadrant_2 quadrant,
+                        Partition_options options = Partition_options())
+      : keys_(reference_keys, quadrant)
+  {
+    build(scene, options);
+  }
+
+ private:
+  void build(const Scene_2<FT>& scene, Partition_options options)
+  {
     counters_.n = scene.size();
     sweep();
     regions();
@@ -72,6 +86,8 @@ class Staircase_partition_2 {
     if (!options.keep_graph) free_graph();
     shrink();
   }
+
+ public:
 
   const Keys& keys() const { return keys_; }
   Quadrant_2 quadrant() const { return keys_.quadrant(); }
@@ -84,6 +100,10 @@ class Staircase_partition_2 {
   Index lower_position_end(Index k) const { return lower_offset_[static_cast<std::size_t>(k) + 1]; }
   Rank lower_x(Index pos) const { return lower_x_[static_cast<std::size_t>(pos)]; }
   Rank lower_y(Index pos) const { return lower_y_[static_cast<std::size_t>(pos)]; }
+  // The coordinates of the vertex at pos (its keys' values), stored beside the chain so that a binary search
+  // reads contiguous memory instead of the key tables.
+  const FT& lower_x_value(Index pos) const { return value_of(lower_xv_[static_cast<std::size_t>(pos)]); }
+  const FT& lower_y_value(Index pos) const { return value_of(lower_yv_[static_cast<std::size_t>(pos)]); }
   bool lower_edge_is_vertical(Index pos) const { return lower_x(pos) == lower_x(pos + 1); }
   // B_e of the El edge at pos: the region it leads into (none: the box boundary).
   Index lower_edge_below(Index pos) const { return lower_below_[static_cast<std::size_t>(pos)]; }
@@ -96,8 +116,8 @@ class Staircase_partition_2 {
   // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
   std::size_t bytes() const
   {
-    return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_below_, lower_owner_, lower_piece_,
-                                          piece_key_, piece_s_, piece_t_);
+    return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_xv_, lower_yv_, lower_below_, lower_owner_,
+                                          lower_piece_, piece_key_, piece_value_, piece_s_, piece_t_);
   }
   std::size_t graph_bytes() const
   {
@@ -158,6 +178,7 @@ class Staircase_partition_2 {
   Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge_[static_cast<std::size_t>(e)]); }
   // The x rank (horizontal edge) or y rank (vertical edge) where piece p starts; unused for the first piece.
   Rank piece_breakpoint(Index p) const { return piece_key_[static_cast<std::size_t>(p)]; }
+  const FT& piece_breakpoint_value(Index p) const { return value_of(piece_value_[static_cast<std::size_t>(p)]); }
   Index piece_s(Index p) const { return piece_s_[static_cast<std::size_t>(p)]; }
   Index piece_t(Index p) const { return piece_t_[static_cast<std::size_t>(p)]; }
 
@@ -337,6 +358,8 @@ class Staircase_partition_2 {
     // The traversal structure: El coordinates and, per El edge, where it leads, who owns it.
     const std::size_t positions = lower_.size();
     lower_x_.resize(positions);
+    lower_xv_.resize(positions);
+    lower_yv_.resize(positions);
     lower_y_.resize(positions);
     lower_below_.assign(positions, none);
     lower_owner_.assign(positions, none);
@@ -347,6 +370,8 @@ class Staircase_partition_2 {
         const Index v = lower_[static_cast<std::size_t>(pos)];
         lower_x_[static_cast<std::size_t>(pos)] = vertex_x(v);
         lower_y_[static_cast<std::size_t>(pos)] = vertex_y(v);
+        lower_xv_[static_cast<std::size_t>(pos)] = stored(keys_.x_value(vertex_x(v)));
+        lower_yv_[static_cast<std::size_t>(pos)] = stored(keys_.y_value(vertex_y(v)));
         if (pos == last) continue;
         const Index e = edge_between(v, lower_[static_cast<std::size_t>(pos) + 1]);
         position_of_edge_[static_cast<std::size_t>(e)] = pos;
@@ -366,6 +391,9 @@ class Staircase_partition_2 {
 
   void shrink()
   {
+    lower_xv_.shrink_to_fit();
+    lower_yv_.shrink_to_fit();
+    piece_value_.shrink_to_fit();
     for (auto* v : {&lower_offset_, &lower_x_, &lower_y_, &lower_below_, &lower_owner_, &lower_piece_, &piece_key_, &piece_s_,
                     &piece_t_, &vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
                     &upper_offset_, &position_of_edge_})
@@ -392,6 +420,7 @@ class Staircase_partition_2 {
         for (std::size_t e = 0; e < count.size(); ++e) lower_piece_[e + 1] = lower_piece_[e] + count[e];
         const std::size_t total = static_cast<std::size_t>(lower_piece_.back());
         piece_key_.assign(total, 0);
+        piece_value_.assign(total, Stored_value());
         piece_s_.assign(total, 0);
         piece_t_.assign(total, 0);
       }
@@ -426,6 +455,8 @@ class Staircase_partition_2 {
         if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
         if (pass == 1 && pos != none) {
           piece_key_[static_cast<std::size_t>(piece)] = breakpoint;
+          piece_value_[static_cast<std::size_t>(piece)] =
+              stored(edge_is_vertical(e) ? keys_.y_value(breakpoint) : keys_.x_value(breakpoint));
           piece_s_[static_cast<std::size_t>(piece)] = s;
           piece_t_[static_cast<std::size_t>(piece)] = t;
           range_sum += t - s + 1;
@@ -479,7 +510,21 @@ class Staircase_partition_2 {
   std::vector<Index> position_of_edge_;  // El position of each edge slot
   bool has_graph_ = true;
   // The traversal structure.
+  // Coordinate values as copies when FT is small (double, a lazy-exact handle), else as pointers into the
+  // key tables (an mpq_class is 32 bytes); the key tables never move their contents after the build.
+  using Stored_value = std::conditional_t<(sizeof(FT) <= sizeof(void*)), FT, const FT*>;
+  static Stored_value stored(const FT& v)
+  {
+    if constexpr (std::is_pointer<Stored_value>::value) return &v;
+    else return v;
+  }
+  static const FT& value_of(const Stored_value& v)
+  {
+    if constexpr (std::is_pointer<Stored_value>::value) return *v;
+    else return v;
+  }
   std::vector<Rank> lower_x_, lower_y_;
+  std::vector<Stored_value> lower_xv_, lower_yv_, piece_value_;
   std::vector<Index> lower_below_, lower_owner_, lower_piece_;
   std::vector<Rank> piece_key_;
   std::vector<Index> piece_s_, piece_t_;

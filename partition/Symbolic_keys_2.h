@@ -62,6 +62,15 @@ class Symbolic_keys_2 {
                         y_order_, y_value_, true);
   }
 
+  // The keys of another quadrant of the same scene, derived from `reference` in O(n) without sorting: a
+  // reflection reverses the order of one axis and swaps the near and far key of every rectangle (and of the
+  // box), since the enlarged reflected rectangle is the reflected enlarged one.
+  Symbolic_keys_2(const Symbolic_keys_2& reference, Quadrant_2 quadrant) : quadrant_(quadrant)
+  {
+    derive(reference.x_order_, reference.x_value_, reference.quadrant_.flip_x() != quadrant.flip_x(), x_order_, x_value_, x_rank_);
+    derive(reference.y_order_, reference.y_value_, reference.quadrant_.flip_y() != quadrant.flip_y(), y_order_, y_value_, y_rank_);
+  }
+
   Quadrant_2 quadrant() const { return quadrant_; }
   std::size_t rank_count() const { return x_order_.size(); }  // same for x and y: 2n + 2
 
@@ -119,6 +128,22 @@ class Symbolic_keys_2 {
   static std::int8_t y_sign(Rank slot) { return slot % 2 == 0 ? +1 : -1; }
   static std::uint32_t x_symbol(Rank slot) { return slot < 2 ? 0u : static_cast<std::uint32_t>(2 + 2 * ((slot - 2) / 2)); }
   static std::uint32_t y_symbol(Rank slot) { return x_symbol(slot) + 1; }
+
+  static void derive(const std::vector<Rank>& order_in, const std::vector<FT>& values_in, bool reflected, std::vector<Rank>& order,
+                     std::vector<FT>& values, std::vector<Rank>& rank)
+  {
+    const std::size_t count = order_in.size();
+    order.resize(count);
+    rank.resize(count);
+    values.clear();
+    values.reserve(count);
+    for (std::size_t r = 0; r < count; ++r) {
+      const std::size_t from = reflected ? count - 1 - r : r;
+      order[r] = reflected ? (order_in[from] ^ 1) : order_in[from];  // slots 2i and 2i+1: near and far
+      values.push_back(values_in[from]);
+      rank[static_cast<std::size_t>(order[r])] = static_cast<Rank>(r);
+    }
+  }
 
   // Sorts the keys (value copies with their slots, contiguous: no indirection while sorting) and returns
   // the rank per slot; fills the slot and the value per rank.

@@ -8,7 +8,7 @@ target_link_libraries(staircast_tests PRIVATE staircast::staircast Catch2::Catch
 target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
 
-foreach(group kernel io data oracle cross double al1 arrangement kernels mf tr1)
+foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf tr1)
   add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]")
 endforeach()
 

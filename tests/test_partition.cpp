@@ -152,6 +152,32 @@ TEMPLATE_LIST_TEST_CASE("every kernel builds the same partition", "[partition][k
     }
 }
 
+TEST_CASE("keys derived by reflection equal keys sorted for the quadrant", "[partition][keys]")
+{
+  for (const auto& [name, gen] : generators())
+    for (std::uint64_t seed = 0; seed < 200; ++seed) {
+      const Scene_2<double> scene = gen(seed);
+      const Symbolic_keys_2<double> reference(scene, Quadrant_2(false, false));
+      for (Quadrant_2 q : Quadrant_2::all()) {
+        INFO(name << " seed " << seed << " quadrant " << q.name());
+        const Symbolic_keys_2<double> sorted(scene, q), derived(reference, q);
+        for (std::size_t i = 0; i < scene.size(); ++i) {
+          REQUIRE(sorted.near_x(i) == derived.near_x(i));
+          REQUIRE(sorted.far_x(i) == derived.far_x(i));
+          REQUIRE(sorted.near_y(i) == derived.near_y(i));
+          REQUIRE(sorted.far_y(i) == derived.far_y(i));
+        }
+        REQUIRE(sorted.box_near_x() == derived.box_near_x());
+        REQUIRE(sorted.box_far_y() == derived.box_far_y());
+        for (std::int32_t r = 0; r < static_cast<std::int32_t>(sorted.rank_count()); ++r) {
+          REQUIRE(sorted.x_value(r) == derived.x_value(r));
+          REQUIRE(sorted.x_key(r).sign == derived.x_key(r).sign);
+          REQUIRE(sorted.y_key(r).symbol == derived.y_key(r).symbol);
+        }
+      }
+    }
+}
+
 TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the lower chain", "[partition][mf]")
 {
   for (std::uint64_t seed = 0; seed < 400; ++seed) {

@@ -66,7 +66,7 @@ class Staircase_tracer_2 {
   // arrives (O(n log n + n1) each).
   explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits(), Tracer_options options = Tracer_options())
       : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options), stabbing_(*scene_),
-        slots_(std::make_unique<std::array<Slot, 4>>())
+        slots_(std::make_unique<std::array<Slot, 4>>()), key_slot_(std::make_unique<Key_slot>())
   {
   }
   Staircase_tracer_2(Scene scene, Tracer_options options) : Staircase_tracer_2(std::move(scene), Traits(), options) {}
@@ -74,9 +74,10 @@ class Staircase_tracer_2 {
   const Scene& scene() const { return *scene_; }
   static constexpr const char* name() { return "tr1"; }
 
-  // Builds all four quadrant structures now (two threads when `parallel`).
+  // Builds all four quadrant structures now (on two threads when `parallel`).
   void build_all(bool parallel = false) const
   {
+    base_keys();  // sorted once; every quadrant derives its keys from it
     if (!parallel) {
       for (Quadrant_2 q : Quadrant_2::all()) partition(q);
       return;
@@ -172,11 +173,22 @@ class Staircase_tracer_2 {
     const Partition* partition = nullptr;
   };
 
+  // The keys of quadrant x+y-, sorted once (O(n log n)); the other quadrants derive theirs in O(n).
+  struct Key_slot {
+    std::once_flag once;
+    std::unique_ptr<typename Partition::Keys> keys;
+  };
+  const typename Partition::Keys& base_keys() const
+  {
+    std::call_once(key_slot_->once, [&] { key_slot_->keys = std::make_unique<typename Partition::Keys>(*scene_, Quadrant_2(false, false)); });
+    return *key_slot_->keys;
+  }
+
   const Structure& structure(Quadrant_2 q) const
   {
     Slot& slot = (*slots_)[static_cast<std::size_t>(q.index())];
     std::call_once(slot.once, [&] {
-      auto st = std::unique_ptr<Structure>(new Structure{Partition(*scene_, q), Anchor_grid()});
+      auto st = std::unique_ptr<Structure>(new Structure{Partition(*scene_, base_keys(), q), Anchor_grid()});
       if (options_.location == Point_location::anchor_grid) build_anchors(*st, q);
       slot.partition = &st->partition;
       slot.structure = std::move(st);
@@ -191,7 +203,13 @@ class Staircase_tracer_2 {
   static CGAL::Sign symbolic_side(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys,
                                   Rank xr, Rank yr)
   {
-    const CGAL::Sign s = q.side(keys.x_value(xr), keys.y_value(yr));
+    return symbolic_side(q, keys, xr, yr, keys.x_value(xr), keys.y_value(yr));
+  }
+  // The same with the keys' values given (read from the chain arrays: contiguous memory).
+  static CGAL::Sign symbolic_side(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys,
+                                  Rank xr, Rank yr, const FT& xv, const FT& yv)
+  {
+    const CGAL::Sign s = q.side(xv, yv);
     if (s != CGAL::ZERO) return s;
     const auto kx = keys.x_key(xr), ky = keys.y_key(yr);
     const bool y_term_first = ky.symbol < kx.symbol;
@@ -209,7 +227,8 @@ class Staircase_tracer_2 {
     Index a = lo, b = hi + 1;
     while (b - a > 1) {
       const Index mid = a + (b - a) / 2;
-      if (symbolic_side(q, p.keys(), p.lower_x(base + mid), p.lower_y(base + mid)) == CGAL::NEGATIVE) a = mid;
+      const Index at = base + mid;
+      if (symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(at), p.lower_x_value(at), p.lower_y_value(at)) == CGAL::NEGATIVE) a = mid;
       else b = mid;
     }
     return base + a;
@@ -225,7 +244,9 @@ class Staircase_tracer_2 {
     while (pb - pa > 1) {
       const Index mid = pa + (pb - pa) / 2;
       const Rank bp = p.piece_breakpoint(mid);
-      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), bp) : symbolic_side(q, p.keys(), bp, p.lower_y(pos));
+      const FT& bv = p.piece_breakpoint_value(mid);
+      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), bp, p.lower_x_value(pos), bv)
+                                    : symbolic_side(q, p.keys(), bp, p.lower_y(pos), bv, p.lower_y_value(pos));
       if (s == CGAL::NEGATIVE) pa = mid;
       else pb = mid;
     }
@@ -394,6 +415,7 @@ class Staircase_tracer_2 {
   Units units_;
   Stabbing_grid_2<FT> stabbing_;
   std::unique_ptr<std::array<Slot, 4>> slots_;
+  std::unique_ptr<Key_slot> key_slot_;
 };
 
 }  // namespace staircast
