@@ -102,22 +102,24 @@ class Staircase_partition_2 {
   Rank lower_y(Index pos) const { return lower_y_[static_cast<std::size_t>(pos)]; }
   // The coordinates of the vertex at pos (its keys' values), stored beside the chain so that a binary search
   // reads contiguous memory instead of the key tables.
-  const FT& lower_x_value(Index pos) const { return value_of(lower_xv_[static_cast<std::size_t>(pos)]); }
-  const FT& lower_y_value(Index pos) const { return value_of(lower_yv_[static_cast<std::size_t>(pos)]); }
+  const FT& lower_x_value(Index pos) const { return value_of(lower_vertex_[static_cast<std::size_t>(pos)].x); }
+  const FT& lower_y_value(Index pos) const { return value_of(lower_vertex_[static_cast<std::size_t>(pos)].y); }
   bool lower_edge_is_vertical(Index pos) const { return lower_x(pos) == lower_x(pos + 1); }
   // B_e of the El edge at pos: the region it leads into (none: the box boundary).
-  Index lower_edge_below(Index pos) const { return lower_below_[static_cast<std::size_t>(pos)]; }
+  Index lower_edge_below(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].below; }
   // R_e: the rectangle whose line contains the edge, or a box side (< 0).
-  Index lower_edge_owner(Index pos) const { return lower_owner_[static_cast<std::size_t>(pos)]; }
+  Index lower_edge_owner(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].owner; }
+  // The rank of the owner's wall end on the edge's line: H_i.x on a horizontal edge of h_i, V_i.y on a
+  // vertical edge of v_i (the wall test compares the crossing with it).
+  Rank lower_edge_wall_end(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].wall_end; }
   // Its Mf pieces (as an upper edge of the region below).
-  Index lower_edge_piece_begin(Index pos) const { return lower_piece_[static_cast<std::size_t>(pos)]; }
-  Index lower_edge_piece_end(Index pos) const { return lower_piece_[static_cast<std::size_t>(pos) + 1]; }
+  Index lower_edge_piece_begin(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].piece_begin; }
+  Index lower_edge_piece_end(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos) + 1].piece_begin; }
 
   // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
   std::size_t bytes() const
   {
-    return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_xv_, lower_yv_, lower_below_, lower_owner_,
-                                          lower_piece_, piece_key_, piece_value_, piece_s_, piece_t_);
+    return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_vertex_, lower_edge_, pieces_);
   }
   std::size_t graph_bytes() const
   {
@@ -177,10 +179,18 @@ class Staircase_partition_2 {
   Index piece_begin(Index e) const { return lower_edge_piece_begin(position_of_edge_[static_cast<std::size_t>(e)]); }
   Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge_[static_cast<std::size_t>(e)]); }
   // The x rank (horizontal edge) or y rank (vertical edge) where piece p starts; unused for the first piece.
-  Rank piece_breakpoint(Index p) const { return piece_key_[static_cast<std::size_t>(p)]; }
-  const FT& piece_breakpoint_value(Index p) const { return value_of(piece_value_[static_cast<std::size_t>(p)]); }
-  Index piece_s(Index p) const { return piece_s_[static_cast<std::size_t>(p)]; }
-  Index piece_t(Index p) const { return piece_t_[static_cast<std::size_t>(p)]; }
+  // The breakpoint of piece p (p > first) is a vertex of El(B_e): its offset from that chain's first
+  // position. Its x (horizontal e) or y (vertical e) is the breakpoint: no copy, and the tracer reads it from
+  // the chain it is about to search anyway.
+  Index piece_vertex(Index p) const { return pieces_[static_cast<std::size_t>(p)].vertex; }
+  Index piece_s(Index p) const { return pieces_[static_cast<std::size_t>(p)].s; }
+  Index piece_t(Index p) const { return pieces_[static_cast<std::size_t>(p)].t; }
+  // The breakpoint's rank, given the edge's position (graph-free; for tests and tools).
+  Rank piece_breakpoint(Index p, Index edge_pos) const
+  {
+    const Index at = lower_position_begin(lower_edge_below(edge_pos)) + piece_vertex(p);
+    return lower_edge_is_vertical(edge_pos) ? lower_y(at) : lower_x(at);
+  }
 
  private:
   Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
@@ -358,11 +368,9 @@ class Staircase_partition_2 {
     // The traversal structure: El coordinates and, per El edge, where it leads, who owns it.
     const std::size_t positions = lower_.size();
     lower_x_.resize(positions);
-    lower_xv_.resize(positions);
-    lower_yv_.resize(positions);
     lower_y_.resize(positions);
-    lower_below_.assign(positions, none);
-    lower_owner_.assign(positions, none);
+    lower_vertex_.resize(positions);
+    lower_edge_.assign(positions + 1, Lower_edge{none, none, 0, 0});
     position_of_edge_.assign(slots, none);
     for (Index k = 0; k < static_cast<Index>(region_count()); ++k) {
       const Index first = lower_position_begin(k), last = lower_position_end(k) - 1;
@@ -370,13 +378,17 @@ class Staircase_partition_2 {
         const Index v = lower_[static_cast<std::size_t>(pos)];
         lower_x_[static_cast<std::size_t>(pos)] = vertex_x(v);
         lower_y_[static_cast<std::size_t>(pos)] = vertex_y(v);
-        lower_xv_[static_cast<std::size_t>(pos)] = stored(keys_.x_value(vertex_x(v)));
-        lower_yv_[static_cast<std::size_t>(pos)] = stored(keys_.y_value(vertex_y(v)));
+        lower_vertex_[static_cast<std::size_t>(pos)] = {stored(keys_.x_value(vertex_x(v))), stored(keys_.y_value(vertex_y(v)))};
         if (pos == last) continue;
         const Index e = edge_between(v, lower_[static_cast<std::size_t>(pos) + 1]);
         position_of_edge_[static_cast<std::size_t>(e)] = pos;
-        lower_below_[static_cast<std::size_t>(pos)] = below_[static_cast<std::size_t>(e)];
-        lower_owner_[static_cast<std::size_t>(pos)] = edge_owner(e);
+        Lower_edge& rec = lower_edge_[static_cast<std::size_t>(pos)];
+        rec.below = below_[static_cast<std::size_t>(e)];
+        rec.owner = edge_owner(e);
+        if (rec.owner >= 0) {
+          const std::size_t i = static_cast<std::size_t>(rec.owner);
+          rec.wall_end = edge_is_vertical(e) ? keys_.far_y(i) : keys_.far_x(i);
+        }
       }
     }
   }
@@ -391,11 +403,10 @@ class Staircase_partition_2 {
 
   void shrink()
   {
-    lower_xv_.shrink_to_fit();
-    lower_yv_.shrink_to_fit();
-    piece_value_.shrink_to_fit();
-    for (auto* v : {&lower_offset_, &lower_x_, &lower_y_, &lower_below_, &lower_owner_, &lower_piece_, &piece_key_, &piece_s_,
-                    &piece_t_, &vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
+    lower_vertex_.shrink_to_fit();
+    lower_edge_.shrink_to_fit();
+    pieces_.shrink_to_fit();
+    for (auto* v : {&lower_offset_, &lower_x_, &lower_y_, &vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
                     &upper_offset_, &position_of_edge_})
       v->shrink_to_fit();
   }
@@ -411,22 +422,17 @@ class Staircase_partition_2 {
   void edge_division()
   {
     // Pieces are stored in the order of the El positions of their edges (each edge is in one El), so that
-    // a tracer crossing El edge j reads its pieces at lower_piece_[j] .. lower_piece_[j + 1].
-    lower_piece_.assign(lower_.size() + 1, 0);
+    // a tracer crossing El edge j reads its pieces from lower_edge_[j].piece_begin to lower_edge_[j + 1]'s.
     // Pass 0 counts the pieces per position, pass 1 fills them; both run the same merge.
     std::vector<Index> count(lower_.size(), 0);
     for (int pass = 0; pass < 2; ++pass) {
       if (pass == 1) {
-        for (std::size_t e = 0; e < count.size(); ++e) lower_piece_[e + 1] = lower_piece_[e] + count[e];
-        const std::size_t total = static_cast<std::size_t>(lower_piece_.back());
-        piece_key_.assign(total, 0);
-        piece_value_.assign(total, Stored_value());
-        piece_s_.assign(total, 0);
-        piece_t_.assign(total, 0);
+        for (std::size_t e = 0; e < count.size(); ++e) lower_edge_[e + 1].piece_begin = lower_edge_[e].piece_begin + count[e];
+        pieces_.assign(static_cast<std::size_t>(lower_edge_.back().piece_begin), Piece{0, 0, 0});
       }
       double range_sum = 0;
       for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, pass, count, range_sum);
-      if (pass == 1 && lower_piece_.back() > 0) counters_.mean_candidate_range = range_sum / lower_piece_.back();
+      if (pass == 1 && !pieces_.empty()) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size());
     }
   }
 
@@ -449,16 +455,13 @@ class Staircase_partition_2 {
       // The box's top and left sides are in Eu(0) but in no lower chain: no ray crosses them from inside,
       // so they need no pieces (the merge still runs over them to keep its pointers right).
       const Index pos = position_of_edge_[static_cast<std::size_t>(e)];
-      Index piece = pass == 1 && pos != none ? lower_piece_[static_cast<std::size_t>(pos)] : 0;
+      Index piece = pass == 1 && pos != none ? lower_edge_[static_cast<std::size_t>(pos)].piece_begin : 0;
       Index pieces = 0;
-      const auto emit = [&](Rank breakpoint) {
+      // A piece starting at the El vertex w[breakpoint_vertex] (none for the first piece of the edge).
+      const auto emit = [&](Index breakpoint_vertex) {
         if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
         if (pass == 1 && pos != none) {
-          piece_key_[static_cast<std::size_t>(piece)] = breakpoint;
-          piece_value_[static_cast<std::size_t>(piece)] =
-              stored(edge_is_vertical(e) ? keys_.y_value(breakpoint) : keys_.x_value(breakpoint));
-          piece_s_[static_cast<std::size_t>(piece)] = s;
-          piece_t_[static_cast<std::size_t>(piece)] = t;
+          pieces_[static_cast<std::size_t>(piece)] = Piece{breakpoint_vertex, s, t};
           range_sum += t - s + 1;
           ++piece;
         }
@@ -469,30 +472,30 @@ class Staircase_partition_2 {
         const Rank xb = vertex_x(a), lo = vertex_y(a), hi = vertex_y(b);
         advance_s(xb + 1);
         while (scan_y <= m && wy(scan_y) <= lo) ++scan_y;
-        Rank start = lo;
         advance_t(lo + 1);
-        emit(start);
+        emit(none);
         while (scan_y <= m && wy(scan_y) < hi) {
-          start = wy(scan_y);
+          const Index breakpoint_vertex = scan_y;
+          const Rank start = wy(scan_y);
           while (scan_y <= m && wy(scan_y) == start) ++scan_y;
           advance_t(start + 1);
-          emit(start);
+          emit(breakpoint_vertex);
         }
       } else {
         // y = c fixed: t fixed (last El vertex below c); s changes at El vertex x in (left, right).
         const Rank c = vertex_y(a), left = vertex_x(a), right = vertex_x(b);
         advance_t(c);
         while (scan_x <= m && wx(scan_x) <= left) ++scan_x;
-        Rank start = left;
-        // The piece (start, next breakpoint or right): s from its right end.
+        // The piece (its start, next breakpoint or right): s from its right end.
         const auto next_x = [&]() { return scan_x <= m && wx(scan_x) < right ? wx(scan_x) : right; };
         advance_s(next_x());
-        emit(start);
+        emit(none);
         while (scan_x <= m && wx(scan_x) < right) {
-          start = wx(scan_x);
+          const Index breakpoint_vertex = scan_x;
+          const Rank start = wx(scan_x);
           while (scan_x <= m && wx(scan_x) == start) ++scan_x;
           advance_s(next_x());
-          emit(start);
+          emit(breakpoint_vertex);
         }
       }
       if (pass == 0 && pos != none) count[static_cast<std::size_t>(pos)] = pieces;
@@ -523,11 +526,22 @@ class Staircase_partition_2 {
     if constexpr (std::is_pointer<Stored_value>::value) return *v;
     else return v;
   }
-  std::vector<Rank> lower_x_, lower_y_;
-  std::vector<Stored_value> lower_xv_, lower_yv_, piece_value_;
-  std::vector<Index> lower_below_, lower_owner_, lower_piece_;
-  std::vector<Rank> piece_key_;
-  std::vector<Index> piece_s_, piece_t_;
+  // Hot records of the traversal, each one read as a unit: a vertex's coordinates, an edge's links, a piece.
+  struct Lower_vertex {
+    Stored_value x, y;
+  };
+  struct Lower_edge {
+    Index below, owner, piece_begin;
+    Rank wall_end;
+  };
+  struct Piece {
+    Index vertex;  // breakpoint: offset of a vertex in El(below); unused for the first piece
+    Index s, t;
+  };
+  std::vector<Rank> lower_x_, lower_y_;  // ranks: read only for symbolic ties
+  std::vector<Lower_vertex> lower_vertex_;
+  std::vector<Lower_edge> lower_edge_;   // one per position, plus a sentinel for the last piece range
+  std::vector<Piece> pieces_;
 };
 
 }  // namespace staircast

@@ -198,13 +198,14 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
             REQUIRE(0 <= part.piece_s(p));
             REQUIRE(part.piece_s(p) <= part.piece_t(p));
             REQUIRE(part.piece_t(p) < m);
-            if (p > part.piece_begin(e)) REQUIRE(part.piece_breakpoint(p) > part.piece_breakpoint(p - 1));
+            const auto pos = part.position_of_edge(e);
+            if (p > part.piece_begin(e) + 1) REQUIRE(part.piece_breakpoint(p, pos) > part.piece_breakpoint(p - 1, pos));
             // (s, t) by their definition (ALGORITHM.md section 7) at a point Q inside the piece, in rank
             // coordinates: s = min{j : w_{j+1}.x > Q.x}, t = max{j : w_j.y < Q.y}.
             const bool vertical = Staircase_partition_2<double>::edge_is_vertical(e);
-            const double lo = p > part.piece_begin(e) ? part.piece_breakpoint(p)
+            const double lo = p > part.piece_begin(e) ? part.piece_breakpoint(p, pos)
                                                       : (vertical ? part.vertex_y(u[0]) : part.vertex_x(u[0]));
-            const double hi = p + 1 < part.piece_end(e) ? part.piece_breakpoint(p + 1)
+            const double hi = p + 1 < part.piece_end(e) ? part.piece_breakpoint(p + 1, pos)
                                                         : (vertical ? part.vertex_y(u[1]) : part.vertex_x(u[1]));
             const double qx = vertical ? part.vertex_x(u[0]) : (lo + hi) / 2, qy = vertical ? (lo + hi) / 2 : part.vertex_y(u[0]);
             const auto w = part.lower_begin(k);

@@ -211,6 +211,17 @@ class Staircase_tracer_2 {
   {
     const CGAL::Sign s = q.side(xv, yv);
     if (s != CGAL::ZERO) return s;
+    return symbolic_tie(q, keys, xr, yr);
+  }
+  // The side of the lower-chain vertex at pos; its ranks are read only for a tie.
+  static CGAL::Sign symbolic_side_at(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
+  {
+    const CGAL::Sign s = q.side(p.lower_x_value(pos), p.lower_y_value(pos));
+    if (s != CGAL::ZERO) return s;
+    return symbolic_tie(q, p.keys(), p.lower_x(pos), p.lower_y(pos));
+  }
+  static CGAL::Sign symbolic_tie(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys, Rank xr, Rank yr)
+  {
     const auto kx = keys.x_key(xr), ky = keys.y_key(yr);
     const bool y_term_first = ky.symbol < kx.symbol;
     const int sign = y_term_first ? (q.moves_x() ? ky.sign : kx.sign) : (q.moves_y() ? kx.sign : ky.sign);
@@ -227,8 +238,7 @@ class Staircase_tracer_2 {
     Index a = lo, b = hi + 1;
     while (b - a > 1) {
       const Index mid = a + (b - a) / 2;
-      const Index at = base + mid;
-      if (symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(at), p.lower_x_value(at), p.lower_y_value(at)) == CGAL::NEGATIVE) a = mid;
+      if (symbolic_side_at(q, p, base + mid) == CGAL::NEGATIVE) a = mid;
       else b = mid;
     }
     return base + a;
@@ -241,16 +251,16 @@ class Staircase_tracer_2 {
   {
     Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
     const bool vertical = p.lower_edge_is_vertical(pos);
+    k = p.lower_edge_below(pos);
+    const Index below_base = p.lower_position_begin(k);
     while (pb - pa > 1) {
       const Index mid = pa + (pb - pa) / 2;
-      const Rank bp = p.piece_breakpoint(mid);
-      const FT& bv = p.piece_breakpoint_value(mid);
-      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), bp, p.lower_x_value(pos), bv)
-                                    : symbolic_side(q, p.keys(), bp, p.lower_y(pos), bv, p.lower_y_value(pos));
+      const Index at = below_base + p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
+      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at))
+                                    : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), p.lower_x_value(at), p.lower_y_value(pos));
       if (s == CGAL::NEGATIVE) pa = mid;
       else pb = mid;
     }
-    k = p.lower_edge_below(pos);
     lo = p.piece_s(pa);
     hi = p.piece_t(pa);
   }
@@ -388,12 +398,13 @@ class Staircase_tracer_2 {
 
   // Does the crossing lie on the wall part of the owner's line (AN section 8, step 4)? On h_i: X.x <= H_i.x,
   // i.e. H_i left of the ray; on v_i: X.y >= V_i.y, i.e. V_i right of the ray.
-  static bool is_wall_crossing(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index owner)
+  static bool is_wall_crossing(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index)
   {
     const auto& keys = p.keys();
-    const std::size_t i = static_cast<std::size_t>(owner);
-    if (p.lower_edge_is_vertical(pos)) return symbolic_side(q, keys, keys.near_x(i), keys.far_y(i)) == CGAL::NEGATIVE;
-    return symbolic_side(q, keys, keys.far_x(i), keys.near_y(i)) == CGAL::POSITIVE;
+    const Rank wall_end = p.lower_edge_wall_end(pos);  // V_i.y on v_i, H_i.x on h_i
+    if (p.lower_edge_is_vertical(pos))
+      return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), keys.y_value(wall_end)) == CGAL::NEGATIVE;
+    return symbolic_side(q, keys, wall_end, p.lower_y(pos), keys.x_value(wall_end), p.lower_y_value(pos)) == CGAL::POSITIVE;
   }
 
   internal::Entry<FT> wall_entry(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index owner) const
