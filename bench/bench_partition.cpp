@@ -6,7 +6,9 @@
 //
 //   bench_partition [--max-n N] [--reps R]
 #include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/partition/Staircase_partition_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/validate/generators.h>
 
 #include <algorithm>
@@ -24,7 +26,7 @@ using namespace staircast;
 namespace {
 
 struct Measure {
-  double one_quadrant_s = 0, four_quadrants_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0;
+  double one_quadrant_s = 0, four_quadrants_s = 0, tracer_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0;
 };
 
 template <class F>
@@ -42,9 +44,10 @@ double median_seconds(int reps, F f)
   return t[t.size() / 2];
 }
 
-template <class FT>
+template <class K>
 Measure measure(const Scene_2<double>& scene0, int reps)
 {
+  using FT = typename K::FT;
   const Scene_2<FT> scene = convert_scene<FT>(scene0);
   Measure m;
   std::size_t sink = 0;
@@ -57,6 +60,12 @@ Measure measure(const Scene_2<double>& scene0, int reps)
       const Staircase_partition_2<FT> p(scene, q);
       sink += p.region_count();
     }
+  });
+  // What a user of TR1 waits for: stabbing grid, one key sort, four partitions and anchor grids, on 2 threads.
+  m.tracer_s = median_seconds(reps, [&] {
+    const Staircase_tracer_2<Ray_shooting_traits_2<K>> tracer(scene);
+    tracer.build_all(true);
+    sink += tracer.partition(Quadrant_2(true, true)).region_count();
   });
   const Staircase_partition_2<FT> p(scene, Quadrant_2(false, false), Partition_options{true});
   m.bytes_per_rect = static_cast<double>(p.bytes()) / static_cast<double>(scene.size());
@@ -78,30 +87,33 @@ int main(int argc, char** argv)
   std::cout << "partition build, paper workload, median of " << reps << " builds after a warm-up, one thread\n"
             << "growth = time(n) / time(n/10); n log n would give " << std::fixed << std::setprecision(2)
             << 10.0 * std::log(1e4) / std::log(1e3) << " .. " << 10.0 * std::log(1e6) / std::log(1e5) << "\n\n";
-  std::cout << std::left << std::setw(10) << "FT" << std::right << std::setw(9) << "n" << std::setw(13) << "1 quad ms"
-            << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(12)
+  std::cout << std::left << std::setw(10) << "kernel" << std::right << std::setw(9) << "n" << std::setw(13) << "1 quad ms"
+            << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(14)
+            << "TR1 all, 2 thr" << std::setw(12)
             << "B/rect/q" << std::setw(14) << "+graph B/rect" << '\n';
   const auto row = [&](const char* name, auto tag) {
-    using FT = decltype(tag);
+    using K = decltype(tag);
     double prev1 = 0, prev4 = 0;
     for (std::size_t n = 1000; n <= max_n; n *= 10) {
       const Scene_2<double> scene = generate_paper_scene(n, 1);
-      const Measure m = measure<FT>(scene, n >= 1000000 ? std::max(1, reps / 2) : reps);
+      const Measure m = measure<K>(scene, n >= 1000000 ? std::max(1, reps / 2) : reps);
       std::cout << std::left << std::setw(10) << name << std::right << std::setw(9) << n << std::setw(13) << std::setprecision(2)
                 << m.one_quadrant_s * 1e3 << std::setw(9);
       if (prev1 > 0) std::cout << m.one_quadrant_s / prev1; else std::cout << "-";
       std::cout << std::setw(13) << m.four_quadrants_s * 1e3 << std::setw(9);
       if (prev4 > 0) std::cout << m.four_quadrants_s / prev4; else std::cout << "-";
-      std::cout << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect << '\n';
+      std::cout << std::setw(14) << std::setprecision(2) << m.tracer_s * 1e3 << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect << '\n';
       prev1 = m.one_quadrant_s;
       prev4 = m.four_quadrants_s;
     }
   };
-  row("double", double());  // the FT of both Simple_cartesian<double> and Epick
-  row("epeck", Kernel_epeck::FT());
-  row("exact", Kernel_exact::FT());
-  std::cout << "\n'double' is the number type of both the double and the epick kernels: the partition compares\n"
-               "input coordinates only, so it is the same build for both. B/rect/q: the traversal structure\n"
+  row("epick", Kernel_epick());  // FT = double, as for the double kernel: the same partition
+  row("epeck", Kernel_epeck());
+  row("exact", Kernel_exact());
+  std::cout << "\nepick has the number type of the double kernel (double): the partition compares input coordinates\n"
+               "only, so it is the same build for both. 1 quad / 4 quads: Staircase_partition_2 alone, each quadrant\n"
+               "sorting its own keys; TR1 all: Staircase_tracer_2 construction + build_all(parallel): stabbing grid,\n"
+               "one key sort shared by the quadrants, four partitions with anchor grids, 2 threads. B/rect/q: the traversal structure\n"
                "(keys, lower chains, edge records, Mf pieces) per rectangle and quadrant; +graph: the planar graph\n"
                "kept only for validation (Partition_options::keep_graph).\n";
   return 0;

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -35,6 +36,13 @@ std::vector<std::string> fixture_paths()
     if (entry.path().extension() == ".json") paths.push_back(entry.path().string());
   std::sort(paths.begin(), paths.end());
   return paths;
+}
+
+std::uint64_t test_scale()
+{
+  const char* v = std::getenv("STAIRCAST_TEST_SCALE");
+  const long long k = v ? std::atoll(v) : 1;
+  return k > 0 ? static_cast<std::uint64_t>(k) : 1;
 }
 
 }  // namespace staircast_test

@@ -212,7 +212,7 @@ void check_all_exact_kernels(const Scene_2<double>& scene, const std::vector<Que
 
 TEST_CASE("TR2 and TR3 equal the exact slab oracle on degenerate grid scenes", "[oracle]")
 {
-  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+  for (std::uint64_t seed = 0; seed < 300 * staircast_test::test_scale(); ++seed) {
     const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 9);
     const Scene_2<double> scene = generate_grid_scene(1 + seed % 24, size, seed);
     check_all_exact_kernels(scene, generate_grid_rays(size, 24, seed + 1000));
@@ -246,7 +246,8 @@ TEMPLATE_LIST_TEST_CASE("TR1 and TR3 equal TR2 on thousands of generated scenes"
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename Traits::FT;
   const bool slow_kernel = std::is_same<TestType, Kernel_exact>::value;
-  const std::uint64_t grid_scenes = slow_kernel ? 1000 : 2000, paper_scenes = slow_kernel ? 500 : 1000;
+  const std::uint64_t scale = staircast_test::test_scale();
+  const std::uint64_t grid_scenes = (slow_kernel ? 1000 : 2000) * scale, paper_scenes = (slow_kernel ? 500 : 1000) * scale;
   std::size_t compared = 0;
   const auto compare = [&](const Scene_2<double>& s0, const std::vector<Query_ray_2<double>>& r0) {
     const Scene_2<FT> scene = convert_scene<FT>(s0);
@@ -275,7 +276,7 @@ TEMPLATE_LIST_TEST_CASE("TR1 and TR3 equal TR2 on thousands of generated scenes"
     const Scene_2<double> s = generate_paper_scene(1 + seed % 80, seed);
     compare(s, generate_paper_rays(s.box(), 3, seed, Ray_quadrants::all));
   }
-  CHECK(compared >= (slow_kernel ? 29000u : 58000u));  // every ray of every scene, both modes
+  CHECK(compared >= (slow_kernel ? 29000u : 58000u) * scale);  // every ray of every scene, both modes
 }
 
 // The double kernel may answer wrongly near ties (that is measured, not asserted), but it must always give
