@@ -127,6 +127,35 @@ class Ray_shooting_traits_2 : public K {
   };
   Side_of_ray_2 side_of_ray_2_object() const { return Side_of_ray_2(); }
 
+  // A ray prepared for many side tests: under Epeck, whether its four numbers are doubles is found once
+  // (each test then reads only the two coordinates of its point). Same results as Side_of_ray_2.
+  struct Prepared_ray {
+    const Ray* ray = nullptr;
+    bool doubles = false;  // lazy_exact only: the ray's numbers are exactly these doubles
+    double dx = 0, dy = 0, ox = 0, oy = 0;
+  };
+  Prepared_ray prepare_ray(const Ray& r) const
+  {
+    Prepared_ray p;
+    p.ray = &r;
+    if constexpr (side_evaluation == Side_evaluation::lazy_exact)
+      p.doubles = internal::is_exact_double(r.dx, p.dx) && internal::is_exact_double(r.dy, p.dy) &&
+                  internal::is_exact_double(r.ox, p.ox) && internal::is_exact_double(r.oy, p.oy);
+    return p;
+  }
+  struct Side_of_prepared_ray_2 {
+    CGAL::Sign operator()(const Prepared_ray& p, const FT& vx, const FT& vy) const
+    {
+      if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
+        double x, y;
+        if (p.doubles && internal::is_exact_double(vx, x) && internal::is_exact_double(vy, y))
+          return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, x, y);
+      }
+      return Side_of_ray_2()(*p.ray, vx, vy);
+    }
+  };
+  Side_of_prepared_ray_2 side_of_prepared_ray_2_object() const { return Side_of_prepared_ray_2(); }
+
   // Compare_ray_parameter_2: compares the parameter t = (c - o)/d at which a ray coordinate o + t*d reaches
   // c with the given t_max. Precondition: d != 0. Exact for exact-predicates kernels.
   struct Compare_ray_parameter_2 {

@@ -74,7 +74,10 @@ TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kern
     REQUIRE(side_epick(Query_ray_2<double>(a[2], a[3], a[0], a[1]), a[4], a[5]) == want);
     using E = Kernel_epeck::FT;
     const Ray_shooting_traits_2<Kernel_epeck>::Side_of_ray_2 side_epeck;
-    REQUIRE(side_epeck(Query_ray_2<E>(E(a[2]), E(a[3]), E(a[0]), E(a[1])), E(a[4]), E(a[5])) == want);
+    const Query_ray_2<E> lazy_ray{E(a[2]), E(a[3]), E(a[0]), E(a[1])};
+    REQUIRE(side_epeck(lazy_ray, E(a[4]), E(a[5])) == want);
+    const Ray_shooting_traits_2<Kernel_epeck> traits;
+    REQUIRE(traits.side_of_prepared_ray_2_object()(traits.prepare_ray(lazy_ray), E(a[4]), E(a[5])) == want);
   }
   CHECK(zeros > 1000);  // the ties really were exercised
 }
@@ -92,7 +95,10 @@ TEST_CASE("the lazy side predicate is exact on numbers that are not doubles", "[
     Q vx = ox + s * dx, vy = oy + s * dy;  // exactly on the line
     if (k % 2) vy = vy + Q(1) / Q(1000003);
     const CGAL::Sign want = CGAL::sign(dx * (vy - oy) - dy * (vx - ox));
-    REQUIRE(side(Query_ray_2<E>(E(ox), E(oy), E(dx), E(dy)), E(vx), E(vy)) == want);
+    const Query_ray_2<E> ray{E(ox), E(oy), E(dx), E(dy)};
+    REQUIRE(side(ray, E(vx), E(vy)) == want);
+    const Ray_shooting_traits_2<Kernel_epeck> traits;  // prepared: the ray is not made of doubles here
+    REQUIRE(traits.side_of_prepared_ray_2_object()(traits.prepare_ray(ray), E(vx), E(vy)) == want);
   }
 }
 

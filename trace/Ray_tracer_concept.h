@@ -14,7 +14,7 @@
 #include <utility>
 
 #define STAIRCAST_TRAITS_CONCEPT_MESSAGE                                                                     \
-  "staircast: the Traits parameter must model RayShootingTraits_2 (FT, Side_of_ray_2, "                       \
+  "staircast: the Traits parameter must model RayShootingTraits_2 (FT, Side_of_ray_2, Prepared_ray, "         \
   "Compare_ray_parameter_2, Construct_hit_2 and their *_2_object() accessors). "                              \
   "Use staircast::Ray_shooting_traits_2<YourCGALKernel>."
 
@@ -27,7 +27,9 @@ struct is_ray_shooting_traits : std::false_type {};
 template <class T>
 struct is_ray_shooting_traits<
     T, std::void_t<typename T::FT, typename T::Side_of_ray_2, typename T::Compare_ray_parameter_2,
-                   typename T::Construct_hit_2, decltype(std::declval<const T&>().side_of_ray_2_object()),
+                   typename T::Construct_hit_2, typename T::Prepared_ray, typename T::Side_of_prepared_ray_2,
+                   decltype(std::declval<const T&>().side_of_ray_2_object()),
+                   decltype(std::declval<const T&>().side_of_prepared_ray_2_object()),
                    decltype(std::declval<const T&>().compare_ray_parameter_2_object()),
                    decltype(std::declval<const T&>().construct_hit_2_object())>> : std::true_type {};
 

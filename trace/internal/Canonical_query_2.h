@@ -45,7 +45,7 @@ class Canonical_query_2 {
   // With an explicit quadrant, for axis-parallel rays that belong to two quadrants (dx = 0 or dy = 0).
   // Precondition: the direction lies in the closed quadrant.
   Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant)
-      : ray_(ray), quadrant_(quadrant), side_(traits.side_of_ray_2_object()),
+      : ray_(ray), quadrant_(quadrant), prepared_(traits.prepare_ray(ray)), side_(traits.side_of_prepared_ray_2_object()),
         construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)), moves_y_(!CGAL::is_zero(ray.dy))
   {
   }
@@ -58,7 +58,7 @@ class Canonical_query_2 {
   // Canonical side of the point (vx, vy) given in original coordinates.
   CGAL::Sign side(const FT& vx, const FT& vy) const
   {
-    const CGAL::Sign s = side_(ray_, vx, vy);
+    const CGAL::Sign s = side_(prepared_, vx, vy);
     return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
   }
   CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return canonical_compare_x(a, b, quadrant_); }
@@ -199,7 +199,8 @@ class Canonical_query_2 {
 
   const Ray& ray_;
   Quadrant_2 quadrant_;
-  typename Traits::Side_of_ray_2 side_;
+  typename Traits::Prepared_ray prepared_;
+  typename Traits::Side_of_prepared_ray_2 side_;
   typename Traits::Construct_hit_2 construct_;
   bool moves_x_, moves_y_;
 };
