@@ -114,6 +114,22 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
   }
 }
 
+// The three tracers under kernel K on one scene, and the rays in K's number type.
+template <class K>
+struct Three_tracers {
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename Traits::FT;
+  explicit Three_tracers(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0)
+      : scene(convert_scene<FT>(scene0)), rays(convert_rays<FT>(rays0)), tr2(scene), tr3(scene), tr1(scene)
+  {
+  }
+  const Scene_2<FT> scene;
+  const std::vector<Query_ray_2<FT>> rays;
+  const Brute_force_tracer_2<Traits> tr2;
+  const Sorted_list_tracer_2<Traits> tr3;
+  const Staircase_tracer_2<Traits> tr1;
+};
+
 // The slab oracle is computed once per ray and compared with TR2 and TR3 under every exact-predicates kernel:
 // kind, rectangle, feature, and t (exactly for the exact-construction kernels).
 template <class K>
@@ -121,18 +137,14 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
                           const std::vector<std::vector<staircast_test::Oracle_answer>>& oracle)
 {
   using Traits = Ray_shooting_traits_2<K>;
-  using FT = typename Traits::FT;
-  const Scene_2<FT> scene = convert_scene<FT>(scene0);
-  const auto rays = convert_rays<FT>(rays0);
-  const Brute_force_tracer_2<Traits> tr2(scene);
-  const Sorted_list_tracer_2<Traits> tr3(scene);
-  const Staircase_tracer_2<Traits> tr1(scene);
+  const Three_tracers<K> tracers(scene0, rays0);
+  const auto& rays = tracers.rays;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     for (int m = 0; m < 2; ++m) {
       const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
       const auto& want = oracle[i][m];
       int method = 0;
-      for (const auto& h : {tr2.first_hit(rays[i], mode), tr3.first_hit(rays[i], mode), tr1.first_hit(rays[i], mode)}) {
+      for (const auto& h : {tracers.tr2.first_hit(rays[i], mode), tracers.tr3.first_hit(rays[i], mode), tracers.tr1.first_hit(rays[i], mode)}) {
         const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : "tr1";
         ++method;
         const bool same = h.kind() == want.kind && h.feature() == want.feature &&
@@ -161,11 +173,8 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
 {
   using Traits = Ray_shooting_traits_2<K>;
   using FT = typename Traits::FT;
-  const Scene_2<FT> scene = convert_scene<FT>(scene0);
-  const auto rays = convert_rays<FT>(rays0);
-  const Brute_force_tracer_2<Traits> tr2(scene);
-  const Sorted_list_tracer_2<Traits> tr3(scene);
-  const Staircase_tracer_2<Traits> tr1(scene);
+  const Three_tracers<K> tracers(scene0, rays0);
+  const auto& rays = tracers.rays;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     for (int m = 0; m < 2; ++m) {
       const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
@@ -180,9 +189,9 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
       }
       for (double b : bounds) {
         const bool expected = want.kind == Hit_kind::hit && !(Q(b) < want.t);
-        CHECK(tr2.any_hit(rays[i], FT(b), mode) == expected);
-        CHECK(tr3.any_hit(rays[i], FT(b), mode) == expected);
-        CHECK(tr1.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tracers.tr2.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tracers.tr3.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tracers.tr1.any_hit(rays[i], FT(b), mode) == expected);
       }
     }
   }

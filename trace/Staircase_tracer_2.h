@@ -200,12 +200,7 @@ class Staircase_tracer_2 {
   // the real side is zero, the perturbation term of smaller index decides; in the canonical frame it is
   // |dx| s_y e_{r_y} + |dy| s_x e_{r_x}, so only the signs of the keys and which components of d are zero
   // matter. Never zero: x and y symbols have different parity.
-  static CGAL::Sign symbolic_side(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys,
-                                  Rank xr, Rank yr)
-  {
-    return symbolic_side(q, keys, xr, yr, keys.x_value(xr), keys.y_value(yr));
-  }
-  // The same with the keys' values given (read from the chain arrays: contiguous memory).
+  // The values are passed in (read from the chain arrays: contiguous memory); the ranks serve ties only.
   static CGAL::Sign symbolic_side(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys,
                                   Rank xr, Rank yr, const FT& xv, const FT& yv)
   {
