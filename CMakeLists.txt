@@ -52,11 +52,22 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(STAIRCAST_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_executable(staircast_cli apps/main.cpp apps/kernel_double.cpp apps/kernel_epick.cpp apps/kernel_epeck.cpp
-                               apps/kernel_exact.cpp apps/verify.cpp
-                               apps/robustness.cpp)
+                               apps/kernel_exact.cpp apps/verify.cpp apps/robustness.cpp
+                               apps/report/report.cpp apps/report/judge.cpp apps/report/peers.cpp apps/report/picture.cpp
+                               apps/peers/Embree_tracer.cpp)
   set_target_properties(staircast_cli PROPERTIES OUTPUT_NAME staircast)
   find_package(Threads REQUIRED)
   target_link_libraries(staircast_cli PRIVATE staircast::staircast CLI11::CLI11 Threads::Threads)
+  target_compile_definitions(staircast_cli PRIVATE STAIRCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Embree 3 is a comparison peer of `staircast report` only (Debian libembree-dev); without it the report
+  # says so and leaves its column empty.
+  find_package(embree 3 QUIET)
+  if(embree_FOUND)
+    target_link_libraries(staircast_cli PRIVATE embree)
+    set_source_files_properties(apps/peers/Embree_tracer.cpp PROPERTIES COMPILE_DEFINITIONS STAIRCAST_HAVE_EMBREE)
+  else()
+    message(STATUS "Embree 3 not found: staircast report runs without its Embree column")
+  endif()
   target_compile_options(staircast_cli PRIVATE -Wall -Wextra)
   install(TARGETS staircast_cli RUNTIME DESTINATION bin)
 endif()

@@ -6,8 +6,10 @@
 #define STAIRCAST_APPS_COMMANDS_H
 
 #include <staircast/kernel/Query_ray_2.h>
+#include <staircast/partition/Staircase_partition_2.h>
 #include <staircast/trace/Ray_hit_2.h>
 #include <staircast/trace/Scene_2.h>
+#include <staircast/validate/Arrangement_check_report.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -54,10 +56,27 @@ struct Verify_args {
 };
 int run_verify(const Verify_args& args);  // apps/verify.cpp
 
+// One quadrant's partition checked against the formulas and CGAL's Arrangement_2.
+struct Quadrant_result {
+  staircast::Partition_counters counters;
+  staircast::Arrangement_check_report report;
+  std::string error;  // Partition_error, if the build failed
+  bool consistent() const { return error.empty() && report.consistent(); }
+};
+std::vector<Quadrant_result> verify_partition(const staircast::Scene_2<double>& scene);  // apps/verify.cpp
+
 struct Robustness_args {
   std::string out_dir = "robustness";
 };
 int run_robustness(const Robustness_args& args);  // apps/robustness.cpp
+
+struct Report_args {
+  std::string out = "report";
+  std::string level = "default";          // quick | default | full
+  std::vector<std::string> real_scenes;   // the real layouts (default: scenes/real/*.csv)
+  std::string real_scenes_origin;         // where they were found, for the report's header
+};
+int run_report(const Report_args& args);  // apps/report/report.cpp
 
 template <class K> int run_trace(const Trace_args& args);
 template <class K> std::vector<Demo_row> run_demo(const Demo_input& input);

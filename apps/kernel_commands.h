@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "output_file.h"
+#include "report/measure_impl.h"
 
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
@@ -131,6 +132,11 @@ std::vector<Demo_row> run_demo(const Demo_input& in)
   template staircast::Robustness_outcome staircast::run_robustness_case<K>(const staircast::Robustness_case&,  \
                                                                             const staircast::Robustness_oracle&); \
   template int staircast_app::run_trace<K>(const staircast_app::Trace_args&);                                \
-  template std::vector<staircast_app::Demo_row> staircast_app::run_demo<K>(const staircast_app::Demo_input&);
+  template std::vector<staircast_app::Demo_row> staircast_app::run_demo<K>(const staircast_app::Demo_input&);    \
+  template staircast_app::Method_result staircast_app::measure_method<K>(                                    \
+      const std::string&, const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&,  \
+      const staircast_app::Measure_options&);                                                                 \
+  template std::pair<double, double> staircast_app::batch_throughput<K>(                                     \
+      const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);
 
 #endif

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -60,6 +61,24 @@ void write_rays(std::ostream& out, const std::vector<staircast::Query_ray_2<doub
 }
 
 bool ends_with_json(const std::string& p) { return p.size() >= 5 && p.compare(p.size() - 5, 5, ".json") == 0; }
+
+// The real layouts for the report: the given folder, else scenes/real/ below the working directory, else
+// the source tree's (the build knows where it is).
+std::string find_real_scenes(const std::string& given, std::vector<std::string>& files)
+{
+  std::vector<std::string> candidates;
+  if (!given.empty()) candidates.push_back(given);
+  else candidates = {"scenes/real", std::string(STAIRCAST_SOURCE_DIR) + "/scenes/real"};
+  for (const auto& dir : candidates) {
+    if (!std::filesystem::is_directory(dir)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".csv") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    if (!files.empty()) return dir;
+  }
+  if (!given.empty()) throw std::invalid_argument("report: no *.csv scenes in " + given);
+  return "";
+}
 
 int run_demo_command(std::size_t n, std::uint64_t seed)
 {
@@ -172,6 +191,15 @@ int main(int argc, char** argv)
   CLI::App* robustness = app.add_subcommand("robustness", "wrong answers per kernel on the robustness cases, with PGM maps");
   robustness->add_option("--out-dir", rargs.out_dir, "folder for the PGM maps (empty: none)")->capture_default_str();
 
+  Report_args report_args;
+  bool report_quick = false, report_full = false;
+  std::string report_scene_dir;
+  CLI::App* report = app.add_subcommand("report", "the paper's experiments, the formulas, accuracy and peers: Markdown + SVG");
+  report->add_option("--out", report_args.out, "output folder")->capture_default_str();
+  report->add_flag("--quick", report_quick, "a smoke run of every section (CI: a few minutes)");
+  report->add_flag("--full", report_full, "the complete run (docs/report/; about an hour)");
+  report->add_option("--scenes", report_scene_dir, "folder of real scenes (*.csv); default: scenes/real of the source tree");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -186,6 +214,12 @@ int main(int argc, char** argv)
     if (demo->parsed()) return run_demo_command(demo_n, demo_seed);
     if (verify->parsed()) return run_verify(vargs);
     if (robustness->parsed()) return run_robustness(rargs);
+    if (report->parsed()) {
+      if (report_quick && report_full) throw std::invalid_argument("report: --quick and --full exclude each other");
+      report_args.level = report_quick ? "quick" : report_full ? "full" : "default";
+      report_args.real_scenes_origin = find_real_scenes(report_scene_dir, report_args.real_scenes);
+      return run_report(report_args);
+    }
     if (generate->parsed()) {
       Output_file out(gen_out);
       if (gen_paper->parsed()) write_scene(out.stream(), staircast::generate_paper_scene(gen_n, gen_seed, gen_scale), ends_with_json(gen_out));

@@ -21,13 +21,6 @@ namespace staircast_app {
 
 namespace {
 
-struct Quadrant_result {
-  staircast::Partition_counters counters;
-  staircast::Arrangement_check_report report;
-  std::string error;  // Partition_error, if the build failed
-  bool consistent() const { return error.empty() && report.consistent(); }
-};
-
 std::string triple(std::size_t formula, std::size_t partition, std::size_t arrangement)
 {
   std::ostringstream s;
@@ -36,6 +29,23 @@ std::string triple(std::size_t formula, std::size_t partition, std::size_t arran
 }
 
 }  // namespace
+
+std::vector<Quadrant_result> verify_partition(const staircast::Scene_2<double>& scene)
+{
+  std::vector<Quadrant_result> quadrants;
+  for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) {
+    Quadrant_result r;
+    try {
+      const staircast::Staircase_partition_2<double> part(scene, q, staircast::Partition_options{true});
+      r.counters = part.counters();
+      r.report = staircast::check_with_arrangement(part);
+    } catch (const staircast::Partition_error& e) {
+      r.error = e.what();
+    }
+    quadrants.push_back(r);
+  }
+  return quadrants;
+}
 
 int run_verify(const Verify_args& args)
 {
@@ -56,18 +66,7 @@ int run_verify(const Verify_args& args)
               << "m_e form/part/arr" << std::setw(24) << "m_b form/part/arr" << std::setw(12) << "consistent" << '\n';
   bool all_consistent = true;
   for (const auto& [name, scene] : scenes) {
-    std::vector<Quadrant_result> quadrants;
-    for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) {
-      Quadrant_result r;
-      try {
-        const staircast::Staircase_partition_2<double> part(scene, q, staircast::Partition_options{true});
-        r.counters = part.counters();
-        r.report = staircast::check_with_arrangement(part);
-      } catch (const staircast::Partition_error& e) {
-        r.error = e.what();
-      }
-      quadrants.push_back(r);
-    }
+    const std::vector<Quadrant_result> quadrants = verify_partition(scene);
     bool consistent = true;
     for (const auto& q : quadrants) consistent = consistent && q.consistent();
     all_consistent = all_consistent && consistent;

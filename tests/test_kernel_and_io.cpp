@@ -287,7 +287,7 @@ TEST_CASE("exact input reads decimal and fraction literals exactly", "[io]")
 
 TEST_CASE("the real VLSI scenes load", "[io][data]")
 {
-  const std::filesystem::path dir = std::filesystem::path(staircast_test::data_dir()) / ".." / ".." / ".." / "shared" / "data";
+  const std::filesystem::path dir = staircast_test::real_scene_dir();
   std::size_t loaded = 0;
   if (std::filesystem::exists(dir))
     for (const char* name : {"asap7_aes_placed.csv", "gcd_nangate45_routed_metal2.csv", "gcd_nangate45_routed_metal3.csv"}) {
@@ -295,5 +295,5 @@ TEST_CASE("the real VLSI scenes load", "[io][data]")
       CHECK(s.size() > 700);
       ++loaded;
     }
-  if (loaded == 0) WARN("../shared/data not found beside the checkout; real scenes not loaded");
+  if (loaded == 0) FAIL("scenes/real/ not found: the real scenes are part of the repository");
 }

@@ -15,6 +15,7 @@
 namespace staircast_test {
 
 std::string data_dir() { return STAIRCAST_TEST_DATA_DIR; }
+std::string real_scene_dir() { return (std::filesystem::path(data_dir()) / ".." / ".." / "scenes" / "real").string(); }
 
 std::string& selected_fixture()
 {

@@ -224,9 +224,9 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
 
 TEST_CASE("the real VLSI scenes give consistent partitions in all quadrants", "[partition][data]")
 {
-  const std::filesystem::path dir = std::filesystem::path(staircast_test::data_dir()) / ".." / ".." / ".." / "shared" / "data";
+  const std::filesystem::path dir = staircast_test::real_scene_dir();
   if (!std::filesystem::exists(dir)) {
-    WARN("../shared/data not found; skipped");
+    FAIL("scenes/real/ not found: the real scenes are part of the repository");
     return;
   }
   for (const char* name : {"gcd_nangate45_routed_metal2.csv", "gcd_nangate45_routed_metal3.csv", "asap7_aes_placed.csv"}) {

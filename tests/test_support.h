@@ -10,6 +10,8 @@ namespace staircast_test {
 
 // The folder of tests/data (set by CMake) and the fixture chosen with --fixture NAME (empty: all of them).
 std::string data_dir();
+// The real VLSI scenes of the repository (scenes/real/).
+std::string real_scene_dir();
 std::string& selected_fixture();
 // Paths of the degenerate fixtures to run: the selected one, or every tests/data/degenerate/*.json, sorted.
 std::vector<std::string> fixture_paths();

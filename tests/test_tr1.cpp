@@ -1,6 +1,6 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// TR1 on the real VLSI scenes (../shared/data/) against TR2, with the rays that stress them: aimed exactly at
+// TR1 on the real VLSI scenes (scenes/real/, copied from ../shared/data/) against TR2, with the rays that stress them: aimed exactly at
 // cell corners, grazing every row boundary, axis-parallel, from origins on sides, at corners, inside cells and
 // outside the box; both modes; under epick, epeck and exact. Plus: batches equal one-by-one tracing, lazy
 // quadrants, and both point-location schemes.
@@ -22,7 +22,7 @@ using namespace staircast;
 
 namespace {
 
-std::filesystem::path shared_data() { return std::filesystem::path(staircast_test::data_dir()) / ".." / ".." / ".." / "shared" / "data"; }
+std::filesystem::path real_scene_dir_path() { return staircast_test::real_scene_dir(); }
 
 // Degenerate rays for a scene with integer coordinates (all differences below are exact in doubles).
 std::vector<Query_ray_2<double>> stress_rays(const Scene_2<double>& s, std::size_t per_kind, std::uint64_t seed)
@@ -102,15 +102,15 @@ void compare_on_scene(const Scene_2<double>& scene0, const std::vector<Query_ray
 
 TEST_CASE("TR1 equals TR2 on the real VLSI scenes with degenerate rays", "[tr1][data]")
 {
-  if (!std::filesystem::exists(shared_data())) {
-    WARN("../shared/data not found; skipped");
+  if (!std::filesystem::exists(real_scene_dir_path())) {
+    FAIL("scenes/real/ not found: the real scenes are part of the repository");
     return;
   }
   using Oracle = Brute_force_tracer_2<Ray_shooting_traits_2<Kernel_epick>>;  // exact decisions (unit.oracle)
   std::size_t total = 0;
   for (const char* name : {"asap7_aes_placed.csv", "gcd_nangate45_routed_metal2.csv", "gcd_nangate45_routed_metal3.csv"}) {
     INFO(name);
-    const Scene_2<double> scene = read_scene<double>((shared_data() / name).string());
+    const Scene_2<double> scene = read_scene<double>((real_scene_dir_path() / name).string());
     const auto rays = stress_rays(scene, 150, 17);
     const Oracle tr2(scene);
     std::vector<Ray_hit_2<double>> closed, excl;

@@ -21,9 +21,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <atomic>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -41,6 +42,14 @@ struct Trace_statistics {
 enum class Point_location : std::uint8_t {
   anchor_grid,  // walk from the nearest anchor up-left of the origin (default; O(1) regions expected)
   line_walk     // walk the ray's line from the box boundary (no extra structure; O(sqrt n) regions)
+};
+
+// Wall-clock seconds spent building (for benchmarks and reports); zero for what was not built.
+struct Build_statistics {
+  double stabbing = 0;           // the stabbing grid for the t = 0 answers (constructor)
+  double keys = 0;               // the one sort of the keys, shared by all quadrants
+  double partition[4] = {};      // per quadrant (Quadrant_2::index()): keys by reflection, AL1, AL2, Mf/Ms/Mt
+  double location[4] = {};       // per quadrant: the anchor grid of point location
 };
 
 struct Tracer_options {
@@ -65,7 +74,8 @@ class Staircase_tracer_2 {
   // O(n log n) for the stabbing grid; each quadrant's partition is built when a ray of that quadrant first
   // arrives (O(n log n + n1) each).
   explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits(), Tracer_options options = Tracer_options())
-      : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options), stabbing_(*scene_),
+      : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options),
+        stabbing_(timed(stabbing_seconds_, [&] { return Stabbing_grid_2<FT>(*scene_); })),
         slots_(std::make_unique<std::array<Slot, 4>>()), key_slot_(std::make_unique<Key_slot>())
   {
   }
@@ -93,6 +103,18 @@ class Staircase_tracer_2 {
     return structure(q).partition;
   }
   std::size_t bytes(Quadrant_2 q) const { return structure(q).partition.bytes() + structure(q).anchors.bytes(); }
+  // Build times so far. Read it after the builds it reports on have finished.
+  Build_statistics build_statistics() const
+  {
+    Build_statistics b;
+    b.stabbing = stabbing_seconds_;
+    b.keys = key_slot_->seconds;
+    for (std::size_t i = 0; i < 4; ++i) {
+      b.partition[i] = (*slots_)[i].partition_seconds;
+      b.location[i] = (*slots_)[i].location_seconds;
+    }
+    return b;
+  }
   // Whether a quadrant's structure exists (informational: not synchronised with a build in progress).
   bool is_built(Quadrant_2 q) const { return (*slots_)[static_cast<std::size_t>(q.index())].partition != nullptr; }
 
@@ -171,16 +193,20 @@ class Staircase_tracer_2 {
     std::once_flag once;
     std::unique_ptr<Structure> structure;
     const Partition* partition = nullptr;
+    double partition_seconds = 0, location_seconds = 0;
   };
 
   // The keys of quadrant x+y-, sorted once (O(n log n)); the other quadrants derive theirs in O(n).
   struct Key_slot {
     std::once_flag once;
     std::unique_ptr<typename Partition::Keys> keys;
+    double seconds = 0;
   };
   const typename Partition::Keys& base_keys() const
   {
-    std::call_once(key_slot_->once, [&] { key_slot_->keys = std::make_unique<typename Partition::Keys>(*scene_, Quadrant_2(false, false)); });
+    std::call_once(key_slot_->once, [&] {
+      key_slot_->keys = timed(key_slot_->seconds, [&] { return std::make_unique<typename Partition::Keys>(*scene_, Quadrant_2(false, false)); });
+    });
     return *key_slot_->keys;
   }
 
@@ -188,12 +214,23 @@ class Staircase_tracer_2 {
   {
     Slot& slot = (*slots_)[static_cast<std::size_t>(q.index())];
     std::call_once(slot.once, [&] {
-      auto st = std::unique_ptr<Structure>(new Structure{Partition(*scene_, base_keys(), q), Anchor_grid()});
-      if (options_.location == Point_location::anchor_grid) build_anchors(*st, q);
+      const auto& keys = base_keys();
+      auto st = timed(slot.partition_seconds, [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q), Anchor_grid()}); });
+      if (options_.location == Point_location::anchor_grid)
+        timed(slot.location_seconds, [&] { build_anchors(*st, q); return 0; });
       slot.partition = &st->partition;
       slot.structure = std::move(st);
     });
     return *slot.structure;
+  }
+
+  template <class F>
+  static auto timed(double& seconds, F f)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    auto result = f();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
   }
 
   // Side of the partition vertex (x rank, y rank) with the symbolic rule (ALGORITHM.md section 13): when
@@ -416,6 +453,7 @@ class Staircase_tracer_2 {
   }
 
   std::unique_ptr<Scene> scene_;  // on the heap: the structures' addresses survive moving the tracer
+  double stabbing_seconds_ = 0;   // declared before stabbing_: set while stabbing_ is constructed
   Traits traits_;
   Tracer_options options_;
   Units units_;

@@ -6,6 +6,7 @@
 #define STAIRCAST_VALIDATE_ARRANGEMENT_CHECK_2_H
 
 #include <staircast/partition/Staircase_partition_2.h>
+#include <staircast/validate/Arrangement_check_report.h>
 
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
@@ -19,16 +20,6 @@
 #include <vector>
 
 namespace staircast {
-
-struct Arrangement_check_report {
-  std::size_t arr_vertices = 0, arr_edges = 0, arr_faces = 0;  // faces: bounded ones
-  bool counts_match = false;     // formulas == partition == arrangement, for m_p, m_e, m_b
-  bool faces_match = false;      // every region is exactly one face with the same boundary, and vice versa
-  bool sides_match = false;      // below/above of every edge agree with the faces on its two sides
-  std::vector<std::string> problems;  // the first few, for the user
-
-  bool consistent() const { return counts_match && faces_match && sides_match; }
-};
 
 // Inserts the partition's edges, in rank coordinates, into an Arrangement_2 and compares. O((m_e) log m_e).
 template <class FT>

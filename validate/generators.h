@@ -118,6 +118,13 @@ inline Scene_2<double> generate_nested_scene(std::size_t n, std::int64_t size, s
   return Scene_2<double>(std::move(rects), Rectangle_2<double>{0.0, 0.0, double(size), double(size)});
 }
 
+// The dense workload: the paper's generator with sides U(0, 0.5/sqrt(n)), so that about a sixteenth of the
+// box is covered whatever n, and a ray hits after a distance of about 1/sqrt(n).
+inline Scene_2<double> generate_dense_scene(std::size_t n, std::uint64_t seed)
+{
+  return generate_paper_scene(n, seed, 0.5 * std::sqrt(static_cast<double>(n)));
+}
+
 enum class Ray_quadrants { canonical, all };
 
 // The paper's rays: origins at the centres of a grid x grid cell array over the box, directions with
@@ -161,6 +168,45 @@ inline std::vector<Query_ray_2<double>> generate_grid_rays(std::int64_t size, st
     if (dx == 0 && dy == 0) continue;
     rays.emplace_back(ox, oy, dx, dy);
   }
+  return rays;
+}
+
+// Rays for scenes on an integer grid (the real layouts): origins at the integer points nearest a grid x grid
+// array of cell centres over the box; in turn aimed exactly at a corner of a random rectangle, axis-parallel,
+// and in a random integer direction. On integer scenes every corner-aimed ray passes exactly through its
+// corner (the differences are exact in double up to 2^53).
+inline std::vector<Query_ray_2<double>> generate_corner_rays(const Scene_2<double>& scene, std::size_t grid, std::uint64_t seed)
+{
+  Random_source rng(seed);
+  std::vector<Query_ray_2<double>> rays;
+  const auto& box = scene.box();
+  const double w = box.xmax - box.xmin, h = box.ymax - box.ymin;
+  for (std::size_t j = 0; j < grid; ++j)
+    for (std::size_t i = 0; i < grid; ++i) {
+      const double ox = std::round(box.xmin + (static_cast<double>(i) + 0.5) / static_cast<double>(grid) * w);
+      const double oy = std::round(box.ymin + (static_cast<double>(j) + 0.5) / static_cast<double>(grid) * h);
+      double dx = 0, dy = 0;
+      switch ((i + j * grid) % 3) {
+        case 0:
+          if (scene.size() > 0) {
+            const auto& r = scene.rectangle(static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(scene.size()) - 1)));
+            dx = (rng.chance(0.5) ? r.xmin : r.xmax) - ox;
+            dy = (rng.chance(0.5) ? r.ymin : r.ymax) - oy;
+          }
+          break;
+        case 1: {
+          const std::int64_t k = rng.integer(0, 3);
+          dx = k == 0 ? 1 : k == 1 ? -1 : 0;
+          dy = k == 2 ? 1 : k == 3 ? -1 : 0;
+          break;
+        }
+        default:
+          dx = double(rng.integer(-5, 5));
+          dy = double(rng.integer(-5, 5));
+      }
+      if (dx == 0 && dy == 0) dx = 1;
+      rays.emplace_back(ox, oy, dx, dy);
+    }
   return rays;
 }
 

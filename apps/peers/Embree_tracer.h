@@ -1,0 +1,36 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Intel Embree 3 (Debian's libembree-dev) as the float speed reference. Each rectangle's four sides become
+// four quads standing in the plane z = 0 (from z = -1 to z = 1); a ray travels in z = 0. Embree works in
+// single precision: coordinates and directions are rounded to float, and its watertight quad test decides
+// in float. Compiled in apps/peers/Embree_tracer.cpp only (the Embree headers stay out of the rest).
+#ifndef STAIRCAST_APPS_PEERS_EMBREE_TRACER_H
+#define STAIRCAST_APPS_PEERS_EMBREE_TRACER_H
+
+#include "Peer_hit.h"
+
+#include <cstddef>
+#include <memory>
+
+namespace staircast_peers {
+
+class Embree_tracer {
+ public:
+  explicit Embree_tracer(const staircast::Scene_2<double>& scene);
+  ~Embree_tracer();
+  Embree_tracer(const Embree_tracer&) = delete;
+  Embree_tracer& operator=(const Embree_tracer&) = delete;
+
+  static const char* name() { return "embree3"; }
+  static bool available();  // false when staircast was built without Embree
+  std::size_t bytes() const;  // Embree's own count of what it allocated (its memory monitor)
+  Peer_hit first_hit(const staircast::Query_ray_2<double>& ray) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace staircast_peers
+
+#endif
