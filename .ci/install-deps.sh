@@ -7,6 +7,8 @@ packages=(
   nlohmann-json3-dev           # scene files (SAX parser: line numbers and exact literals)
   libcli11-dev                 # command-line arguments
   catch2                       # the test suite
+  gnuplot-nox                  # the report's figures (SVG)
+  libembree-dev                # Intel Embree 3: a comparison peer in the report
 )
 # --fuzz: also clang-14 with its libFuzzer runtime (CI's fuzzing step).
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
