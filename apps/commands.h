@@ -78,6 +78,41 @@ struct Report_args {
 };
 int run_report(const Report_args& args);  // apps/report/report.cpp
 
+struct Simulate_args {
+  std::string scene, kernel = "epeck", method = "tr1", out, svg;
+  bool compare = false;     // also under the exact kernel: where the path leaves the exact one
+  bool exact_input = false;
+};
+// One path event, kernel-independent: the point rounded (for files and pictures) and exactly (as a
+// fraction in lowest terms, so that equal strings mean equal numbers).
+struct Sim_event {
+  long long rect = -1;
+  staircast::Hit_feature feature = staircast::Hit_feature::exit;
+  double x = 0, y = 0;
+  std::string x_exact, y_exact;
+  bool exact = false;
+  unsigned lit = 0;
+};
+struct Sim_path {
+  std::vector<Sim_event> events;
+  std::string end;
+};
+struct Sim_result {
+  std::vector<Sim_path> paths;
+  std::size_t queries = 0, shadow_queries = 0, refractions = 0;
+  double seconds = 0;  // simulation only, the structures built on the way included
+  bool exact_kernel = false;
+};
+template <class K> Sim_result simulate_scene(const Simulate_args& args);
+int run_simulate(const Simulate_args& args);  // apps/simulate.cpp
+Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& args);
+// Where a path leaves the exact one: the first event whose point differs, and the first whose rectangle or
+// feature differs (or the path ends differently); -1: never.
+struct Path_divergence {
+  long long first_inexact = -1, first_divergent = -1;
+};
+Path_divergence divergence(const Sim_path& path, const Sim_path& exact);
+
 template <class K> int run_trace(const Trace_args& args);
 template <class K> std::vector<Demo_row> run_demo(const Demo_input& input);
 

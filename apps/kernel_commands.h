@@ -13,6 +13,7 @@
 #include <staircast/kernel/number_io.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/scene_io.h>
 #include <staircast/validate/robustness.h>
@@ -126,6 +127,43 @@ std::vector<Demo_row> run_demo(const Demo_input& in)
   return rows;
 }
 
+template <class Simulator, class Scene>
+Sim_result simulate_with(const Scene& scene)
+{
+  Sim_result out;
+  out.exact_kernel = Simulator::Traits::has_exact_constructions;
+  staircast::Simulation_statistics stats;
+  const auto start = std::chrono::steady_clock::now();
+  const Simulator sim(scene);
+  const auto paths = sim.simulate(&stats);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.queries = stats.queries;
+  out.shadow_queries = stats.shadow_queries;
+  out.refractions = stats.refractions;
+  for (const auto& p : paths) {
+    Sim_path sp;
+    sp.end = staircast::to_string(p.end);
+    for (const auto& e : p.events)
+      sp.events.push_back(Sim_event{e.rect == staircast::Ray_hit_2<typename Simulator::FT>::no_rectangle ? -1LL : static_cast<long long>(e.rect),
+                                    e.feature, staircast::nearest_double(e.x), staircast::nearest_double(e.y),
+                                    staircast::exact_fraction(e.x), staircast::exact_fraction(e.y), e.exact, e.lit});
+    out.paths.push_back(std::move(sp));
+  }
+  return out;
+}
+
+template <class K>
+Sim_result simulate_scene(const Simulate_args& a)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  const auto reading = a.exact_input ? staircast::Number_reading::exact : staircast::Number_reading::nearest_double;
+  const staircast::Optical_scene_2<FT> scene = staircast::read_optical_scene<FT>(a.scene, reading);
+  if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene);
+  if (a.method != "tr1") throw std::invalid_argument("simulate: method must be tr1 or tr2");
+  return simulate_with<staircast::Simulator_2<Traits>>(scene);
+}
+
 }  // namespace staircast_app
 
 #define STAIRCAST_INSTANTIATE_COMMANDS(K)                                                                   \
@@ -137,6 +175,7 @@ std::vector<Demo_row> run_demo(const Demo_input& in)
       const std::string&, const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&,  \
       const staircast_app::Measure_options&);                                                                 \
   template std::pair<double, double> staircast_app::batch_throughput<K>(                                     \
-      const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);
+      const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);          \
+  template staircast_app::Sim_result staircast_app::simulate_scene<K>(const staircast_app::Simulate_args&);
 
 #endif

@@ -191,6 +191,20 @@ int main(int argc, char** argv)
   CLI::App* robustness = app.add_subcommand("robustness", "wrong answers per kernel on the robustness cases, with PGM maps");
   robustness->add_option("--out-dir", rargs.out_dir, "folder for the PGM maps (empty: none)")->capture_default_str();
 
+  Simulate_args sargs;
+  CLI::App* simulate = app.add_subcommand("simulate", "paths through a scene with materials, emitters and lights (docs/simulate.md)");
+  simulate->add_option("scene", sargs.scene, "scene JSON with materials, emitters, lights")->required();
+  simulate->add_option("--kernel", sargs.kernel, "double|epick|epeck|exact")
+      ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
+      ->capture_default_str();
+  simulate->add_option("--method", sargs.method, "tr1 | tr2 (the brute-force tracer, for checking)")
+      ->check(CLI::IsMember({"tr1", "tr2"}))
+      ->capture_default_str();
+  simulate->add_option("--out", sargs.out, "PATHS.csv (default: stdout, the summary then goes to stderr)");
+  simulate->add_option("--svg", sargs.svg, "picture of the scene and the paths");
+  simulate->add_flag("--compare", sargs.compare, "also under the exact kernel: the bounce where each path leaves the exact one");
+  simulate->add_flag("--exact-input", sargs.exact_input, "read decimal and p/q literals exactly (epeck, exact)");
+
   Report_args report_args;
   bool report_quick = false, report_full = false;
   std::string report_scene_dir;
@@ -214,6 +228,7 @@ int main(int argc, char** argv)
     if (demo->parsed()) return run_demo_command(demo_n, demo_seed);
     if (verify->parsed()) return run_verify(vargs);
     if (robustness->parsed()) return run_robustness(rargs);
+    if (simulate->parsed()) return run_simulate(sargs);
     if (report->parsed()) {
       if (report_quick && report_full) throw std::invalid_argument("report: --quick and --full exclude each other");
       report_args.level = report_quick ? "quick" : report_full ? "full" : "default";

@@ -1,0 +1,146 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// `staircast simulate` (docs/simulate.md): paths through a scene with materials, as CSV, a summary, an SVG,
+// and with --compare the bounce where each path leaves the exact one.
+#include "commands.h"
+#include "output_file.h"
+
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_io.h>
+#include <staircast/trace/Optical_scene_2.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace staircast_app {
+
+extern template Sim_result simulate_scene<staircast::Kernel_double>(const Simulate_args&);
+extern template Sim_result simulate_scene<staircast::Kernel_epick>(const Simulate_args&);
+extern template Sim_result simulate_scene<staircast::Kernel_epeck>(const Simulate_args&);
+extern template Sim_result simulate_scene<staircast::Kernel_exact>(const Simulate_args&);
+
+Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& a)
+{
+  if (kernel == "double") return simulate_scene<staircast::Kernel_double>(a);
+  if (kernel == "epick") return simulate_scene<staircast::Kernel_epick>(a);
+  if (kernel == "epeck") return simulate_scene<staircast::Kernel_epeck>(a);
+  if (kernel == "exact") return simulate_scene<staircast::Kernel_exact>(a);
+  throw std::invalid_argument("unknown kernel '" + kernel + "'");
+}
+
+Path_divergence divergence(const Sim_path& p, const Sim_path& exact)
+{
+  Path_divergence d;
+  const std::size_t n = std::min(p.events.size(), exact.events.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Sim_event& a = p.events[i];
+    const Sim_event& b = exact.events[i];
+    if (d.first_inexact < 0 && (a.x_exact != b.x_exact || a.y_exact != b.y_exact)) d.first_inexact = static_cast<long long>(i);
+    if (a.rect != b.rect || a.feature != b.feature) {
+      d.first_divergent = static_cast<long long>(i);
+      return d;
+    }
+  }
+  if (p.events.size() != exact.events.size() || p.end != exact.end) d.first_divergent = static_cast<long long>(n);
+  return d;
+}
+
+namespace {
+
+std::string material_colour(staircast::Material_type t)
+{
+  switch (t) {
+    case staircast::Material_type::absorber: return "#6b6b6b";
+    case staircast::Material_type::mirror: return "#5aa0e6";
+    case staircast::Material_type::glass: return "#9be3c8";
+  }
+  return "#000";
+}
+
+void write_svg(const std::string& path, const staircast::Optical_scene_2<double>& scene, const Sim_result& r)
+{
+  const auto& box = scene.geometry.box();
+  const double w = box.xmax - box.xmin, h = box.ymax - box.ymin;
+  const double scale = 760.0 / std::max(w > 0 ? w : 1.0, h > 0 ? h : 1.0);
+  const auto X = [&](double x) { return 20 + (x - box.xmin) * scale; };
+  const auto Y = [&](double y) { return 20 + (box.ymax - y) * scale; };
+  Output_file file(path);
+  std::ostream& out = file.stream();
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << X(box.xmax) + 20 << "' height='" << Y(box.ymin) + 20
+      << "'>\n<rect width='100%' height='100%' fill='white'/>\n<rect x='" << X(box.xmin) << "' y='" << Y(box.ymax) << "' width='"
+      << w * scale << "' height='" << h * scale << "' fill='none' stroke='#bbb'/>\n";
+  for (std::size_t i = 0; i < scene.geometry.size(); ++i) {
+    const auto& q = scene.geometry.rectangle(i);
+    out << "<rect x='" << X(q.xmin) << "' y='" << Y(q.ymax) << "' width='" << std::max(0.5, (q.xmax - q.xmin) * scale) << "' height='"
+        << std::max(0.5, (q.ymax - q.ymin) * scale) << "' fill='" << material_colour(scene.material(i).type) << "' stroke='#333' stroke-width='0.5'/>\n";
+  }
+  const auto rays = scene.emitted_rays();
+  for (std::size_t k = 0; k < r.paths.size(); ++k) {
+    out << "<polyline fill='none' stroke='#d62728' stroke-width='0.8' stroke-opacity='0.8' points='" << X(rays[k].ox) << ',' << Y(rays[k].oy);
+    for (const auto& e : r.paths[k].events) out << ' ' << X(e.x) << ',' << Y(e.y);
+    out << "'/>\n";
+  }
+  if (!scene.lights.empty())
+    for (const auto& p : r.paths)
+      for (const auto& e : p.events)
+        if (e.rect >= 0 && e.feature != staircast::Hit_feature::inside)
+          out << "<circle cx='" << X(e.x) << "' cy='" << Y(e.y) << "' r='2.2' fill='" << (e.lit ? "#2ca02c" : "#999") << "'/>\n";
+  for (const auto& l : scene.lights)
+    out << "<circle cx='" << X(l.x) << "' cy='" << Y(l.y) << "' r='6' fill='#ffd700' stroke='#a80'/>\n";
+  out << "</svg>\n";
+  file.commit();
+}
+
+}  // namespace
+
+int run_simulate(const Simulate_args& a)
+{
+  const Sim_result r = simulate_by_kernel(a.kernel, a);
+  Sim_result reference;
+  if (a.compare) reference = simulate_by_kernel("exact", a);
+
+  // Every output is produced in memory first: a failure leaves no partial file.
+  if (!a.svg.empty()) write_svg(a.svg, staircast::read_optical_scene<double>(a.scene), r);
+  Output_file out(a.out);
+  std::ostream& csv = out.stream();
+  csv << "ray,bounce,rect,feature,x,y" << (r.exact_kernel ? ",x_exact,y_exact" : "") << '\n';
+  for (std::size_t k = 0; k < r.paths.size(); ++k)
+    for (std::size_t b = 0; b < r.paths[k].events.size(); ++b) {
+      const Sim_event& e = r.paths[k].events[b];
+      csv << k << ',' << b << ',' << e.rect << ',' << staircast::to_string(e.feature) << ',' << staircast::shortest_decimal(e.x) << ','
+          << staircast::shortest_decimal(e.y);
+      if (r.exact_kernel) csv << ',' << e.x_exact << ',' << e.y_exact;
+      csv << '\n';
+    }
+  if (!a.out.empty()) out.commit();
+
+  std::ostream& summary = a.out.empty() ? std::cerr : std::cout;
+  summary << "staircast simulate: " << r.paths.size() << " emitted rays, kernel " << a.kernel << ", method " << a.method << "; "
+          << r.queries << " first-hit queries, " << r.shadow_queries << " shadow queries, " << r.refractions << " refractions, "
+          << std::fixed << std::setprecision(3) << r.seconds * 1e3 << " ms\n";
+  summary << std::left << std::setw(6) << "ray" << std::right << std::setw(9) << "events" << std::setw(11) << "end" << std::setw(6) << "lit";
+  if (a.compare) summary << std::setw(15) << "first_inexact" << std::setw(17) << "first_divergent";
+  summary << '\n';
+  const std::size_t shown = std::min<std::size_t>(r.paths.size(), 40);
+  for (std::size_t k = 0; k < r.paths.size(); ++k) {
+    if (k >= shown && !a.compare) break;
+    const Sim_path& p = r.paths[k];
+    unsigned lit = 0;
+    for (const auto& e : p.events) lit += e.lit > 0;
+    if (k < shown) {
+      summary << std::left << std::setw(6) << k << std::right << std::setw(9) << p.events.size() << std::setw(11) << p.end << std::setw(6) << lit;
+      if (a.compare) {
+        const Path_divergence d = divergence(p, reference.paths.at(k));
+        summary << std::setw(15) << (d.first_inexact < 0 ? std::string("never") : std::to_string(d.first_inexact)) << std::setw(17)
+                << (d.first_divergent < 0 ? std::string("never") : std::to_string(d.first_divergent));
+      }
+      summary << '\n';
+    }
+  }
+  if (r.paths.size() > shown) summary << "(" << r.paths.size() - shown << " more rays in the CSV)\n";
+  return 0;
+}
+
+}  // namespace staircast_app

@@ -1,0 +1,212 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A scene with materials, emitters and lights (docs/simulate.md), read from the scene JSON with the same
+// FILE:LINE errors as every other reader.
+#ifndef STAIRCAST_TRACE_OPTICAL_SCENE_2_H
+#define STAIRCAST_TRACE_OPTICAL_SCENE_2_H
+
+#include <staircast/trace/scene_io.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace staircast {
+
+enum class Material_type : std::uint8_t { absorber, mirror, glass };
+
+template <class FT>
+struct Material_2 {
+  std::string name;
+  Material_type type = Material_type::absorber;
+  FT ior = FT(1);  // glass only
+};
+
+template <class FT>
+struct Emitter_2 {
+  Query_ray_2<FT> ray;  // for a fan: the origin, direction unused
+  std::size_t fan_count = 0;  // 0: a single ray
+};
+
+template <class FT>
+struct Light_2 {
+  FT x, y;
+};
+
+template <class FT>
+struct Optical_scene_2 {
+  Scene_2<FT> geometry;
+  std::vector<Material_2<FT>> materials;   // [0] absorber, [1] mirror, [2] glass, then the file's own
+  std::vector<std::size_t> material_of;    // per rectangle, an index into materials
+  std::vector<Emitter_2<FT>> emitters;
+  std::vector<Light_2<FT>> lights;
+  int max_depth = 16;
+
+  const Material_2<FT>& material(std::size_t rect) const { return materials[material_of[rect]]; }
+  bool uses(Material_type t) const
+  {
+    for (std::size_t m : material_of)
+      if (materials[m].type == t) return true;
+    return false;
+  }
+  // The emitted rays in order: a fan expands into its rays.
+  std::vector<Query_ray_2<FT>> emitted_rays() const
+  {
+    std::vector<Query_ray_2<FT>> rays;
+    for (const auto& e : emitters) {
+      if (e.fan_count == 0) {
+        rays.push_back(e.ray);
+        continue;
+      }
+      for (std::size_t k = 0; k < e.fan_count; ++k) {
+        const double a = 2 * M_PI * static_cast<double>(k) / static_cast<double>(e.fan_count);
+        double dx = std::cos(a), dy = std::sin(a);
+        if (std::fabs(dx) < 1e-15) dx = 0;  // exact axis directions where the angle is a right angle
+        if (std::fabs(dy) < 1e-15) dy = 0;
+        rays.emplace_back(e.ray.ox, e.ray.oy, FT(dx), FT(dy));
+      }
+    }
+    return rays;
+  }
+};
+
+namespace internal {
+
+inline void check_keys(const std::string& path, const Json_value& object, std::initializer_list<const char*> allowed, const std::string& what)
+{
+  for (const auto& m : object.members) {
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || m.first == a;
+    if (!ok) throw Input_error(path, m.second.line, what + ": unknown key '" + m.first + "'");
+  }
+}
+
+inline const Json_value& required(const std::string& path, const Json_value& object, const char* key, const std::string& what)
+{
+  const Json_value* v = object.find(key);
+  if (!v) throw Input_error(path, object.line, what + ": missing key '" + key + "'");
+  return *v;
+}
+
+inline long long json_integer(const std::string& path, const Json_value& v, const std::string& what)
+{
+  double d = 0;
+  if (v.type != Json_value::Type::number || parse_double(v.text, d) || !std::isfinite(d) || d != std::floor(d) || std::fabs(d) > 1e15)
+    throw Input_error(path, v.line, what + " must be an integer");
+  return static_cast<long long>(d);
+}
+
+}  // namespace internal
+
+template <class FT>
+Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading reading = Number_reading::nearest_double)
+{
+  using internal::Json_value;
+  using T = Json_value::Type;
+  Optical_scene_2<FT> s;
+  s.geometry = read_scene<FT>(path, reading);  // rectangles and box, with their own checks
+  if (!internal::ends_with(path, ".json")) {
+    s.materials = {{"absorber", Material_type::absorber, FT(1)}};
+    s.material_of.assign(s.geometry.size(), 0);
+    return s;
+  }
+  const Json_value root = internal::parse_json_with_lines(internal::read_whole_file(path));
+  s.materials = {{"absorber", Material_type::absorber, FT(1)}, {"mirror", Material_type::mirror, FT(1)},
+                 {"glass", Material_type::glass, FT(3) / FT(2)}};
+  std::map<std::string, std::size_t> by_name = {{"absorber", 0}, {"mirror", 1}, {"glass", 2}};
+  if (const Json_value* mats = root.find("materials")) {
+    if (mats->type != T::object) throw Input_error(path, mats->line, "'materials' must be an object of named materials");
+    for (const auto& [name, m] : mats->members) {
+      const std::string what = "material '" + name + "'";
+      if (by_name.count(name)) throw Input_error(path, m.line, what + " is defined twice or redefines a built-in one");
+      if (m.type != T::object) throw Input_error(path, m.line, what + " must be an object");
+      internal::check_keys(path, m, {"type", "ior"}, what);
+      const Json_value& type = internal::required(path, m, "type", what);
+      Material_2<FT> mat{name, Material_type::absorber, FT(1)};
+      if (type.type != T::string) throw Input_error(path, type.line, what + ": 'type' must be a string");
+      if (type.text == "absorber") mat.type = Material_type::absorber;
+      else if (type.text == "mirror") mat.type = Material_type::mirror;
+      else if (type.text == "glass") mat.type = Material_type::glass;
+      else throw Input_error(path, type.line, what + ": unknown type '" + type.text + "' (absorber, mirror or glass)");
+      const Json_value* ior = m.find("ior");
+      if (mat.type == Material_type::glass) {
+        if (!ior) throw Input_error(path, m.line, what + ": glass needs 'ior'");
+        double d = 0;
+        if (ior->type != T::number || parse_double(ior->text, d) || !std::isfinite(d) || !(d > 0))
+          throw Input_error(path, ior->line, what + ": 'ior' must be a finite number > 0");
+        if (auto err = internal::parse_number(ior->text, reading, mat.ior)) throw Input_error(path, ior->line, what + ": " + *err);
+      } else if (ior) {
+        throw Input_error(path, ior->line, what + ": 'ior' is for glass only");
+      }
+      by_name[name] = s.materials.size();
+      s.materials.push_back(mat);
+    }
+  }
+  const Json_value& list = *root.find("rectangles");  // read_scene checked it
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const Json_value& item = list.items[i];
+    std::size_t m = 0;
+    if (item.type == T::object) {
+      const std::string what = "rectangle " + std::to_string(i);
+      internal::check_keys(path, item, {"box", "material"}, what);
+      if (const Json_value* mat = item.find("material")) {
+        if (mat->type != T::string) throw Input_error(path, mat->line, what + ": 'material' must be a string");
+        const auto it = by_name.find(mat->text);
+        if (it == by_name.end()) throw Input_error(path, mat->line, what + ": unknown material '" + mat->text + "'");
+        m = it->second;
+      }
+    }
+    s.material_of.push_back(m);
+  }
+  if (const Json_value* ems = root.find("emitters")) {
+    if (ems->type != T::array) throw Input_error(path, ems->line, "'emitters' must be an array");
+    for (std::size_t i = 0; i < ems->items.size(); ++i) {
+      const Json_value& e = ems->items[i];
+      const std::string what = "emitter " + std::to_string(i);
+      if (e.type != T::object) throw Input_error(path, e.line, what + " must be an object");
+      const Json_value& type = internal::required(path, e, "type", what);
+      if (type.type != T::string || (type.text != "ray" && type.text != "fan"))
+        throw Input_error(path, type.line, what + ": 'type' must be \"ray\" or \"fan\"");
+      Emitter_2<FT> em;
+      const auto origin = internal::json_numbers<FT>(path, internal::required(path, e, "origin", what), 2, reading, what + " origin");
+      if (type.text == "ray") {
+        internal::check_keys(path, e, {"type", "origin", "direction"}, what);
+        const Json_value& dv = internal::required(path, e, "direction", what);
+        const auto d = internal::json_numbers<FT>(path, dv, 2, reading, what + " direction");
+        em.ray = Query_ray_2<FT>(origin[0], origin[1], d[0], d[1]);
+        if (em.ray.has_zero_direction()) throw Input_error(path, dv.line, what + ": zero direction");
+      } else {
+        internal::check_keys(path, e, {"type", "origin", "count"}, what);
+        const Json_value& cv = internal::required(path, e, "count", what);
+        const long long c = internal::json_integer(path, cv, what + " count");
+        if (c < 1 || c > 10000000) throw Input_error(path, cv.line, what + ": count must be between 1 and 10^7");
+        em.ray = Query_ray_2<FT>(origin[0], origin[1], FT(1), FT(0));
+        em.fan_count = static_cast<std::size_t>(c);
+      }
+      s.emitters.push_back(em);
+    }
+  }
+  if (const Json_value* ls = root.find("lights")) {
+    if (ls->type != T::array) throw Input_error(path, ls->line, "'lights' must be an array");
+    for (std::size_t i = 0; i < ls->items.size(); ++i) {
+      const Json_value& l = ls->items[i];
+      const std::string what = "light " + std::to_string(i);
+      if (l.type != T::object) throw Input_error(path, l.line, what + " must be an object");
+      internal::check_keys(path, l, {"position"}, what);
+      const auto p = internal::json_numbers<FT>(path, internal::required(path, l, "position", what), 2, reading, what + " position");
+      s.lights.push_back({p[0], p[1]});
+    }
+  }
+  if (const Json_value* md = root.find("max_depth")) {
+    const long long d = internal::json_integer(path, *md, "'max_depth'");
+    if (d < 0 || d > 100000000) throw Input_error(path, md->line, "'max_depth' must be between 0 and 10^8");
+    s.max_depth = static_cast<int>(d);
+  }
+  return s;
+}
+
+}  // namespace staircast
+
+#endif
