@@ -59,15 +59,14 @@ std::string material_colour(staircast::Material_type t)
   return "#000";
 }
 
-void write_svg(const std::string& path, const staircast::Optical_scene_2<double>& scene, const Sim_result& r)
+std::string svg_picture(const staircast::Optical_scene_2<double>& scene, const Sim_result& r)
 {
   const auto& box = scene.geometry.box();
   const double w = box.xmax - box.xmin, h = box.ymax - box.ymin;
   const double scale = 760.0 / std::max(w > 0 ? w : 1.0, h > 0 ? h : 1.0);
   const auto X = [&](double x) { return 20 + (x - box.xmin) * scale; };
   const auto Y = [&](double y) { return 20 + (box.ymax - y) * scale; };
-  Output_file file(path);
-  std::ostream& out = file.stream();
+  std::ostringstream out;
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << X(box.xmax) + 20 << "' height='" << Y(box.ymin) + 20
       << "'>\n<rect width='100%' height='100%' fill='white'/>\n<rect x='" << X(box.xmin) << "' y='" << Y(box.ymax) << "' width='"
       << w * scale << "' height='" << h * scale << "' fill='none' stroke='#bbb'/>\n";
@@ -90,7 +89,7 @@ void write_svg(const std::string& path, const staircast::Optical_scene_2<double>
   for (const auto& l : scene.lights)
     out << "<circle cx='" << X(l.x) << "' cy='" << Y(l.y) << "' r='6' fill='#ffd700' stroke='#a80'/>\n";
   out << "</svg>\n";
-  file.commit();
+  return out.str();
 }
 
 }  // namespace
@@ -101,8 +100,8 @@ int run_simulate(const Simulate_args& a)
   Sim_result reference;
   if (a.compare) reference = simulate_by_kernel("exact", a);
 
-  // Every output is produced in memory first: a failure leaves no partial file.
-  if (!a.svg.empty()) write_svg(a.svg, staircast::read_optical_scene<double>(a.scene), r);
+  // Everything is computed before the first file is written: a failure leaves no partial output.
+  const std::string svg = a.svg.empty() ? std::string() : svg_picture(staircast::read_optical_scene<double>(a.scene), r);
   Output_file out(a.out);
   std::ostream& csv = out.stream();
   csv << "ray,bounce,rect,feature,x,y" << (r.exact_kernel ? ",x_exact,y_exact" : "") << '\n';
@@ -115,6 +114,11 @@ int run_simulate(const Simulate_args& a)
       csv << '\n';
     }
   if (!a.out.empty()) out.commit();
+  if (!a.svg.empty()) {
+    Output_file picture(a.svg);
+    picture.stream() << svg;
+    picture.commit();
+  }
 
   std::ostream& summary = a.out.empty() ? std::cerr : std::cout;
   summary << "staircast simulate: " << r.paths.size() << " emitted rays, kernel " << a.kernel << ", method " << a.method << "; "
@@ -140,6 +144,16 @@ int run_simulate(const Simulate_args& a)
     }
   }
   if (r.paths.size() > shown) summary << "(" << r.paths.size() - shown << " more rays in the CSV)\n";
+  if (a.compare) {
+    std::size_t inexact = 0, diverged = 0;
+    for (std::size_t k = 0; k < r.paths.size(); ++k) {
+      const Path_divergence d = divergence(r.paths[k], reference.paths.at(k));
+      inexact += d.first_inexact >= 0;
+      diverged += d.first_divergent >= 0;
+    }
+    summary << "against the exact kernel: " << inexact << " of " << r.paths.size() << " paths leave the exact points, " << diverged
+            << " leave the exact sequence of rectangles and features\n";
+  }
   return 0;
 }
 

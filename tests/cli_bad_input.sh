@@ -52,6 +52,23 @@ expect unknown_kernel "--kernel" -- "$cli" trace "$dir/scene.csv" --rays "$dir/f
 # The bad file is the rays file; the error is written before anything else, to stdout nothing.
 expect bad_rays_stdout "$dir/zero.csv:3" -- "$cli" trace "$dir/scene.csv" --rays "$dir/zero.csv"
 
+# Scenes with materials (staircast simulate, docs/simulate.md).
+sim_case() {  # NAME CONTENT EXPECTED
+  printf "$2" > "$dir/$1"
+  expect "sim_$1" "$dir/$1:$3" -- "$cli" simulate "$dir/$1" --out "$dir/out.csv"
+}
+sim_case material.json '{"rectangles": [\n {"box": [0,0,1,1], "material": "gold"}]}\n' "2: rectangle 0: unknown material 'gold'"
+sim_case type.json '{"rectangles": [[0,0,1,1]],\n "materials": {"m": {\n "type": "metal"}}}\n' "3: material 'm': unknown type 'metal'"
+sim_case ior.json '{"rectangles": [[0,0,1,1]],\n "materials": {"g": {"type": "glass",\n "ior": -1}}}\n' "3: material 'g': 'ior' must be a finite number > 0"
+sim_case no_ior.json '{"rectangles": [[0,0,1,1]],\n "materials": {"g": {"type": "glass"}}}\n' "2: material 'g': glass needs 'ior'"
+sim_case mirror_ior.json '{"rectangles": [[0,0,1,1]],\n "materials": {"g": {"type": "mirror", "ior": 2}}}\n' "2: material 'g': 'ior' is for glass only"
+sim_case emitter_key.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "ray", "origin": [2,2], "direction": [1,0],\n "colour": 1}]}\n' "3: emitter 0: unknown key 'colour'"
+sim_case emitter_zero.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "ray", "origin": [2,2],\n "direction": [0,0]}]}\n' "3: emitter 0: zero direction"
+sim_case fan_count.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "fan", "origin": [2,2], "count": 0}]}\n' "2: emitter 0: count must be between 1 and 10^7"
+sim_case depth.json '{"rectangles": [[0,0,1,1]],\n "max_depth": 1.5}\n' "2: 'max_depth' must be an integer"
+sim_case light_key.json '{"rectangles": [[0,0,1,1]],\n "lights": [{"position": [2,2], "power": 3}]}\n' "2: light 0: unknown key 'power'"
+sim_case rect_key.json '{"rectangles": [\n {"box": [0,0,1,1], "matrial": "mirror"}]}\n' "2: rectangle 0: unknown key 'matrial'"
+
 # A good run does produce the file, and no temporary is left.
 "$cli" trace "$dir/scene.csv" --rays "$dir/fine.csv" --out "$dir/good.csv" || { echo "FAIL good run"; failures=$((failures+1)); }
 [ -s "$dir/good.csv" ] || { echo "FAIL good run wrote nothing"; failures=$((failures+1)); }

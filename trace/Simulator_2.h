@@ -13,6 +13,7 @@
 #include <CGAL/number_utils.h>
 
 #include <cmath>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -101,6 +102,7 @@ class Simulator_2 {
       : scene_(scene), tracer_(scene.geometry), bounces_(scene.uses(Material_type::mirror) || scene.uses(Material_type::glass)),
         lights_(!scene.lights.empty())
   {
+    if (scene.uses(Material_type::mirror)) stabbing_ = std::make_unique<Stabbing_grid_2<FT>>(scene.geometry);
   }
 
   const Tracer& tracer() const { return tracer_; }
@@ -149,7 +151,7 @@ class Simulator_2 {
       }
       mode = Origin_mode::exclude_origin;
       if (m.type == Material_type::mirror) {
-        ray = Ray(e.x, e.y, reflected_dx(ray, e.feature), reflected_dy(ray, e.feature));
+        ray = reflected(ray, e);
         continue;
       }
       // Glass: in, through, out (or reflected at either side).
@@ -172,13 +174,19 @@ class Simulator_2 {
     else return v;
   }
 
-  static FT reflected_dx(const Ray& r, Hit_feature f)
+  // Specular reflection at e: d's x component is negated when e lies on a vertical side that the ray meets
+  // from outside, of the mirror that was hit or of another mirror through the same point; y alike. So a
+  // corner, and the inner corner where two mirrors meet, send the ray back; abutting mirrors act as one.
+  Ray reflected(const Ray& ray, const Event& e) const
   {
-    return (f == Hit_feature::left || f == Hit_feature::right || f == Hit_feature::corner) ? FT(-r.dx) : r.dx;
-  }
-  static FT reflected_dy(const Ray& r, Hit_feature f)
-  {
-    return (f == Hit_feature::bottom || f == Hit_feature::top || f == Hit_feature::corner) ? FT(-r.dy) : r.dy;
+    bool flip_x = false, flip_y = false;
+    stabbing_->for_each_containing(scene_.geometry, e.x, e.y, [&](std::size_t i) {
+      if (scene_.material(i).type != Material_type::mirror) return;
+      const Rectangle_2<FT>& r = scene_.geometry.rectangle(i);
+      flip_x = flip_x || (e.x == r.xmin && CGAL::is_positive(ray.dx)) || (e.x == r.xmax && CGAL::is_negative(ray.dx));
+      flip_y = flip_y || (e.y == r.ymin && CGAL::is_positive(ray.dy)) || (e.y == r.ymax && CGAL::is_negative(ray.dy));
+    });
+    return Ray(e.x, e.y, flip_x ? FT(-ray.dx) : ray.dx, flip_y ? FT(-ray.dy) : ray.dy);
   }
 
   static bool refract(FT& dx, FT& dy, bool vertical, const FT& r, bool& exact)
@@ -250,6 +258,7 @@ class Simulator_2 {
 
   const Optical_scene_2<FT>& scene_;
   Tracer tracer_;
+  std::unique_ptr<Stabbing_grid_2<FT>> stabbing_;  // mirrors through a reflection point (scenes with mirrors)
   bool bounces_;  // some rectangle reflects or refracts: secondary rays exist
   bool lights_;   // shadow rays exist
 };

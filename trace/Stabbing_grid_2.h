@@ -60,6 +60,14 @@ class Stabbing_grid_2 {
     return none;
   }
 
+  // Calls f(i) for every rectangle i containing (x, y) (closed), in index order.
+  template <class F>
+  void for_each_containing(const Scene_2<FT>& scene, const FT& x, const FT& y, F f) const
+  {
+    const std::size_t cell = row(y) * (columns_.size() + 1) + column(x);
+    for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k)
+      if (scene.rectangle(entries_[k]).contains(x, y)) f(static_cast<std::size_t>(entries_[k]));
+  }
   std::size_t bytes() const
   {
     return (columns_.capacity() + rows_.capacity()) * sizeof(FT) + (offset_.capacity() + entries_.capacity()) * sizeof(std::uint32_t);
