@@ -75,6 +75,7 @@ struct Report_args {
   std::string level = "default";          // quick | default | full
   std::vector<std::string> real_scenes;   // the real layouts (default: scenes/real/*.csv)
   std::string real_scenes_origin;         // where they were found, for the report's header
+  std::vector<std::string> optical_scenes;  // scenes with materials for section 8 (default: scenes/*.json)
 };
 int run_report(const Report_args& args);  // apps/report/report.cpp
 

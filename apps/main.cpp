@@ -80,6 +80,17 @@ std::string find_real_scenes(const std::string& given, std::vector<std::string>&
   return "";
 }
 
+// The scenes with materials beside the real ones: scenes/*.json.
+void find_optical_scenes(const std::string& real_dir, std::vector<std::string>& files)
+{
+  if (real_dir.empty()) return;
+  const std::filesystem::path dir = std::filesystem::path(real_dir).parent_path();
+  if (!std::filesystem::is_directory(dir)) return;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+}
+
 int run_demo_command(std::size_t n, std::uint64_t seed)
 {
   Demo_input in{staircast::generate_paper_scene(n, seed), {}};
@@ -233,6 +244,7 @@ int main(int argc, char** argv)
       if (report_quick && report_full) throw std::invalid_argument("report: --quick and --full exclude each other");
       report_args.level = report_quick ? "quick" : report_full ? "full" : "default";
       report_args.real_scenes_origin = find_real_scenes(report_scene_dir, report_args.real_scenes);
+      find_optical_scenes(report_args.real_scenes_origin, report_args.optical_scenes);
       return run_report(report_args);
     }
     if (generate->parsed()) {

@@ -29,7 +29,7 @@ FT approximate_sqrt(const FT& v, bool& exact)
   if constexpr (std::is_floating_point<FT>::value) {
     return std::sqrt(v);
   } else {
-    const double d = std::sqrt(CGAL::to_double(v));
+    const double d = std::sqrt(nearest_double(v));  // the correctly rounded argument: every exact kernel agrees
     if (FT(d) * FT(d) != v) exact = false;
     return FT(d);
   }
