@@ -103,6 +103,7 @@ struct Sim_result {
   std::size_t queries = 0, shadow_queries = 0, refractions = 0;
   double seconds = 0;  // simulation only, the structures built on the way included
   bool exact_kernel = false;
+  std::string kernel;  // the kernel used: epeck-sqrt replaces epeck and exact in scenes with glass
 };
 template <class K> Sim_result simulate_scene(const Simulate_args& args);
 int run_simulate(const Simulate_args& args);  // apps/simulate.cpp

@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 #include <ostream>
 #include <stdexcept>
 
@@ -127,10 +129,25 @@ std::vector<Demo_row> run_demo(const Demo_input& in)
   return rows;
 }
 
+// A path point as text that is equal exactly when the numbers are: the fraction in lowest terms; under the
+// square-root kernel (irrational points) 40 significant digits marked with '~' (compared as nearest doubles).
+template <class FT>
+std::string exact_text(const FT& v)
+{
+  if constexpr (staircast::internal::has_exact_sqrt<FT>()) {
+    std::ostringstream o;
+    o << '~' << std::setprecision(40) << staircast::internal::exact_value(v);
+    return o.str();
+  } else {
+    return staircast::exact_fraction(v);
+  }
+}
+
 template <class Simulator, class Scene>
 Sim_result simulate_with(const Scene& scene)
 {
   Sim_result out;
+  out.kernel = staircast::Kernel_name<typename Simulator::Traits::Kernel>::value;
   out.exact_kernel = Simulator::Traits::has_exact_constructions;
   staircast::Simulation_statistics stats;
   const auto start = std::chrono::steady_clock::now();
@@ -146,7 +163,7 @@ Sim_result simulate_with(const Scene& scene)
     for (const auto& e : p.events)
       sp.events.push_back(Sim_event{e.rect == staircast::Ray_hit_2<typename Simulator::FT>::no_rectangle ? -1LL : static_cast<long long>(e.rect),
                                     e.feature, staircast::nearest_double(e.x), staircast::nearest_double(e.y),
-                                    staircast::exact_fraction(e.x), staircast::exact_fraction(e.y), e.exact, e.lit});
+                                    exact_text(e.x), exact_text(e.y), e.exact, e.lit});
     out.paths.push_back(std::move(sp));
   }
   return out;

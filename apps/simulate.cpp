@@ -20,9 +20,13 @@ extern template Sim_result simulate_scene<staircast::Kernel_double>(const Simula
 extern template Sim_result simulate_scene<staircast::Kernel_epick>(const Simulate_args&);
 extern template Sim_result simulate_scene<staircast::Kernel_epeck>(const Simulate_args&);
 extern template Sim_result simulate_scene<staircast::Kernel_exact>(const Simulate_args&);
+Sim_result simulate_with_sqrt_kernel(const Simulate_args&);  // apps/kernel_epeck_sqrt.cpp
 
 Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& a)
 {
+  // Refraction needs square roots: an exact kernel asked for a scene with glass is the square-root one.
+  if ((kernel == "epeck" || kernel == "exact") && staircast::read_optical_scene<double>(a.scene).uses(staircast::Material_type::glass))
+    return simulate_with_sqrt_kernel(a);
   if (kernel == "double") return simulate_scene<staircast::Kernel_double>(a);
   if (kernel == "epick") return simulate_scene<staircast::Kernel_epick>(a);
   if (kernel == "epeck") return simulate_scene<staircast::Kernel_epeck>(a);
@@ -37,7 +41,10 @@ Path_divergence divergence(const Sim_path& p, const Sim_path& exact)
   for (std::size_t i = 0; i < n; ++i) {
     const Sim_event& a = p.events[i];
     const Sim_event& b = exact.events[i];
-    if (d.first_inexact < 0 && (a.x_exact != b.x_exact || a.y_exact != b.y_exact)) d.first_inexact = static_cast<long long>(i);
+    // Square-root kernel points are decimals marked '~': those compare as nearest doubles.
+    const bool approximate = a.x_exact[0] == '~' || b.x_exact[0] == '~' || a.y_exact[0] == '~' || b.y_exact[0] == '~';
+    const bool same = approximate ? a.x == b.x && a.y == b.y : a.x_exact == b.x_exact && a.y_exact == b.y_exact;
+    if (d.first_inexact < 0 && !same) d.first_inexact = static_cast<long long>(i);
     if (a.rect != b.rect || a.feature != b.feature) {
       d.first_divergent = static_cast<long long>(i);
       return d;
@@ -121,7 +128,7 @@ int run_simulate(const Simulate_args& a)
   }
 
   std::ostream& summary = a.out.empty() ? std::cerr : std::cout;
-  summary << "staircast simulate: " << r.paths.size() << " emitted rays, kernel " << a.kernel << ", method " << a.method << "; "
+  summary << "staircast simulate: " << r.paths.size() << " emitted rays, kernel " << r.kernel << ", method " << a.method << "; "
           << r.queries << " first-hit queries, " << r.shadow_queries << " shadow queries, " << r.refractions << " refractions, "
           << std::fixed << std::setprecision(3) << r.seconds * 1e3 << " ms\n";
   summary << std::left << std::setw(6) << "ray" << std::right << std::setw(9) << "events" << std::setw(11) << "end" << std::setw(6) << "lit";

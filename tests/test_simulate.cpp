@@ -122,11 +122,12 @@ TEST_CASE("simulate: refraction follows Snell's law, total internal reflection a
   bool exact = true;
   FT dx = 3, dy = 4;
   const FT critical = FT(5) / FT(4), below = FT(124) / FT(100);
-  CHECK_FALSE(internal::refract_direction(dx, dy, true, critical, exact));
+  bool rational = true;
+  CHECK_FALSE(internal::refract_direction(dx, dy, true, critical, exact, rational));
   CHECK(dx == FT(3));
   CHECK(dy == FT(4));
   FT dx2 = 3, dy2 = 4;
-  CHECK(internal::refract_direction(dx2, dy2, true, below, exact));  // just below: refracted, grazing
+  CHECK(internal::refract_direction(dx2, dy2, true, below, exact, rational));  // just below: refracted, grazing
   // Through a glass slab: Snell at the entry, at the exit the original direction again (parallel sides).
   for (const double ior : {1.33, 1.5, 2.4}) {
     Optical_scene_2<double> s;

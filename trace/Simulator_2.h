@@ -21,17 +21,32 @@ namespace staircast {
 
 namespace internal {
 
-// The square root of v >= 0 in FT: exact for double arithmetic's own rounding; the rational kernels have
-// none, so the nearest double of the true value, with `exact` cleared unless that double is the exact root.
+// Whether FT has an exact square root (CGAL's Field_with_sqrt and above, beyond double).
 template <class FT>
-FT approximate_sqrt(const FT& v, bool& exact)
+constexpr bool has_exact_sqrt()
+{
+  if constexpr (std::is_floating_point<FT>::value) return false;
+  else return std::is_base_of<CGAL::Field_with_sqrt_tag, typename CGAL::Algebraic_structure_traits<FT>::Algebraic_category>::value;
+}
+
+// The square root of v >= 0 in FT. Exact in a square-root kernel (`rational` cleared unless the root is a
+// double's square: the point may no longer be a fraction); the rational kernels have none, so the nearest
+// double of the true value, `exact` cleared unless that double is the root itself; doubles round.
+template <class FT>
+FT approximate_sqrt(const FT& v, bool& exact, bool& rational)
 {
   if constexpr (std::is_floating_point<FT>::value) {
     return std::sqrt(v);
   } else {
     const double d = std::sqrt(nearest_double(v));  // the correctly rounded argument: every exact kernel agrees
-    if (FT(d) * FT(d) != v) exact = false;
-    return FT(d);
+    const bool perfect = FT(d) * FT(d) == v;
+    if constexpr (has_exact_sqrt<FT>()) {
+      if (!perfect) rational = false;
+      return perfect ? FT(d) : FT(CGAL::sqrt(v));
+    } else {
+      if (!perfect) exact = false;
+      return FT(d);
+    }
   }
 }
 
@@ -40,13 +55,13 @@ FT approximate_sqrt(const FT& v, bool& exact)
 // sqrt(|d|^2 - r^2 tangential^2), which is the law for unit vectors scaled by |d|. Returns false, leaving d
 // alone, for total internal reflection: a negative radicand, or zero (the critical angle exactly).
 template <class FT>
-bool refract_direction(FT& dx, FT& dy, bool vertical, const FT& r, bool& exact)
+bool refract_direction(FT& dx, FT& dy, bool vertical, const FT& r, bool& exact, bool& rational)
 {
   FT& normal = vertical ? dx : dy;
   FT& tangential = vertical ? dy : dx;
   const FT radicand = dx * dx + dy * dy - r * r * tangential * tangential;
   if (!CGAL::is_positive(radicand)) return false;
-  const FT magnitude = approximate_sqrt(radicand, exact);
+  const FT magnitude = approximate_sqrt(radicand, exact, rational);
   normal = CGAL::is_negative(normal) ? FT(-magnitude) : magnitude;
   tangential = r * tangential;
   return true;
@@ -60,6 +75,7 @@ struct Path_event_2 {
   Hit_feature feature = Hit_feature::exit;
   FT x, y;
   bool exact = false;          // exact kernels: the point is the exact path's (false after a rounded refraction)
+  bool rational = false;       // exact kernels: the point is a known fraction (false after an irrational root)
   std::uint32_t lit = 0;       // lights visible from the point
 };
 
@@ -120,6 +136,7 @@ class Simulator_2 {
     Ray ray = emitted;
     Origin_mode mode = Origin_mode::closed;
     bool exact = Traits::has_exact_constructions;
+    bool rational = exact;
     for (int bounce = 0;; ++bounce) {
       const Hit h = tracer_.first_hit(ray, mode);
       if (stats) ++stats->queries;
@@ -127,7 +144,7 @@ class Simulator_2 {
         path.end = Path_end::miss;
         return path;
       }
-      Event e{h.is_hit() ? h.rectangle() : Hit::no_rectangle, h.feature(), flattened(h.x()), flattened(h.y()), exact, 0};
+      Event e{h.is_hit() ? h.rectangle() : Hit::no_rectangle, h.feature(), flattened(h.x()), flattened(h.y()), exact, rational, 0};
       if (h.is_exit()) {
         path.events.push_back(e);
         path.end = Path_end::exit;
@@ -157,12 +174,12 @@ class Simulator_2 {
       // Glass: in, through, out (or reflected at either side).
       const bool vertical = e.feature != Hit_feature::bottom && e.feature != Hit_feature::top;
       FT dx = ray.dx, dy = ray.dy;
-      if (!refract(dx, dy, vertical, FT(1) / m.ior, exact)) {
+      if (!refract(dx, dy, vertical, FT(1) / m.ior, exact, rational)) {
         ray = Ray(e.x, e.y, vertical ? FT(-ray.dx) : ray.dx, vertical ? ray.dy : FT(-ray.dy));
         continue;
       }
       if (stats) ++stats->refractions;
-      if (!through_glass(path, e, dx, dy, m, bounce, exact, ray, stats)) return path;
+      if (!through_glass(path, e, dx, dy, m, bounce, exact, rational, ray, stats)) return path;
     }
   }
 
@@ -189,15 +206,15 @@ class Simulator_2 {
     return Ray(e.x, e.y, flip_x ? FT(-ray.dx) : ray.dx, flip_y ? FT(-ray.dy) : ray.dy);
   }
 
-  static bool refract(FT& dx, FT& dy, bool vertical, const FT& r, bool& exact)
+  static bool refract(FT& dx, FT& dy, bool vertical, const FT& r, bool& exact, bool& rational)
   {
-    return internal::refract_direction(dx, dy, vertical, r, exact);
+    return internal::refract_direction(dx, dy, vertical, r, exact, rational);
   }
 
   // From the entry event e with the refracted direction (dx, dy) inside the glass rectangle to where the
   // path leaves it; sets `ray` to the outgoing ray. False when the path ended inside (max_depth).
-  bool through_glass(Path& path, const Event& entry, FT dx, FT dy, const Material_2<FT>& m, int& bounce, bool& exact, Ray& ray,
-                     Simulation_statistics* stats) const
+  bool through_glass(Path& path, const Event& entry, FT dx, FT dy, const Material_2<FT>& m, int& bounce, bool& exact, bool& rational,
+                     Ray& ray, Simulation_statistics* stats) const
   {
     const Rectangle_2<FT>& r = scene_.geometry.rectangle(entry.rect);
     FT ox = entry.x, oy = entry.y;
@@ -210,6 +227,7 @@ class Simulator_2 {
       Event e;
       e.rect = entry.rect;
       e.exact = exact;
+      e.rational = rational;
       if (leave_x) {
         e.x = side_x;
         e.y = flattened(oy + tx * dy);
@@ -227,7 +245,7 @@ class Simulator_2 {
         return false;
       }
       FT ndx = dx, ndy = dy;
-      if (refract(ndx, ndy, leave_x, m.ior, exact)) {
+      if (refract(ndx, ndy, leave_x, m.ior, exact, rational)) {
         if (stats) ++stats->refractions;
         ray = Ray(e.x, e.y, ndx, ndy);
         return true;

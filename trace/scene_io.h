@@ -60,6 +60,14 @@ inline std::string read_whole_file(const std::string& path)
   return s.str();
 }
 
+// An exact rational in the kernel's FT. Number types that cannot be made from CGAL::Exact_rational provide
+// an overload in their own namespace (kernel/Kernel_with_sqrt.h for CORE::Expr).
+template <class FT>
+FT rational_to(const CGAL::Exact_rational& q, FT*)
+{
+  return FT(q);
+}
+
 // One number in the kernel's FT. Returns an error text or nothing.
 template <class FT>
 std::optional<std::string> parse_number(const std::string& literal, Number_reading reading, FT& out)
@@ -70,7 +78,7 @@ std::optional<std::string> parse_number(const std::string& literal, Number_readi
     } else {
       CGAL::Exact_rational q;
       if (auto err = parse_exact_rational(literal, q)) return err;
-      out = FT(q);
+      out = rational_to(q, static_cast<FT*>(nullptr));  // found by ADL for number types not made from rationals
       return std::nullopt;
     }
   }
