@@ -98,8 +98,14 @@ struct Sim_path {
   std::vector<Sim_event> events;
   std::string end;
 };
+// A piece of a rectangle side and whether some light sees its midpoint (for the picture).
+struct Sim_side_piece {
+  double x0, y0, x1, y1;
+  bool lit;
+};
 struct Sim_result {
   std::vector<Sim_path> paths;
+  std::vector<Sim_side_piece> sides;  // scenes with lights: every side in pieces
   std::size_t queries = 0, shadow_queries = 0, refractions = 0;
   double seconds = 0;  // simulation only, the structures built on the way included
   bool exact_kernel = false;

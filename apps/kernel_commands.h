@@ -166,6 +166,24 @@ Sim_result simulate_with(const Scene& scene)
                                     exact_text(e.x), exact_text(e.y), e.exact, e.lit});
     out.paths.push_back(std::move(sp));
   }
+  if (!scene.lights.empty()) {
+    // Each side in 16 pieces, lit when some light sees the piece's midpoint (exactly, in the kernel).
+    using FT = typename Simulator::FT;
+    constexpr int pieces = 16;
+    for (std::size_t i = 0; i < scene.geometry.size(); ++i) {
+      const auto& r = scene.geometry.rectangle(i);
+      const FT xs[4][2] = {{r.xmin, r.xmax}, {r.xmax, r.xmax}, {r.xmax, r.xmin}, {r.xmin, r.xmin}};
+      const FT ys[4][2] = {{r.ymin, r.ymin}, {r.ymin, r.ymax}, {r.ymax, r.ymax}, {r.ymax, r.ymin}};
+      for (int side = 0; side < 4; ++side)
+        for (int k = 0; k < pieces; ++k) {
+          const FT a = FT(k) / FT(pieces), b = FT(k + 1) / FT(pieces), m = (a + b) / FT(2);
+          const auto at = [&](const FT& f, const FT (&v)[2]) { return FT(v[0] + f * (v[1] - v[0])); };
+          out.sides.push_back({staircast::nearest_double(at(a, xs[side])), staircast::nearest_double(at(a, ys[side])),
+                               staircast::nearest_double(at(b, xs[side])), staircast::nearest_double(at(b, ys[side])),
+                               sim.lights_visible_from(i, at(m, xs[side]), at(m, ys[side])) > 0});
+        }
+    }
+  }
   return out;
 }
 

@@ -82,6 +82,9 @@ std::string svg_picture(const staircast::Optical_scene_2<double>& scene, const S
     out << "<rect x='" << X(q.xmin) << "' y='" << Y(q.ymax) << "' width='" << std::max(0.5, (q.xmax - q.xmin) * scale) << "' height='"
         << std::max(0.5, (q.ymax - q.ymin) * scale) << "' fill='" << material_colour(scene.material(i).type) << "' stroke='#333' stroke-width='0.5'/>\n";
   }
+  for (const auto& piece : r.sides)
+    out << "<line x1='" << X(piece.x0) << "' y1='" << Y(piece.y0) << "' x2='" << X(piece.x1) << "' y2='" << Y(piece.y1) << "' stroke='"
+        << (piece.lit ? "#ffb000" : "#202040") << "' stroke-width='2.5'/>\n";
   const auto rays = scene.emitted_rays();
   for (std::size_t k = 0; k < r.paths.size(); ++k) {
     out << "<polyline fill='none' stroke='#d62728' stroke-width='0.8' stroke-opacity='0.8' points='" << X(rays[k].ox) << ',' << Y(rays[k].oy);

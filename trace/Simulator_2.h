@@ -123,6 +123,17 @@ class Simulator_2 {
 
   const Tracer& tracer() const { return tracer_; }
 
+  // How many lights see the point (x, y) on the boundary of rectangle `rect` (the rule of the hits:
+  // docs/simulate.md), e.g. to draw lit and shadowed sides.
+  std::uint32_t lights_visible_from(std::size_t rect, const FT& x, const FT& y) const
+  {
+    Event e;
+    e.rect = rect;
+    e.x = x;
+    e.y = y;
+    return visible_lights(e, nullptr);
+  }
+
   std::vector<Path> simulate(Simulation_statistics* stats = nullptr) const
   {
     std::vector<Path> paths;
