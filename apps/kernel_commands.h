@@ -27,6 +27,11 @@
 
 namespace staircast_app {
 
+inline staircast::Number_reading number_reading(bool exact_input)
+{
+  return exact_input ? staircast::Number_reading::exact : staircast::Number_reading::nearest_double;
+}
+
 template <class FT>
 Answer answer_of(const staircast::Ray_hit_2<FT>& h)
 {
@@ -68,7 +73,7 @@ int run_trace(const Trace_args& a)
 {
   using Traits = staircast::Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
-  const auto reading = a.exact_input ? staircast::Number_reading::exact : staircast::Number_reading::nearest_double;
+  const auto reading = number_reading(a.exact_input);
   const auto mode = a.mode == "exclude-origin" ? staircast::Origin_mode::exclude_origin : staircast::Origin_mode::closed;
   staircast::Scene_2<FT> scene = staircast::read_scene<FT>(a.scene, reading);
   const std::vector<staircast::Query_ray_2<FT>> rays = staircast::read_rays<FT>(a.rays, reading);
@@ -192,8 +197,7 @@ Sim_result simulate_scene(const Simulate_args& a)
 {
   using Traits = staircast::Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
-  const auto reading = a.exact_input ? staircast::Number_reading::exact : staircast::Number_reading::nearest_double;
-  const staircast::Optical_scene_2<FT> scene = staircast::read_optical_scene<FT>(a.scene, reading);
+  const staircast::Optical_scene_2<FT> scene = staircast::read_optical_scene<FT>(a.scene, number_reading(a.exact_input));
   if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene);
   if (a.method != "tr1") throw std::invalid_argument("simulate: method must be tr1 or tr2");
   return simulate_with<staircast::Simulator_2<Traits>>(scene);
