@@ -131,14 +131,14 @@ class Ray_shooting_traits_2 : public K {
   // (each test then reads only the two coordinates of its point). Same results as Side_of_ray_2.
   struct Prepared_ray {
     const Ray* ray = nullptr;
-    bool doubles = false;  // lazy_exact only: the ray's numbers are exactly these doubles
+    bool doubles = false;  // exact kernels: the ray's numbers are exactly these doubles
     double dx = 0, dy = 0, ox = 0, oy = 0;
   };
   Prepared_ray prepare_ray(const Ray& r) const
   {
     Prepared_ray p;
     p.ray = &r;
-    if constexpr (side_evaluation == Side_evaluation::lazy_exact)
+    if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact)
       p.doubles = internal::is_exact_double(r.dx, p.dx) && internal::is_exact_double(r.dy, p.dy) &&
                   internal::is_exact_double(r.ox, p.ox) && internal::is_exact_double(r.oy, p.oy);
     return p;
@@ -152,6 +152,16 @@ class Ray_shooting_traits_2 : public K {
           return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, x, y);
       }
       return Side_of_ray_2()(*p.ray, vx, vy);
+    }
+    // The same, given hx, hy: the point's coordinates as doubles when they are exactly doubles, else NaN
+    // (the tracers keep such hints beside their coordinates). An exact kernel then decides with the double
+    // filter without reading its numbers; the result is the same.
+    CGAL::Sign operator()(const Prepared_ray& p, const FT& vx, const FT& vy, double hx, double hy) const
+    {
+      if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact) {
+        if (p.doubles && hx == hx && hy == hy) return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, hx, hy);
+      }
+      return (*this)(p, vx, vy);
     }
   };
   Side_of_prepared_ray_2 side_of_prepared_ray_2_object() const { return Side_of_prepared_ray_2(); }

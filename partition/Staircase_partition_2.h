@@ -104,6 +104,17 @@ class Staircase_partition_2 {
   // reads contiguous memory instead of the key tables.
   const FT& lower_x_value(Index pos) const { return value_of(lower_vertex_[static_cast<std::size_t>(pos)].x); }
   const FT& lower_y_value(Index pos) const { return value_of(lower_vertex_[static_cast<std::size_t>(pos)].y); }
+  // The same as doubles when they are exactly doubles, else NaN (exact kernels: Keys::hint_of).
+  double lower_x_hint(Index pos) const
+  {
+    if constexpr (std::is_floating_point<FT>::value) return lower_vertex_[static_cast<std::size_t>(pos)].x;
+    else return lower_vertex_[static_cast<std::size_t>(pos)].hx;
+  }
+  double lower_y_hint(Index pos) const
+  {
+    if constexpr (std::is_floating_point<FT>::value) return lower_vertex_[static_cast<std::size_t>(pos)].y;
+    else return lower_vertex_[static_cast<std::size_t>(pos)].hy;
+  }
   bool lower_edge_is_vertical(Index pos) const { return lower_x(pos) == lower_x(pos + 1); }
   // B_e of the El edge at pos: the region it leads into (none: the box boundary).
   Index lower_edge_below(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].below; }
@@ -378,7 +389,13 @@ class Staircase_partition_2 {
         const Index v = lower_[static_cast<std::size_t>(pos)];
         lower_x_[static_cast<std::size_t>(pos)] = vertex_x(v);
         lower_y_[static_cast<std::size_t>(pos)] = vertex_y(v);
-        lower_vertex_[static_cast<std::size_t>(pos)] = {stored(keys_.x_value(vertex_x(v))), stored(keys_.y_value(vertex_y(v)))};
+        Lower_vertex& lv = lower_vertex_[static_cast<std::size_t>(pos)];
+        lv.x = stored(keys_.x_value(vertex_x(v)));
+        lv.y = stored(keys_.y_value(vertex_y(v)));
+        if constexpr (!std::is_floating_point<FT>::value) {
+          lv.hx = keys_.x_hint(vertex_x(v));
+          lv.hy = keys_.y_hint(vertex_y(v));
+        }
         if (pos == last) continue;
         const Index e = edge_between(v, lower_[static_cast<std::size_t>(pos) + 1]);
         position_of_edge_[static_cast<std::size_t>(e)] = pos;
@@ -527,9 +544,15 @@ class Staircase_partition_2 {
     else return v;
   }
   // Hot records of the traversal, each one read as a unit: a vertex's coordinates, an edge's links, a piece.
-  struct Lower_vertex {
+  // Exact kernels keep each coordinate's double hint beside it: the side test then reads no number object.
+  struct Plain_vertex {
     Stored_value x, y;
   };
+  struct Hinted_vertex {
+    Stored_value x, y;
+    double hx, hy;
+  };
+  using Lower_vertex = std::conditional_t<std::is_floating_point<FT>::value, Plain_vertex, Hinted_vertex>;
   struct Lower_edge {
     Index below, owner, piece_begin;
     Rank wall_end;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace staircast {
@@ -60,6 +61,7 @@ class Symbolic_keys_2 {
                         x_order_, x_value_, false);
     y_rank_ = rank_keys(y_keys, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_y(a, b, q); },
                         y_order_, y_value_, true);
+    make_hints();
   }
 
   // The keys of another quadrant of the same scene, derived from `reference` in O(n) without sorting: a
@@ -69,6 +71,7 @@ class Symbolic_keys_2 {
   {
     derive(reference.x_order_, reference.x_value_, reference.quadrant_.flip_x() != quadrant.flip_x(), x_order_, x_value_, x_rank_);
     derive(reference.y_order_, reference.y_value_, reference.quadrant_.flip_y() != quadrant.flip_y(), y_order_, y_value_, y_rank_);
+    make_hints();
   }
 
   Quadrant_2 quadrant() const { return quadrant_; }
@@ -88,6 +91,27 @@ class Symbolic_keys_2 {
   // canonical frame (rank order = canonical y order).
   const FT& x_value(Rank r) const { return x_value_[static_cast<std::size_t>(r)]; }
   const FT& y_value(Rank r) const { return y_value_[static_cast<std::size_t>(r)]; }
+  // The value as a double when it is exactly one, else NaN (hint_of): lets the side test of an exact kernel
+  // take the double filter without touching the number itself.
+  double x_hint(Rank r) const
+  {
+    if constexpr (std::is_floating_point<FT>::value) return x_value(r);
+    else return x_hint_[static_cast<std::size_t>(r)];
+  }
+  double y_hint(Rank r) const
+  {
+    if constexpr (std::is_floating_point<FT>::value) return y_value(r);
+    else return y_hint_[static_cast<std::size_t>(r)];
+  }
+  static double hint_of(const FT& v)
+  {
+    if constexpr (std::is_floating_point<FT>::value) {
+      return v;
+    } else {
+      const std::pair<double, double> iv = CGAL::to_interval(v);
+      return iv.first == iv.second ? iv.first : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
   Key x_key(Rank r) const
   {
     const Rank slot = x_order_[static_cast<std::size_t>(r)];
@@ -105,7 +129,7 @@ class Symbolic_keys_2 {
 
   std::size_t bytes() const
   {
-    return (x_value_.capacity() + y_value_.capacity()) * sizeof(FT) +
+    return (x_value_.capacity() + y_value_.capacity()) * sizeof(FT) + (x_hint_.capacity() + y_hint_.capacity()) * sizeof(double) +
            (x_rank_.capacity() + y_rank_.capacity() + x_order_.capacity() + y_order_.capacity()) * sizeof(Rank);
   }
 
@@ -177,6 +201,17 @@ class Symbolic_keys_2 {
 
   Quadrant_2 quadrant_;
   std::vector<FT> x_value_, y_value_;     // coordinate of each rank
+  std::vector<double> x_hint_, y_hint_;   // exact kernels: hint_of(value) per rank (empty for double)
+
+  void make_hints()
+  {
+    if constexpr (!std::is_floating_point<FT>::value) {
+      x_hint_.resize(x_value_.size());
+      y_hint_.resize(y_value_.size());
+      for (std::size_t r = 0; r < x_value_.size(); ++r) x_hint_[r] = hint_of(x_value_[r]);
+      for (std::size_t r = 0; r < y_value_.size(); ++r) y_hint_[r] = hint_of(y_value_[r]);
+    }
+  }
   std::vector<Rank> x_rank_, y_rank_;     // rank of each slot
   std::vector<Rank> x_order_, y_order_;   // slot of each rank
 };

@@ -182,8 +182,13 @@ class Staircase_tracer_2 {
   // Anchors of one quadrant: canonical columns (ascending) and rows (ascending), the region of each.
   struct Anchor_grid {
     std::vector<FT> columns, rows;
+    std::vector<double> column_hints, row_hints;  // exact kernels: the anchors as doubles (Keys::hint_of)
     std::vector<Index> region;  // rows.size() x columns.size(), row-major
-    std::size_t bytes() const { return (columns.capacity() + rows.capacity()) * sizeof(FT) + region.capacity() * sizeof(Index); }
+    std::size_t bytes() const
+    {
+      return (columns.capacity() + rows.capacity()) * sizeof(FT) + (column_hints.capacity() + row_hints.capacity()) * sizeof(double) +
+             region.capacity() * sizeof(Index);
+    }
   };
   struct Structure {
     Partition partition;
@@ -239,16 +244,16 @@ class Staircase_tracer_2 {
   // matter. Never zero: x and y symbols have different parity.
   // The values are passed in (read from the chain arrays: contiguous memory); the ranks serve ties only.
   static CGAL::Sign symbolic_side(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys,
-                                  Rank xr, Rank yr, const FT& xv, const FT& yv)
+                                  Rank xr, Rank yr, const FT& xv, const FT& yv, double xh, double yh)
   {
-    const CGAL::Sign s = q.side(xv, yv);
+    const CGAL::Sign s = q.side(xv, yv, xh, yh);
     if (s != CGAL::ZERO) return s;
     return symbolic_tie(q, keys, xr, yr);
   }
   // The side of the lower-chain vertex at pos; its ranks are read only for a tie.
   static CGAL::Sign symbolic_side_at(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
-    const CGAL::Sign s = q.side(p.lower_x_value(pos), p.lower_y_value(pos));
+    const CGAL::Sign s = q.side(p.lower_x_value(pos), p.lower_y_value(pos), p.lower_x_hint(pos), p.lower_y_hint(pos));
     if (s != CGAL::ZERO) return s;
     return symbolic_tie(q, p.keys(), p.lower_x(pos), p.lower_y(pos));
   }
@@ -288,8 +293,10 @@ class Staircase_tracer_2 {
     while (pb - pa > 1) {
       const Index mid = pa + (pb - pa) / 2;
       const Index at = below_base + p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
-      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at))
-                                    : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), p.lower_x_value(at), p.lower_y_value(pos));
+      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at),
+                                                    p.lower_x_hint(pos), p.lower_y_hint(at))
+                                    : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), p.lower_x_value(at), p.lower_y_value(pos),
+                                                    p.lower_x_hint(at), p.lower_y_hint(pos));
       if (s == CGAL::NEGATIVE) pa = mid;
       else pb = mid;
     }
@@ -304,6 +311,36 @@ class Staircase_tracer_2 {
   {
     const CGAL::Comparison_result c = q.compare_x(v, *key.value);
     return c == CGAL::SMALLER || (c == CGAL::EQUAL && key.sign > 0);
+  }
+  // The canonical comparison of a coordinate (with its double hint) with the origin's x (or y): by the
+  // doubles when the kernel is exact and both are exactly doubles, else by the numbers. Point location's
+  // anchor searches are made of these.
+  static CGAL::Comparison_result compare_with_origin_x(const internal::Canonical_query_2<Traits>& q, const FT& a, double hint)
+  {
+    if constexpr (!std::is_floating_point<FT>::value) {
+      if (q.prepared().doubles && hint == hint) return canonical_compare_x(hint, q.prepared().ox, q.quadrant());
+    }
+    return q.compare_x(a, q.ray().ox);
+  }
+  // Is the origin before the key of x rank r (before_key_x of the origin, by the hints when possible)?
+  static bool origin_before_x_rank(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys, Rank r)
+  {
+    const auto key = keys.x_key(r);
+    const CGAL::Comparison_result c = compare_with_origin_x(q, *key.value, keys.x_hint(r));  // key against origin
+    return c == CGAL::LARGER || (c == CGAL::EQUAL && key.sign > 0);
+  }
+  static bool origin_before_y_rank(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys, Rank r)
+  {
+    const auto key = keys.y_key(r);
+    const CGAL::Comparison_result c = compare_with_origin_y(q, *key.value, keys.y_hint(r));
+    return c == CGAL::LARGER || (c == CGAL::EQUAL && key.sign > 0);
+  }
+  static CGAL::Comparison_result compare_with_origin_y(const internal::Canonical_query_2<Traits>& q, const FT& a, double hint)
+  {
+    if constexpr (!std::is_floating_point<FT>::value) {
+      if (q.prepared().doubles && hint == hint) return canonical_compare_y(hint, q.prepared().oy, q.quadrant());
+    }
+    return q.compare_y(a, q.ray().oy);
   }
   static bool before_key_y(const internal::Canonical_query_2<Traits>& q, const FT& v, const typename Partition::Keys::Key& key)
   {
@@ -334,6 +371,10 @@ class Staircase_tracer_2 {
         1, std::min(ranks, static_cast<std::size_t>(options_.anchor_density * std::sqrt(static_cast<double>(scene_->size())))));
     for (std::size_t j = 0; j < count; ++j) g.columns.push_back(keys.x_value(static_cast<Rank>(j * ranks / count)));
     for (std::size_t j = 1; j <= count; ++j) g.rows.push_back(keys.y_value(static_cast<Rank>(j * ranks / count - (j == count ? 1 : 0))));
+    if constexpr (!std::is_floating_point<FT>::value) {
+      for (const FT& x : g.columns) g.column_hints.push_back(Partition::Keys::hint_of(x));
+      for (const FT& y : g.rows) g.row_hints.push_back(Partition::Keys::hint_of(y));
+    }
     g.region.assign(g.rows.size() * g.columns.size(), 0);
     for (std::size_t r = 0; r < g.rows.size(); ++r) {
       const Ray east = canonical_east(quadrant, g.columns.front(), g.rows[r]);
@@ -358,19 +399,29 @@ class Staircase_tracer_2 {
     const Anchor_grid& g = st.anchors;
     const Ray& ray = q.ray();
     // Last column with x <= o.x, first row with y >= o.y (canonical): both exist for an origin in the box.
-    const std::size_t c = static_cast<std::size_t>(
-        std::partition_point(g.columns.begin(), g.columns.end(), [&](const FT& x) { return q.compare_x(x, ray.ox) != CGAL::LARGER; }) -
-        g.columns.begin() - 1);
-    const std::size_t r = static_cast<std::size_t>(
-        std::partition_point(g.rows.begin(), g.rows.end(), [&](const FT& y) { return q.compare_y(y, ray.oy) == CGAL::SMALLER; }) -
-        g.rows.begin());
+    const auto column_hint = [&](std::size_t i) { return g.column_hints.empty() ? std::nan("") : g.column_hints[i]; };
+    const auto row_hint = [&](std::size_t i) { return g.row_hints.empty() ? std::nan("") : g.row_hints[i]; };
+    std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
+    while (c_lo < c_hi) {
+      const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
+      if (compare_with_origin_x(q, g.columns[mid], column_hint(mid)) != CGAL::LARGER) c_lo = mid + 1;
+      else c_hi = mid;
+    }
+    const std::size_t c = c_lo - 1;
+    std::size_t r_lo = 0, r_hi = g.rows.size();  // first row with y >= o.y
+    while (r_lo < r_hi) {
+      const std::size_t mid = r_lo + (r_hi - r_lo) / 2;
+      if (compare_with_origin_y(q, g.rows[mid], row_hint(mid)) == CGAL::SMALLER) r_lo = mid + 1;
+      else r_hi = mid;
+    }
+    const std::size_t r = r_lo;
     Index k = g.region[r * g.columns.size() + c];
     const Ray east = canonical_east(q.quadrant(), g.columns[c], g.rows[r]);
     const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant());
     Index lo = 0, hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
       const Index pos = crossing_position(qe, p, k, lo, hi);
-      if (before_key_x(qe, ray.ox, p.keys().x_key(p.lower_x(pos))) || p.lower_edge_owner(pos) < 0) break;
+      if (origin_before_x_rank(q, p.keys(), p.lower_x(pos)) || p.lower_edge_owner(pos) < 0) break;
       enter_below(qe, p, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
@@ -380,7 +431,7 @@ class Staircase_tracer_2 {
     hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
       const Index pos = crossing_position(qs, p, k, lo, hi);
-      if (!before_key_y(qs, ray.oy, p.keys().y_key(p.lower_y(pos))) || p.lower_edge_owner(pos) < 0) break;
+      if (!origin_before_y_rank(q, p.keys(), p.lower_y(pos)) || p.lower_edge_owner(pos) < 0) break;
       enter_below(qs, p, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
@@ -435,8 +486,10 @@ class Staircase_tracer_2 {
     const auto& keys = p.keys();
     const Rank wall_end = p.lower_edge_wall_end(pos);  // V_i.y on v_i, H_i.x on h_i
     if (p.lower_edge_is_vertical(pos))
-      return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), keys.y_value(wall_end)) == CGAL::NEGATIVE;
-    return symbolic_side(q, keys, wall_end, p.lower_y(pos), keys.x_value(wall_end), p.lower_y_value(pos)) == CGAL::POSITIVE;
+      return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), keys.y_value(wall_end), p.lower_x_hint(pos),
+                           keys.y_hint(wall_end)) == CGAL::NEGATIVE;
+    return symbolic_side(q, keys, wall_end, p.lower_y(pos), keys.x_value(wall_end), p.lower_y_value(pos), keys.x_hint(wall_end),
+                         p.lower_y_hint(pos)) == CGAL::POSITIVE;
   }
 
   internal::Entry<FT> wall_entry(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index owner) const

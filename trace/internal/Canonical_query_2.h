@@ -51,6 +51,7 @@ class Canonical_query_2 {
   }
 
   const Ray& ray() const { return ray_; }
+  const typename Traits::Prepared_ray& prepared() const { return prepared_; }
   Quadrant_2 quadrant() const { return quadrant_; }
   bool moves_x() const { return moves_x_; }  // canonical dx > 0
   bool moves_y() const { return moves_y_; }  // canonical dy < 0
@@ -59,6 +60,12 @@ class Canonical_query_2 {
   CGAL::Sign side(const FT& vx, const FT& vy) const
   {
     const CGAL::Sign s = side_(prepared_, vx, vy);
+    return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
+  }
+  // The same with the coordinates' double hints (NaN: none), read from the tracer's arrays.
+  CGAL::Sign side(const FT& vx, const FT& vy, double hx, double hy) const
+  {
+    const CGAL::Sign s = side_(prepared_, vx, vy, hx, hy);
     return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
   }
   CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return canonical_compare_x(a, b, quadrant_); }
