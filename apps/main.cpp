@@ -222,7 +222,7 @@ int main(int argc, char** argv)
   CLI::App* report = app.add_subcommand("report", "the paper's experiments, the formulas, accuracy and peers: Markdown + SVG");
   report->add_option("--out", report_args.out, "output folder")->capture_default_str();
   report->add_flag("--quick", report_quick, "a smoke run of every section (CI: a few minutes)");
-  report->add_flag("--full", report_full, "the complete run (docs/report/; about an hour)");
+  report->add_flag("--full", report_full, "the complete run (docs/report/; about 6 minutes)");
   report->add_option("--scenes", report_scene_dir, "folder of real scenes (*.csv); default: scenes/real of the source tree");
 
   try {
