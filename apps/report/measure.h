@@ -1,0 +1,71 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Measurements for `staircast report`: one method (tr1, tr2, tr3 under a kernel, or a peer) on one scene
+// and one set of rays. Build time, ns per ray (median of timed passes after a warm-up pass), structure
+// memory (heap in use after the build minus before), and the answers, to be judged against the oracle.
+#ifndef STAIRCAST_APPS_REPORT_MEASURE_H
+#define STAIRCAST_APPS_REPORT_MEASURE_H
+
+#include "../commands.h"
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace staircast_app {
+
+struct Measure_options {
+  int reps = 3;                         // timed passes after the warm-up pass
+  double pass_budget_seconds = 0.5;     // when the warm-up pass takes longer, it is the only measurement
+  std::size_t max_rays = std::numeric_limits<std::size_t>::max();  // trace a prefix only (slow methods)
+  bool tr1_details = false;             // TR1: time point location alone, count regions
+};
+
+struct Method_result {
+  std::string kernel, method;
+  std::size_t rays = 0;                 // rays traced: a prefix when max_rays cuts
+  double build_seconds = 0;             // everything the rays need, built before the timed passes
+  double keys_seconds = 0, partition_seconds = 0, location_seconds = 0, stabbing_seconds = 0;  // TR1 only
+  double ns_per_ray = 0;
+  double locate_ns_per_ray = 0;         // TR1 with tr1_details
+  double regions_per_ray = 0, location_regions_per_ray = 0, candidate_range = 0;  // TR1 with tr1_details
+  std::size_t bytes = 0;                // heap growth across the build
+  std::size_t crossings = 0;            // TR1: n1 of the first quadrant built (the partition has Theta(n + n1) size)
+  int passes = 0;
+  std::vector<Answer> answers;          // per traced ray
+  std::vector<double> t;                // per traced ray: the hit's t (rounded), infinity for none
+};
+
+template <class K>
+Method_result measure_method(const std::string& method, const staircast::Scene_2<double>& scene,
+                             const std::vector<staircast::Query_ray_2<double>>& rays, const Measure_options& options);
+
+// TR1's batch tracing (trace_batch) of `rays` on one and on two threads: ns per ray, median of passes.
+template <class K>
+std::pair<double, double> batch_throughput(const staircast::Scene_2<double>& scene, const std::vector<staircast::Query_ray_2<double>>& rays,
+                                           int reps);
+
+// The same rays traced with TR1's first_hit and simulated (Simulator_2) in an all-absorber scene: ns per ray
+// of each, structures built beforehand, median of passes. The simulator should add nothing but its loop.
+template <class K>
+std::pair<double, double> absorber_overhead(const staircast::Scene_2<double>& scene, const std::vector<staircast::Query_ray_2<double>>& rays,
+                                            int reps);
+
+// The peers (apps/peers): grid-dda, boost-rtree, embree3. Their answers carry kind hit or exit only, with
+// Hit_feature::miss as the feature (they do not say which feature they hit).
+Method_result measure_peer(const std::string& peer, const staircast::Scene_2<double>& scene,
+                           const std::vector<staircast::Query_ray_2<double>>& rays, const Measure_options& options);
+bool peer_available(const std::string& peer);
+
+// Heap bytes in use (glibc mallinfo2: arena plus mmapped blocks).
+std::size_t heap_in_use();
+inline std::size_t heap_growth(std::size_t before)
+{
+  const std::size_t now = heap_in_use();
+  return now > before ? now - before : 0;
+}
+
+}  // namespace staircast_app
+
+#endif

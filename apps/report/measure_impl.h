@@ -1,0 +1,180 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// measure_method<K>: included by the kernel translation units (apps/kernel_*.cpp) only.
+#ifndef STAIRCAST_APPS_REPORT_MEASURE_IMPL_H
+#define STAIRCAST_APPS_REPORT_MEASURE_IMPL_H
+
+#include "measure.h"
+#include "timing.h"
+
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_io.h>
+#include <staircast/trace/Brute_force_tracer_2.h>
+#include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Simulator_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+
+#include <limits>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+namespace staircast_app {
+
+namespace measure_detail {
+
+template <class Tracer>
+void record(Method_result& m, const std::vector<typename Tracer::Hit>& hits)
+{
+  m.answers.clear();
+  m.t.clear();
+  for (const auto& h : hits) {
+    m.answers.push_back(Answer{h.kind(), h.feature(), h.is_hit() ? h.rectangle() : Tracer::Hit::no_rectangle});
+    m.t.push_back(h.is_hit() ? staircast::nearest_double(h.t()) : std::numeric_limits<double>::infinity());
+  }
+}
+
+template <class Tracer, class Ray>
+void time_tracing(Method_result& m, const Tracer& tracer, const std::vector<Ray>& rays, const Measure_options& o)
+{
+  std::vector<typename Tracer::Hit> hits(rays.size(), Tracer::Hit::make_miss());
+  const auto pass = [&] {
+    for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = tracer.first_hit(rays[i]);
+  };
+  const Pass_timing timing = time_passes(o.reps, o.pass_budget_seconds, pass, pass);
+  m.ns_per_ray = timing.median_seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
+  m.passes = timing.passes;
+  record<Tracer>(m, hits);
+}
+
+template <class Tracer, class Ray>
+void tr1_details(Method_result& m, const Tracer& tr1, const std::vector<Ray>& rays, const Measure_options& o)
+{
+  staircast::Trace_statistics stats;
+  for (const auto& r : rays) tr1.first_hit(r, staircast::Origin_mode::closed, &stats);
+  const double count = static_cast<double>(std::max<std::size_t>(1, rays.size()));
+  m.regions_per_ray = static_cast<double>(stats.traversal_regions) / count;
+  m.location_regions_per_ray = static_cast<double>(stats.location_regions) / count;
+  m.candidate_range = static_cast<double>(stats.candidate_edges) / static_cast<double>(std::max<std::size_t>(1, stats.traversal_regions));
+  volatile std::size_t sink = 0;
+  const auto pass = [&] {
+    for (const auto& r : rays) sink = sink + static_cast<std::size_t>(tr1.locate_origin(r) + 1);
+  };
+  m.locate_ns_per_ray = time_passes(o.reps, o.pass_budget_seconds, pass, pass).median_seconds * 1e9 / count;
+}
+
+}  // namespace measure_detail
+
+
+template <class K>
+Method_result measure_method(const std::string& method, const staircast::Scene_2<double>& scene0,
+                             const std::vector<staircast::Query_ray_2<double>>& rays0, const Measure_options& o)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  using Ray = staircast::Query_ray_2<FT>;
+  Method_result m;
+  m.kernel = staircast::Kernel_name<K>::value;
+  m.method = method;
+  const staircast::Scene_2<FT> scene = staircast::convert_scene<FT>(scene0);
+  std::vector<Ray> rays;
+  for (std::size_t i = 0; i < rays0.size() && i < o.max_rays; ++i)
+    rays.emplace_back(FT(rays0[i].ox), FT(rays0[i].oy), FT(rays0[i].dx), FT(rays0[i].dy));
+  m.rays = rays.size();
+  const std::size_t heap_before = heap_in_use();
+  if (method == "tr1") {
+    using Tracer = staircast::Staircase_tracer_2<Traits>;
+    std::unique_ptr<Tracer> tr1;
+    m.build_seconds = time_once([&] {
+      tr1 = std::make_unique<Tracer>(scene);
+      std::set<int> quadrants;  // build what the rays need, one quadrant after the other (one thread)
+      for (const auto& r : rays)
+        if (!r.has_zero_direction()) quadrants.insert(staircast::Quadrant_2::of(r).index());
+      for (int q : quadrants) tr1->partition(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]);
+    });
+    m.bytes = heap_growth(heap_before);
+    for (int q = 0; q < 4 && m.crossings == 0; ++q)
+      if (tr1->is_built(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]))
+        m.crossings = tr1->partition(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]).counters().n1;
+    const staircast::Build_statistics b = tr1->build_statistics();
+    m.keys_seconds = b.keys;
+    m.stabbing_seconds = b.stabbing;
+    for (int q = 0; q < 4; ++q) {
+      m.partition_seconds += b.partition[q];
+      m.location_seconds += b.location[q];
+    }
+    measure_detail::time_tracing(m, *tr1, rays, o);
+    if (o.tr1_details) measure_detail::tr1_details(m, *tr1, rays, o);
+  } else if (method == "tr2") {
+    std::unique_ptr<staircast::Brute_force_tracer_2<Traits>> tr2;
+    m.build_seconds = time_once([&] { tr2 = std::make_unique<staircast::Brute_force_tracer_2<Traits>>(scene); });
+    m.bytes = heap_growth(heap_before);
+    measure_detail::time_tracing(m, *tr2, rays, o);
+  } else if (method == "tr3") {
+    std::unique_ptr<staircast::Sorted_list_tracer_2<Traits>> tr3;
+    m.build_seconds = time_once([&] { tr3 = std::make_unique<staircast::Sorted_list_tracer_2<Traits>>(scene); });
+    m.bytes = heap_growth(heap_before);
+    measure_detail::time_tracing(m, *tr3, rays, o);
+  } else {
+    throw std::invalid_argument("unknown method '" + method + "'");
+  }
+  return m;
+}
+
+template <class K>
+std::pair<double, double> batch_throughput(const staircast::Scene_2<double>& scene0, const std::vector<staircast::Query_ray_2<double>>& rays0,
+                                           int reps)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  const staircast::Staircase_tracer_2<Traits> tr1(staircast::convert_scene<FT>(scene0));
+  tr1.build_all(true);
+  std::vector<staircast::Query_ray_2<FT>> rays;
+  for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+  const auto ns = [&](unsigned threads) {
+    const auto pass = [&] { tr1.trace_batch(rays, staircast::Origin_mode::closed, threads); };
+    return time_passes(std::max(1, reps), 1e9, pass, pass).median_seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
+  };
+  const double one = ns(1);
+  return {one, ns(2)};
+}
+
+template <class K>
+std::pair<double, double> absorber_overhead(const staircast::Scene_2<double>& scene0, const std::vector<staircast::Query_ray_2<double>>& rays0,
+                                            int reps)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  staircast::Optical_scene_2<FT> scene;
+  scene.geometry = staircast::convert_scene<FT>(scene0);
+  scene.materials = {{"absorber", staircast::Material_type::absorber, FT(1)}};
+  scene.material_of.assign(scene.geometry.size(), 0);
+  std::vector<staircast::Query_ray_2<FT>> rays;
+  for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+  const staircast::Staircase_tracer_2<Traits> tracer(scene.geometry);
+  const staircast::Simulator_2<Traits> simulator(scene);
+  volatile std::size_t sink = 0;
+  const auto trace_pass = [&] {
+    for (const auto& r : rays) sink = sink + tracer.first_hit(r).is_hit();
+  };
+  const auto simulate_pass = [&] {
+    for (const auto& r : rays) sink = sink + simulator.trace_path(r).events.size();
+  };
+  const double count = static_cast<double>(std::max<std::size_t>(1, rays.size()));
+  // Interleaved, so that both see the same machine state.
+  std::vector<double> t, s;
+  trace_pass();
+  simulate_pass();
+  for (int i = 0; i < std::max(3, reps); ++i) {
+    t.push_back(time_once(trace_pass) * 1e9 / count);
+    s.push_back(time_once(simulate_pass) * 1e9 / count);
+  }
+  std::sort(t.begin(), t.end());
+  std::sort(s.begin(), s.end());
+  return {t[t.size() / 2], s[s.size() / 2]};
+}
+
+}  // namespace staircast_app
+
+#endif

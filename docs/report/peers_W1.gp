@@ -1,0 +1,11 @@
+set terminal svg size 760,480 dynamic font 'Helvetica,13' background rgb 'white'
+set datafile separator ','
+set key top left
+set grid lc rgb '#dddddd'
+set output 'peers_W1.svg'
+set title 'W1 paper: ns per ray, one thread'
+set logscale xy
+set xlabel 'n'
+set ylabel 'ns per ray'
+set datafile missing 'nan'
+plot 'peers_W1.csv' using 1:2 with linespoints lw 2 title 'TR1 epick (exact)', '' using 1:3 with linespoints title 'TR1 double', '' using 1:4 with linespoints title 'grid + DDA (double)', '' using 1:5 with linespoints title 'Boost rtree path query', '' using 1:6 with linespoints title 'Embree 3 (float)'
