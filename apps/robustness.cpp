@@ -3,6 +3,7 @@
 // `staircast robustness`: the robustness suite (validate/robustness.h) under every kernel, as a table of
 // wrong answers per kernel and case against the exact oracle, and PGM maps of the ulp-grid answers.
 #include "commands.h"
+#include "robustness_instances.h"
 
 #include <staircast/validate/robustness.h>
 
@@ -12,13 +13,6 @@
 #include <iostream>
 #include <map>
 
-namespace staircast {
-// Instantiated in apps/kernel_*.cpp, one kernel per translation unit.
-extern template Robustness_outcome run_robustness_case<Kernel_double>(const Robustness_case&, const Robustness_oracle&);
-extern template Robustness_outcome run_robustness_case<Kernel_epick>(const Robustness_case&, const Robustness_oracle&);
-extern template Robustness_outcome run_robustness_case<Kernel_epeck>(const Robustness_case&, const Robustness_oracle&);
-extern template Robustness_outcome run_robustness_case<Kernel_exact>(const Robustness_case&, const Robustness_oracle&);
-}  // namespace staircast
 
 namespace staircast_app {
 

@@ -3,6 +3,7 @@
 // `staircast report`: the paper's experiments, the formulas, what accuracy costs, and the peers, as
 // Markdown with SVG figures (gnuplot) and the raw CSV beside them. Sections and workloads: docs/report.md.
 #include "../commands.h"
+#include "../robustness_instances.h"
 #include "document.h"
 #include "judge.h"
 #include "measure.h"
@@ -30,12 +31,6 @@
 #include <numeric>
 #include <thread>
 
-namespace staircast {
-extern template Robustness_outcome run_robustness_case<Kernel_double>(const Robustness_case&, const Robustness_oracle&);
-extern template Robustness_outcome run_robustness_case<Kernel_epick>(const Robustness_case&, const Robustness_oracle&);
-extern template Robustness_outcome run_robustness_case<Kernel_epeck>(const Robustness_case&, const Robustness_oracle&);
-extern template Robustness_outcome run_robustness_case<Kernel_exact>(const Robustness_case&, const Robustness_oracle&);
-}  // namespace staircast
 
 namespace staircast_app {
 
