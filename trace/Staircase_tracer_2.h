@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -399,8 +400,8 @@ class Staircase_tracer_2 {
     const Anchor_grid& g = st.anchors;
     const Ray& ray = q.ray();
     // Last column with x <= o.x, first row with y >= o.y (canonical): both exist for an origin in the box.
-    const auto column_hint = [&](std::size_t i) { return g.column_hints.empty() ? std::nan("") : g.column_hints[i]; };
-    const auto row_hint = [&](std::size_t i) { return g.row_hints.empty() ? std::nan("") : g.row_hints[i]; };
+    const auto column_hint = [&](std::size_t i) { return g.column_hints.empty() ? std::numeric_limits<double>::quiet_NaN() : g.column_hints[i]; };
+    const auto row_hint = [&](std::size_t i) { return g.row_hints.empty() ? std::numeric_limits<double>::quiet_NaN() : g.row_hints[i]; };
     std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
     while (c_lo < c_hi) {
       const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
