@@ -138,20 +138,17 @@ int run_simulate(const Simulate_args& a)
   if (a.compare) summary << std::setw(15) << "first_inexact" << std::setw(17) << "first_divergent";
   summary << '\n';
   const std::size_t shown = std::min<std::size_t>(r.paths.size(), 40);
-  for (std::size_t k = 0; k < r.paths.size(); ++k) {
-    if (k >= shown && !a.compare) break;
+  for (std::size_t k = 0; k < shown; ++k) {
     const Sim_path& p = r.paths[k];
     unsigned lit = 0;
     for (const auto& e : p.events) lit += e.lit > 0;
-    if (k < shown) {
-      summary << std::left << std::setw(6) << k << std::right << std::setw(9) << p.events.size() << std::setw(11) << p.end << std::setw(6) << lit;
-      if (a.compare) {
-        const Path_divergence d = divergence(p, reference.paths.at(k));
-        summary << std::setw(15) << (d.first_inexact < 0 ? std::string("never") : std::to_string(d.first_inexact)) << std::setw(17)
-                << (d.first_divergent < 0 ? std::string("never") : std::to_string(d.first_divergent));
-      }
-      summary << '\n';
+    summary << std::left << std::setw(6) << k << std::right << std::setw(9) << p.events.size() << std::setw(11) << p.end << std::setw(6) << lit;
+    if (a.compare) {
+      const Path_divergence d = divergence(p, reference.paths.at(k));
+      summary << std::setw(15) << (d.first_inexact < 0 ? std::string("never") : std::to_string(d.first_inexact)) << std::setw(17)
+              << (d.first_divergent < 0 ? std::string("never") : std::to_string(d.first_divergent));
     }
+    summary << '\n';
   }
   if (r.paths.size() > shown) summary << "(" << r.paths.size() - shown << " more rays in the CSV)\n";
   if (a.compare) {

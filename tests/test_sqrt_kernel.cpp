@@ -6,6 +6,7 @@
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Simulator_2.h>
+#include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>
 
@@ -47,4 +48,39 @@ TEST_CASE("simulate: under the square-root kernel Snell's law holds exactly and 
       CHECK(p.events[k].y == q.events[k].y);
     }
   }
+}
+
+TEST_CASE("simulate: glass and mirrors on degenerate grid scenes, square-root kernel, TR1 == TR2 event by event", "[simulate_sqrt]")
+{
+  using K = Kernel_epeck_sqrt;
+  using FT = K::FT;
+  using Traits = Ray_shooting_traits_2<K>;
+  std::size_t events = 0, refracted = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Scene_2<double> g = generate_grid_scene(30, 16, seed);  // ties, duplicates, zero-size rectangles
+    Optical_scene_2<FT> s;
+    s.geometry = convert_scene<FT>(g);
+    s.materials = {{"absorber", Material_type::absorber, FT(1)}, {"mirror", Material_type::mirror, FT(1)},
+                   {"glass", Material_type::glass, FT(3) / FT(2)}};
+    for (std::size_t i = 0; i < g.size(); ++i) s.material_of.push_back(i % 3);
+    s.max_depth = 12;
+    const Simulator_2<Traits> tr1(s);
+    const Simulator_2<Traits, Brute_force_tracer_2<Traits>> tr2(s);
+    for (const auto& r : generate_grid_rays(16, 25, seed + 3)) {
+      const Query_ray_2<FT> ray(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+      const auto a = tr1.trace_path(ray), b = tr2.trace_path(ray);
+      REQUIRE(a.events.size() == b.events.size());
+      CHECK(a.end == b.end);
+      for (std::size_t k = 0; k < a.events.size(); ++k) {
+        CHECK(a.events[k].rect == b.events[k].rect);
+        CHECK(a.events[k].feature == b.events[k].feature);
+        CHECK(a.events[k].x == b.events[k].x);
+        CHECK(a.events[k].y == b.events[k].y);
+        refracted += !a.events[k].rational;
+      }
+      events += a.events.size();
+    }
+  }
+  CHECK(events > 150);
+  CHECK(refracted > 0);  // some paths went through glass
 }

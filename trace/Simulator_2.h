@@ -235,7 +235,7 @@ class Simulator_2 {
       const FT side_x = CGAL::is_positive(dx) ? r.xmax : r.xmin, side_y = CGAL::is_positive(dy) ? r.ymax : r.ymin;
       const FT tx = has_x ? (side_x - ox) / dx : FT(0), ty = has_y ? (side_y - oy) / dy : FT(0);
       const bool leave_x = has_x && (!has_y || !(ty < tx));  // a tie (the corner) counts as the vertical side
-      Event e;
+      Event e;  // lit stays 0: from inside the glass no light is seen directly
       e.rect = entry.rect;
       e.exact = exact;
       e.rational = rational;
@@ -248,7 +248,6 @@ class Simulator_2 {
         e.y = side_y;
         e.feature = CGAL::is_positive(dy) ? Hit_feature::top : Hit_feature::bottom;
       }
-      if (lights_) e.lit = 0;  // from inside the glass no light is seen directly
       path.events.push_back(e);
       ++bounce;
       if (bounce > scene_.max_depth) {

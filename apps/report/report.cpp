@@ -11,6 +11,7 @@
 #include "timing.h"
 
 #include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Optical_scene_2.h>
 #include <staircast/trace/scene_io.h>
 #include <staircast/validate/generators.h>
 #include <staircast/validate/robustness.h>
@@ -883,8 +884,10 @@ int run_report(const Report_args& args)
   Context c;
   c.dir = args.out;
   c.level = level_of(args.level);
-  std::filesystem::create_directories(c.dir);
+  // Input first: a bad scene file stops the report before anything is written.
   for (const auto& path : args.real_scenes) c.real_scenes.emplace_back(std::filesystem::path(path).stem().string(), staircast::read_scene<double>(path));
+  for (const auto& path : args.optical_scenes) staircast::read_optical_scene<double>(path);
+  std::filesystem::create_directories(c.dir);
 
   // One core for every single-thread measurement (section 6 leaves it for the batch test only).
   cpu_set_t one;
