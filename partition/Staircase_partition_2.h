@@ -12,8 +12,10 @@
 #define STAIRCAST_PARTITION_STAIRCASE_PARTITION_2_H
 
 #include <staircast/partition/Symbolic_keys_2.h>
+#include <staircast/partition/internal/Large_array.h>
 #include <staircast/partition/internal/Rank_set.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <type_traits>
 #include <stdexcept>
@@ -132,22 +134,18 @@ class Staircase_partition_2 {
   {
     return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_vertex_, lower_edge_, pieces_);
   }
-  std::size_t graph_bytes() const
-  {
-    return capacity_bytes(vx_, vy_, adjacency_, h_owner_, v_owner_, p_vertex_, below_, above_, upper_, lower_,
-                          upper_offset_, position_of_edge_);
-  }
+  std::size_t graph_bytes() const { return capacity_bytes(vertices_, p_vertex_, upper_, lower_, upper_offset_); }
   bool has_graph() const { return has_graph_; }
 
   // ================= the planar graph (only with Partition_options::keep_graph) =================
   // ---- vertices ----
-  std::size_t vertex_count() const { return vx_.size(); }
-  Rank vertex_x(Index v) const { return vx_[static_cast<std::size_t>(v)]; }
-  Rank vertex_y(Index v) const { return vy_[static_cast<std::size_t>(v)]; }
-  Index neighbor(Index v, Direction d) const { return adjacency_[4 * static_cast<std::size_t>(v) + static_cast<std::size_t>(d)]; }
+  std::size_t vertex_count() const { return vertices_.size(); }
+  Rank vertex_x(Index v) const { return vertex(v).x; }
+  Rank vertex_y(Index v) const { return vertex(v).y; }
+  Index neighbor(Index v, Direction d) const { return vertex(v).adjacent[static_cast<std::size_t>(d)]; }
   // The rectangle (or box side) whose horizontal / vertical line passes through v.
-  Index horizontal_owner(Index v) const { return h_owner_[static_cast<std::size_t>(v)]; }
-  Index vertical_owner(Index v) const { return v_owner_[static_cast<std::size_t>(v)]; }
+  Index horizontal_owner(Index v) const { return vertex(v).h_owner; }
+  Index vertical_owner(Index v) const { return vertex(v).v_owner; }
   Index corner_o1() const { return 0; }  // canonical bottom-left box corner, the start of region 0
   Index corner_o2() const { return 1; }  // bottom-right
   Index corner_o3() const { return 2; }  // top-right
@@ -171,9 +169,14 @@ class Staircase_partition_2 {
   }
   bool edge_on_box(Index e) const { return edge_owner(e) < 0; }
   // B_e: the region right of / below e (e in its upper chain), or none outside the box.
-  Index region_below(Index e) const { return below_[static_cast<std::size_t>(e)]; }
+  Index region_below(Index e) const { return vertex(edge_source(e)).below[e & 1]; }
   // The region left of / above e (e in its lower chain), or none outside the box.
-  Index region_above(Index e) const { return above_[static_cast<std::size_t>(e)]; }
+  Index region_above(Index e) const
+  {
+    const Index pos = position_of_edge(e);
+    if (pos == none) return none;
+    return static_cast<Index>(std::upper_bound(lower_offset_.begin(), lower_offset_.end(), pos) - lower_offset_.begin()) - 1;
+  }
 
   // ---- regions ----
   std::size_t region_count() const { return lower_offset_.size() - 1; }
@@ -182,13 +185,14 @@ class Staircase_partition_2 {
   const Index* upper_end(Index k) const { return upper_.data() + upper_offset_[static_cast<std::size_t>(k) + 1]; }
   const Index* lower_begin(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k)]; }
   const Index* lower_end(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k) + 1]; }
-  // The position in the traversal structure of a graph edge (each edge is in exactly one lower chain).
-  Index position_of_edge(Index e) const { return position_of_edge_[static_cast<std::size_t>(e)]; }
+  // The position in the traversal structure of a graph edge (each edge is in at most one lower chain; the
+  // box's top and left sides are in none).
+  Index position_of_edge(Index e) const { return vertex(edge_source(e)).position[e & 1]; }
 
   // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
   //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as offsets from the region's first position ----
-  Index piece_begin(Index e) const { return lower_edge_piece_begin(position_of_edge_[static_cast<std::size_t>(e)]); }
-  Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge_[static_cast<std::size_t>(e)]); }
+  Index piece_begin(Index e) const { return lower_edge_piece_begin(position_of_edge(e)); }
+  Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge(e)); }
   // The x rank (horizontal edge) or y rank (vertical edge) where piece p starts; unused for the first piece.
   // The breakpoint of piece p (p > first) is a vertex of El(B_e): its offset from that chain's first
   // position. Its x (horizontal e) or y (vertical e) is the breakpoint: no copy, and the tracer reads it from
@@ -204,332 +208,7 @@ class Staircase_partition_2 {
   }
 
  private:
-  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
-  {
-    const Index id = static_cast<Index>(vx_.size());
-    vx_.push_back(x);
-    vy_.push_back(y);
-    h_owner_.push_back(h_owner);
-    v_owner_.push_back(v_owner);
-    for (int k = 0; k < 4; ++k) adjacency_.push_back(none);
-    return id;
-  }
-  Index& adj(Index v, Direction d) { return adjacency_[4 * static_cast<std::size_t>(v) + static_cast<std::size_t>(d)]; }
-  // west_v lies west of east_v on one horizontal line
-  void link_east(Index west_v, Index east_v)
-  {
-    adj(west_v, Direction::east) = east_v;
-    adj(east_v, Direction::west) = west_v;
-    ++counters_.m_e;
-  }
-  void link_north(Index south_v, Index north_v)
-  {
-    adj(south_v, Direction::north) = north_v;
-    adj(north_v, Direction::south) = south_v;
-    ++counters_.m_e;
-  }
-
-  // AL1 as one left-to-right sweep (ALGORITHM.md section 11); the graph is linked on the way.
-  void sweep()
-  {
-    const std::size_t n = counters_.n;
-    // 3n + 4 vertices without crossings (AN section 5); more only where rectangles overlap.
-    vx_.reserve(3 * n + 4);
-    vy_.reserve(3 * n + 4);
-    h_owner_.reserve(3 * n + 4);
-    v_owner_.reserve(3 * n + 4);
-    adjacency_.reserve(4 * (3 * n + 4));
-    const Index o1 = add_vertex(keys_.box_near_x(), keys_.box_far_y(), box_bottom, box_left);
-    const Index o2 = add_vertex(keys_.box_far_x(), keys_.box_far_y(), box_bottom, box_right);
-    const Index o3 = add_vertex(keys_.box_far_x(), keys_.box_near_y(), box_top, box_right);
-    const Index o4 = add_vertex(keys_.box_near_x(), keys_.box_near_y(), box_top, box_left);
-    const Rank universe = static_cast<Rank>(keys_.rank_count());
-    std::vector<Index> line_of_y(static_cast<std::size_t>(universe), none);
-    for (std::size_t i = 0; i < n; ++i) line_of_y[static_cast<std::size_t>(keys_.near_y(i))] = static_cast<Index>(i);
-    std::vector<Index> last_on_line(n, none);  // the easternmost vertex so far on h_i
-    p_vertex_.assign(n, none);
-    internal::Rank_set open_lines(universe);
-    Index last_on_bottom = o1;
-
-    for (Rank x = 0; x < universe; ++x) {
-      const Index a = keys_.owner_of_x(x);
-      if (a < 0 || keys_.near_x(static_cast<std::size_t>(a)) != x) continue;  // box or a far side
-      const std::size_t ai = static_cast<std::size_t>(a);
-      const Rank px = x, py = keys_.near_y(ai), vy = keys_.far_y(ai);
-      const Index p = add_vertex(px, py, a, a);
-      p_vertex_[ai] = p;
-      Index last_on_v = p;
-      // Open lines between V_a and P_a meet the left side of a: a crossing while their top side still spans
-      // x (step 2), else the end Qbar_i of their extension (steps 3 and 5). Top to bottom.
-      for (Rank y = open_lines.predecessor(py); y != internal::Rank_set::none && y > vy;) {
-        const Rank next = open_lines.predecessor(y);
-        const Index i = line_of_y[static_cast<std::size_t>(y)];
-        const Index w = add_vertex(px, y, i, a);
-        link_east(last_on_line[static_cast<std::size_t>(i)], w);
-        last_on_line[static_cast<std::size_t>(i)] = w;
-        link_north(w, last_on_v);
-        last_on_v = w;
-        if (px < keys_.far_x(static_cast<std::size_t>(i))) ++counters_.n1;
-        else open_lines.erase(y);
-        y = next;
-      }
-      // Step 4: the drop from V_a lands on the highest open line below V_a, or on the bottom side.
-      const Rank below = open_lines.predecessor(vy);
-      if (below == internal::Rank_set::none) {
-        const Index q = add_vertex(px, keys_.box_far_y(), box_bottom, a);
-        link_east(last_on_bottom, q);
-        last_on_bottom = q;
-        link_north(q, last_on_v);
-        ++counters_.chains;
-      } else {
-        const Index b = line_of_y[static_cast<std::size_t>(below)];
-        const Index q = add_vertex(px, below, b, a);
-        link_east(last_on_line[static_cast<std::size_t>(b)], q);
-        last_on_line[static_cast<std::size_t>(b)] = q;
-        link_north(q, last_on_v);
-        if (px > keys_.far_x(static_cast<std::size_t>(b))) {  // beyond H_b: free space, line b ends here
-          open_lines.erase(below);
-          ++counters_.n2;
-        }
-      }
-      open_lines.insert(py);
-      last_on_line[ai] = p;
-    }
-    // Lines still open end on the right side of the box (step 5 with r_i = none).
-    Index last_on_right = o2;
-    open_lines.for_each_ascending([&](Rank y) {
-      const Index i = line_of_y[static_cast<std::size_t>(y)];
-      const Index w = add_vertex(keys_.box_far_x(), y, i, box_right);
-      link_east(last_on_line[static_cast<std::size_t>(i)], w);
-      link_north(last_on_right, w);
-      last_on_right = w;
-    });
-    link_north(last_on_right, o3);
-    link_east(last_on_bottom, o2);
-    link_north(o1, o4);
-    link_east(o4, o3);
-    counters_.m_p = vx_.size();
-  }
-
-  // AL2 (ALGORITHM.md section 6): from each start vertex, the upper chain turns east whenever it can and
-  // stops on arriving east at a vertex with a south edge; the lower chain turns north whenever it can, stops
-  // on arriving north at a vertex with a west edge, and pushes every vertex where it arrives east and could go
-  // both north and east (a start of the region in that vertex's NE sector).
-  void regions()
-  {
-    const std::size_t slots = 2 * vx_.size();
-    below_.assign(slots, none);
-    above_.assign(slots, none);
-    upper_offset_.assign(1, 0);
-    lower_offset_.assign(1, 0);
-    std::vector<Index> starts = {corner_o1()};
-    // Each chain holds its start plus one vertex per edge; every edge is in one upper and one lower chain.
-    upper_.reserve(counters_.m_e + counters_.formula_m_b());
-    lower_.reserve(counters_.m_e + counters_.formula_m_b());
-    const std::size_t step_limit = counters_.m_e + 1;
-    const auto has = [&](Index v, Direction d) { return neighbor(v, d) != none; };
-    while (!starts.empty()) {
-      const Index s = starts.back();
-      starts.pop_back();
-      const Index k = static_cast<Index>(upper_offset_.size() - 1);
-      if (!has(s, Direction::north) || !has(s, Direction::east))
-        throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
-      // Upper chain.
-      upper_.push_back(s);
-      Index v = s;
-      Direction go = Direction::north;
-      for (std::size_t steps = 0;; ++steps) {
-        if (steps > step_limit) throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " does not close");
-        const Index e = edge_id(v, go);
-        if (below_[static_cast<std::size_t>(e)] != none) throw Partition_error("AL2: edge in two upper chains");
-        below_[static_cast<std::size_t>(e)] = k;
-        v = neighbor(v, go);
-        upper_.push_back(v);
-        if (go == Direction::east && has(v, Direction::south)) break;
-        if (has(v, Direction::east)) go = Direction::east;
-        else if (has(v, Direction::north)) go = Direction::north;
-        else throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " is stuck");
-      }
-      const Index upper_end_vertex = v;
-      // Lower chain.
-      lower_.push_back(s);
-      v = s;
-      go = Direction::east;
-      for (std::size_t steps = 0;; ++steps) {
-        if (steps > step_limit) throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " does not close");
-        const Index e = edge_id(v, go);
-        if (above_[static_cast<std::size_t>(e)] != none) throw Partition_error("AL2: edge in two lower chains");
-        above_[static_cast<std::size_t>(e)] = k;
-        const Direction arrived = go;
-        v = neighbor(v, go);
-        lower_.push_back(v);
-        if (arrived == Direction::north && has(v, Direction::west)) break;
-        if (arrived == Direction::east && has(v, Direction::north) && has(v, Direction::east)) starts.push_back(v);
-        if (has(v, Direction::north)) go = Direction::north;
-        else if (has(v, Direction::east)) go = Direction::east;
-        else throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " is stuck");
-      }
-      if (v != upper_end_vertex) throw Partition_error("AL2: the chains of region " + std::to_string(k) + " end apart");
-      upper_offset_.push_back(static_cast<Index>(upper_.size()));
-      lower_offset_.push_back(static_cast<Index>(lower_.size()));
-      if (upper_offset_.size() - 1 > counters_.formula_m_b())
-        throw Partition_error("AL2: more regions than Euler's formula allows");
-    }
-    counters_.m_b = region_count();
-    // The traversal structure: El coordinates and, per El edge, where it leads, who owns it.
-    const std::size_t positions = lower_.size();
-    lower_x_.resize(positions);
-    lower_y_.resize(positions);
-    lower_vertex_.resize(positions);
-    lower_edge_.assign(positions + 1, Lower_edge{none, none, 0, 0});
-    position_of_edge_.assign(slots, none);
-    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) {
-      const Index first = lower_position_begin(k), last = lower_position_end(k) - 1;
-      for (Index pos = first; pos <= last; ++pos) {
-        const Index v = lower_[static_cast<std::size_t>(pos)];
-        lower_x_[static_cast<std::size_t>(pos)] = vertex_x(v);
-        lower_y_[static_cast<std::size_t>(pos)] = vertex_y(v);
-        Lower_vertex& lv = lower_vertex_[static_cast<std::size_t>(pos)];
-        lv.x = stored(keys_.x_value(vertex_x(v)));
-        lv.y = stored(keys_.y_value(vertex_y(v)));
-        if constexpr (!std::is_floating_point<FT>::value) {
-          lv.hx = keys_.x_hint(vertex_x(v));
-          lv.hy = keys_.y_hint(vertex_y(v));
-        }
-        if (pos == last) continue;
-        const Index e = edge_between(v, lower_[static_cast<std::size_t>(pos) + 1]);
-        position_of_edge_[static_cast<std::size_t>(e)] = pos;
-        Lower_edge& rec = lower_edge_[static_cast<std::size_t>(pos)];
-        rec.below = below_[static_cast<std::size_t>(e)];
-        rec.owner = edge_owner(e);
-        if (rec.owner >= 0) {
-          const std::size_t i = static_cast<std::size_t>(rec.owner);
-          rec.wall_end = edge_is_vertical(e) ? keys_.far_y(i) : keys_.far_x(i);
-        }
-      }
-    }
-  }
-
-  void free_graph()
-  {
-    for (auto* v : {&vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
-                    &upper_offset_, &position_of_edge_})
-      std::vector<Index>().swap(*v);
-    has_graph_ = false;
-  }
-
-  void shrink()
-  {
-    lower_vertex_.shrink_to_fit();
-    lower_edge_.shrink_to_fit();
-    pieces_.shrink_to_fit();
-    for (auto* v : {&lower_offset_, &lower_x_, &lower_y_, &vx_, &vy_, &adjacency_, &h_owner_, &v_owner_, &p_vertex_, &below_, &above_, &upper_, &lower_,
-                    &upper_offset_, &position_of_edge_})
-      v->shrink_to_fit();
-  }
-
-  template <class... V>
-  static std::size_t capacity_bytes(const V&... v)
-  {
-    return ((v.capacity() * sizeof(typename V::value_type)) + ... + 0);
-  }
-
-  // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
-  // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
-  void edge_division()
-  {
-    // Pieces are stored in the order of the El positions of their edges (each edge is in one El), so that
-    // a tracer crossing El edge j reads its pieces from lower_edge_[j].piece_begin to lower_edge_[j + 1]'s.
-    // Pass 0 counts the pieces per position, pass 1 fills them; both run the same merge.
-    std::vector<Index> count(lower_.size(), 0);
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) {
-        for (std::size_t e = 0; e < count.size(); ++e) lower_edge_[e + 1].piece_begin = lower_edge_[e].piece_begin + count[e];
-        pieces_.assign(static_cast<std::size_t>(lower_edge_.back().piece_begin), Piece{0, 0, 0});
-      }
-      double range_sum = 0;
-      for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, pass, count, range_sum);
-      if (pass == 1 && !pieces_.empty()) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size());
-    }
-  }
-
-  void divide_region(Index k, int pass, std::vector<Index>& count, double& range_sum)
-  {
-    const Index* u = upper_begin(k);
-    const std::size_t upper_size = static_cast<std::size_t>(upper_end(k) - u);
-    const Index* w = lower_begin(k);
-    const Index m = static_cast<Index>(lower_end(k) - w) - 1;  // El has edges 0..m-1
-    const auto wx = [&](Index j) { return vertex_x(w[j]); };
-    const auto wy = [&](Index j) { return vertex_y(w[j]); };
-    Index s = 0, t = 0;          // candidate bounds, monotone
-    Index scan_x = 0, scan_y = 0;  // next El vertex to consider as a breakpoint
-    // s = min{ j : w_{j+1}.x >= bound }, t = max{ j : w_j.y < bound }
-    const auto advance_s = [&](Rank bound) { while (s < m - 1 && wx(s + 1) < bound) ++s; };
-    const auto advance_t = [&](Rank bound) { while (t < m - 1 && wy(t + 1) < bound) ++t; };
-    for (std::size_t j = 0; j + 1 < upper_size; ++j) {
-      const Index a = u[j], b = u[j + 1];
-      const Index e = edge_between(a, b);
-      // The box's top and left sides are in Eu(0) but in no lower chain: no ray crosses them from inside,
-      // so they need no pieces (the merge still runs over them to keep its pointers right).
-      const Index pos = position_of_edge_[static_cast<std::size_t>(e)];
-      Index piece = pass == 1 && pos != none ? lower_edge_[static_cast<std::size_t>(pos)].piece_begin : 0;
-      Index pieces = 0;
-      // A piece starting at the El vertex w[breakpoint_vertex] (none for the first piece of the edge).
-      const auto emit = [&](Index breakpoint_vertex) {
-        if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
-        if (pass == 1 && pos != none) {
-          pieces_[static_cast<std::size_t>(piece)] = Piece{breakpoint_vertex, s, t};
-          range_sum += t - s + 1;
-          ++piece;
-        }
-        ++pieces;
-      };
-      if (edge_is_vertical(e)) {
-        // x = b fixed: s fixed (first El edge reaching beyond b); t changes at El vertex y in (lo, hi).
-        const Rank xb = vertex_x(a), lo = vertex_y(a), hi = vertex_y(b);
-        advance_s(xb + 1);
-        while (scan_y <= m && wy(scan_y) <= lo) ++scan_y;
-        advance_t(lo + 1);
-        emit(none);
-        while (scan_y <= m && wy(scan_y) < hi) {
-          const Index breakpoint_vertex = scan_y;
-          const Rank start = wy(scan_y);
-          while (scan_y <= m && wy(scan_y) == start) ++scan_y;
-          advance_t(start + 1);
-          emit(breakpoint_vertex);
-        }
-      } else {
-        // y = c fixed: t fixed (last El vertex below c); s changes at El vertex x in (left, right).
-        const Rank c = vertex_y(a), left = vertex_x(a), right = vertex_x(b);
-        advance_t(c);
-        while (scan_x <= m && wx(scan_x) <= left) ++scan_x;
-        // The piece (its start, next breakpoint or right): s from its right end.
-        const auto next_x = [&]() { return scan_x <= m && wx(scan_x) < right ? wx(scan_x) : right; };
-        advance_s(next_x());
-        emit(none);
-        while (scan_x <= m && wx(scan_x) < right) {
-          const Index breakpoint_vertex = scan_x;
-          const Rank start = wx(scan_x);
-          while (scan_x <= m && wx(scan_x) == start) ++scan_x;
-          advance_s(next_x());
-          emit(breakpoint_vertex);
-        }
-      }
-      if (pass == 0 && pos != none) count[static_cast<std::size_t>(pos)] = pieces;
-    }
-  }
-
-  Keys keys_;
-  Partition_counters counters_;
-  std::vector<Rank> vx_, vy_;
-  std::vector<Index> adjacency_;  // 4 per vertex: N, E, S, W
-  std::vector<Index> h_owner_, v_owner_;
-  std::vector<Index> p_vertex_;
-  std::vector<Index> below_, above_;  // per edge slot
-  std::vector<Index> upper_, lower_, upper_offset_, lower_offset_;
-  std::vector<Index> position_of_edge_;  // El position of each edge slot
-  bool has_graph_ = true;
-  // The traversal structure.
+  // ================= the build =================
   // Coordinate values as copies when FT is small (double, a lazy-exact handle), else as pointers into the
   // key tables (an mpq_class is 32 bytes); the key tables never move their contents after the build.
   using Stored_value = std::conditional_t<(sizeof(FT) <= sizeof(void*)), FT, const FT*>;
@@ -561,10 +240,364 @@ class Staircase_partition_2 {
     Index vertex;  // breakpoint: offset of a vertex in El(below); unused for the first piece
     Index s, t;
   };
-  std::vector<Rank> lower_x_, lower_y_;  // ranks: read only for symbolic ties
-  std::vector<Lower_vertex> lower_vertex_;
-  std::vector<Lower_edge> lower_edge_;   // one per position, plus a sentinel for the last piece range
-  std::vector<Piece> pieces_;
+  // One vertex of the planar graph while it is built: all the sweep knows of it and all that AL2 and the
+  // Mf division ask of it, in one record. The chains visit vertices in an order far from their ids (a step
+  // east along a line jumps over every vertex created in between), so each separate per-vertex array would
+  // cost a cache miss per step.
+  struct Build_vertex {
+    Rank x, y;
+    Index h_owner, v_owner;  // the rectangle or box side whose horizontal / vertical line passes through v
+    Rank h_wall, v_wall;     // the wall ends of the owners' lines: far x of h_owner, far y of v_owner
+    Index adjacent[4];       // N, E, S, W
+    Index below[2];          // per edge leaving v (east: 0, north: 1): B_e, set by the upper chain holding e
+    Index position[2];       // per edge leaving v: its El position, set by the lower chain holding e
+    Lower_vertex value;      // the coordinates the traversal reads
+  };
+  const Build_vertex& vertex(Index v) const { return vertices_[static_cast<std::size_t>(v)]; }
+  Build_vertex& vertex(Index v) { return vertices_[static_cast<std::size_t>(v)]; }
+  static std::size_t out_slot(Direction d) { return d == Direction::north ? 1 : 0; }
+
+  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner, Rank h_wall, Rank v_wall)
+  {
+    const Index id = static_cast<Index>(vertices_.size());
+    Lower_vertex value;
+    value.x = stored(keys_.x_value(x));
+    value.y = stored(keys_.y_value(y));
+    if constexpr (!std::is_floating_point<FT>::value) {
+      value.hx = keys_.x_hint(x);
+      value.hy = keys_.y_hint(y);
+    }
+    vertices_.push_back(Build_vertex{x, y, h_owner, v_owner, h_wall, v_wall, {none, none, none, none}, {none, none}, {none, none}, value});
+    return id;
+  }
+  Index& adj(Index v, Direction d) { return vertex(v).adjacent[static_cast<std::size_t>(d)]; }
+  // west_v lies west of east_v on one horizontal line
+  void link_east(Index west_v, Index east_v)
+  {
+    adj(west_v, Direction::east) = east_v;
+    adj(east_v, Direction::west) = west_v;
+    ++counters_.m_e;
+  }
+  void link_north(Index south_v, Index north_v)
+  {
+    adj(south_v, Direction::north) = north_v;
+    adj(north_v, Direction::south) = south_v;
+    ++counters_.m_e;
+  }
+
+  // AL1 as one left-to-right sweep (ALGORITHM.md section 11); the graph is linked on the way.
+  void sweep()
+  {
+    const std::size_t n = counters_.n;
+    vertices_.reserve(3 * n + 4);  // 3n + 4 vertices without crossings (AN section 5); more where rectangles overlap
+    const Index o1 = add_vertex(keys_.box_near_x(), keys_.box_far_y(), box_bottom, box_left, 0, 0);
+    const Index o2 = add_vertex(keys_.box_far_x(), keys_.box_far_y(), box_bottom, box_right, 0, 0);
+    const Index o3 = add_vertex(keys_.box_far_x(), keys_.box_near_y(), box_top, box_right, 0, 0);
+    const Index o4 = add_vertex(keys_.box_near_x(), keys_.box_near_y(), box_top, box_left, 0, 0);
+    const Rank universe = static_cast<Rank>(keys_.rank_count());
+    // The open line at each y rank (a top side's rank): its rectangle, the end of its top side (far x), and
+    // its easternmost vertex so far; one record, since the sweep reads all three together.
+    struct Line {
+      Index owner, last;
+      Rank far_x;
+    };
+    internal::Large_vector<Line> line(static_cast<std::size_t>(universe));
+    p_vertex_.assign(n, none);
+    internal::Rank_set open_lines(universe);
+    Index last_on_bottom = o1;
+
+    for (Rank x = 0; x < universe; ++x) {
+      if (!keys_.is_rectangle_near_x(x)) continue;  // the box or a far side
+      const Index a = keys_.owner_of_x(x);
+      const std::size_t ai = static_cast<std::size_t>(a);
+      const Rank px = x, py = keys_.near_y(ai), vy = keys_.far_y(ai), hx = keys_.far_x(ai);
+      const Index p = add_vertex(px, py, a, a, hx, vy);
+      p_vertex_[ai] = p;
+      Index last_on_v = p;
+      // Open lines between V_a and P_a meet the left side of a: a crossing while their top side still spans
+      // x (step 2), else the end Qbar_i of their extension (steps 3 and 5). Top to bottom.
+      for (Rank y = open_lines.predecessor(py); y != internal::Rank_set::none && y > vy;) {
+        const Rank next = open_lines.predecessor(y);
+        Line& l = line[static_cast<std::size_t>(y)];
+        const Index w = add_vertex(px, y, l.owner, a, l.far_x, vy);
+        link_east(l.last, w);
+        l.last = w;
+        link_north(w, last_on_v);
+        last_on_v = w;
+        if (px < l.far_x) ++counters_.n1;
+        else open_lines.erase(y);
+        y = next;
+      }
+      // Step 4: the drop from V_a lands on the highest open line below V_a, or on the bottom side.
+      const Rank below = open_lines.predecessor(vy);
+      if (below == internal::Rank_set::none) {
+        const Index q = add_vertex(px, keys_.box_far_y(), box_bottom, a, 0, vy);
+        link_east(last_on_bottom, q);
+        last_on_bottom = q;
+        link_north(q, last_on_v);
+        ++counters_.chains;
+      } else {
+        Line& l = line[static_cast<std::size_t>(below)];
+        const Index q = add_vertex(px, below, l.owner, a, l.far_x, vy);
+        link_east(l.last, q);
+        l.last = q;
+        link_north(q, last_on_v);
+        if (px > l.far_x) {  // beyond H_b: free space, line b ends here
+          open_lines.erase(below);
+          ++counters_.n2;
+        }
+      }
+      open_lines.insert(py);
+      line[static_cast<std::size_t>(py)] = Line{a, p, hx};
+    }
+    // Lines still open end on the right side of the box (step 5 with r_i = none).
+    Index last_on_right = o2;
+    open_lines.for_each_ascending([&](Rank y) {
+      Line& l = line[static_cast<std::size_t>(y)];
+      const Index w = add_vertex(keys_.box_far_x(), y, l.owner, box_right, l.far_x, 0);
+      link_east(l.last, w);
+      link_north(last_on_right, w);
+      last_on_right = w;
+    });
+    link_north(last_on_right, o3);
+    link_east(last_on_bottom, o2);
+    link_north(o1, o4);
+    link_east(o4, o3);
+    counters_.m_p = vertices_.size();
+  }
+
+  // AL2 (ALGORITHM.md section 6): from each start vertex, the upper chain turns east whenever it can and
+  // stops on arriving east at a vertex with a south edge; the lower chain turns north whenever it can, stops
+  // on arriving north at a vertex with a west edge, and pushes every vertex where it arrives east and could go
+  // both north and east (a start of the region in that vertex's NE sector).
+  // The lower chain writes the traversal records of its positions as it goes. An edge's B_e is known once
+  // the upper chain holding it has been walked, which may come before or after its lower chain: whichever of
+  // the two comes second completes the record.
+  void regions()
+  {
+    upper_offset_.assign(1, 0);
+    lower_offset_.assign(1, 0);
+    internal::Large_vector<Index> starts = {corner_o1()};
+    // Each chain holds its start plus one vertex per edge. Every edge is in one upper chain, and every edge
+    // but the box's top and left sides (one edge each: nothing ends on them) in one lower chain.
+    const std::size_t chain_slots = counters_.m_e + counters_.formula_m_b();
+    upper_.reserve(chain_slots);
+    lower_.reserve(chain_slots - 2);
+    lower_x_.reserve(chain_slots - 2);
+    lower_y_.reserve(chain_slots - 2);
+    lower_vertex_.reserve(chain_slots - 2);
+    lower_edge_.reserve(chain_slots - 1);
+    const std::size_t step_limit = counters_.m_e + 1;
+    const auto has = [&](Index v, Direction d) { return neighbor(v, d) != none; };
+    while (!starts.empty()) {
+      const Index s = starts.back();
+      starts.pop_back();
+      const Index k = static_cast<Index>(upper_offset_.size() - 1);
+      if (!has(s, Direction::north) || !has(s, Direction::east))
+        throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
+      // Upper chain.
+      upper_.push_back(s);
+      Index v = s;
+      Direction go = Direction::north;
+      for (std::size_t steps = 0;; ++steps) {
+        if (steps > step_limit) throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " does not close");
+        Build_vertex& bv = vertex(v);
+        const std::size_t d = out_slot(go);
+        if (bv.below[d] != none) throw Partition_error("AL2: edge in two upper chains");
+        bv.below[d] = k;
+        if (bv.position[d] != none) lower_edge_[static_cast<std::size_t>(bv.position[d])].below = k;
+        v = bv.adjacent[static_cast<std::size_t>(go)];
+        upper_.push_back(v);
+        if (go == Direction::east && has(v, Direction::south)) break;
+        if (has(v, Direction::east)) go = Direction::east;
+        else if (has(v, Direction::north)) go = Direction::north;
+        else throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " is stuck");
+      }
+      const Index upper_end_vertex = v;
+      // Lower chain.
+      v = s;
+      go = Direction::east;
+      for (std::size_t steps = 0;; ++steps) {
+        if (steps > step_limit) throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " does not close");
+        Build_vertex& bv = vertex(v);
+        const Index pos = push_position(v);
+        const std::size_t d = out_slot(go);
+        if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
+        bv.position[d] = pos;
+        Lower_edge& rec = lower_edge_.back();
+        rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
+        rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
+        rec.wall_end = d == 1 ? bv.v_wall : bv.h_wall;
+        const Direction arrived = go;
+        v = bv.adjacent[static_cast<std::size_t>(go)];
+        if (arrived == Direction::north && has(v, Direction::west)) break;
+        if (arrived == Direction::east && has(v, Direction::north) && has(v, Direction::east)) starts.push_back(v);
+        if (has(v, Direction::north)) go = Direction::north;
+        else if (has(v, Direction::east)) go = Direction::east;
+        else throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " is stuck");
+      }
+      push_position(v);  // the end vertex: no edge of this chain leaves it
+      if (v != upper_end_vertex) throw Partition_error("AL2: the chains of region " + std::to_string(k) + " end apart");
+      upper_offset_.push_back(static_cast<Index>(upper_.size()));
+      lower_offset_.push_back(static_cast<Index>(lower_.size()));
+      if (upper_offset_.size() - 1 > counters_.formula_m_b())
+        throw Partition_error("AL2: more regions than Euler's formula allows");
+    }
+    counters_.m_b = region_count();
+    lower_edge_.push_back(Lower_edge{none, none, 0, 0});  // the sentinel: end of the last position's pieces
+  }
+
+  // Appends v to the current lower chain with an empty edge record; returns its position.
+  Index push_position(Index v)
+  {
+    const Build_vertex& bv = vertex(v);
+    const Index pos = static_cast<Index>(lower_.size());
+    lower_.push_back(v);
+    lower_x_.push_back(bv.x);
+    lower_y_.push_back(bv.y);
+    lower_vertex_.push_back(bv.value);
+    lower_edge_.push_back(Lower_edge{none, none, 0, 0});
+    return pos;
+  }
+
+  void free_graph()
+  {
+    decltype(vertices_)().swap(vertices_);
+    for (auto* v : {&p_vertex_, &upper_, &lower_, &upper_offset_}) std::remove_reference_t<decltype(*v)>().swap(*v);
+    has_graph_ = false;
+  }
+
+  void shrink()
+  {
+    // No-ops when the reservations were exact (they are, by the counts of section 5 of the AN).
+    lower_vertex_.shrink_to_fit();
+    lower_edge_.shrink_to_fit();
+    lower_offset_.shrink_to_fit();
+    lower_x_.shrink_to_fit();
+    lower_y_.shrink_to_fit();
+  }
+
+  template <class... V>
+  static std::size_t capacity_bytes(const V&... v)
+  {
+    return ((v.capacity() * sizeof(typename V::value_type)) + ... + 0);
+  }
+
+  // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
+  // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
+  // Pieces are stored in the order of the El positions of their edges (each edge is in one El), so that a
+  // tracer crossing El edge j reads its pieces from lower_edge_[j].piece_begin to lower_edge_[j + 1]'s.
+  // The merge emits them region by region in upper-chain order; a counting scatter puts them in place.
+  void edge_division()
+  {
+    internal::Large_vector<Piece> emitted;
+    internal::Large_vector<Index> emitted_position;  // per upper edge with pieces, in emission order
+    emitted.reserve(lower_edge_.size());
+    emitted_position.reserve(lower_edge_.size());
+    double range_sum = 0;
+    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, emitted_position, range_sum);
+    // piece_begin holds each position's count so far: make it the prefix sum.
+    Index begin = 0;
+    for (Lower_edge& rec : lower_edge_) {
+      const Index count = rec.piece_begin;
+      rec.piece_begin = begin;
+      begin += count;
+    }
+    pieces_.resize(emitted.size());
+    std::size_t from = 0;
+    for (const Index pos : emitted_position) {
+      const Index first = lower_edge_[static_cast<std::size_t>(pos)].piece_begin;
+      const Index last = lower_edge_[static_cast<std::size_t>(pos) + 1].piece_begin;
+      for (Index p = first; p < last; ++p) pieces_[static_cast<std::size_t>(p)] = emitted[from++];
+    }
+    if (!pieces_.empty()) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size());
+  }
+
+  void divide_region(Index k, internal::Large_vector<Piece>& emitted, internal::Large_vector<Index>& emitted_position, double& range_sum)
+  {
+    const Index* u = upper_begin(k);
+    const std::size_t upper_size = static_cast<std::size_t>(upper_end(k) - u);
+    const Index base = lower_position_begin(k);
+    const Index m = lower_position_end(k) - base - 1;  // El has edges 0..m-1
+    const Rank* const lx = lower_x_.data() + base;
+    const Rank* const ly = lower_y_.data() + base;
+    const auto wx = [&](Index j) { return lx[j]; };
+    const auto wy = [&](Index j) { return ly[j]; };
+    Index s = 0, t = 0;          // candidate bounds, monotone
+    Index scan_x = 0, scan_y = 0;  // next El vertex to consider as a breakpoint
+    // s = min{ j : w_{j+1}.x >= bound }, t = max{ j : w_j.y < bound }
+    const auto advance_s = [&](Rank bound) { while (s < m - 1 && wx(s + 1) < bound) ++s; };
+    const auto advance_t = [&](Rank bound) { while (t < m - 1 && wy(t + 1) < bound) ++t; };
+    const Build_vertex* a_vertex = &vertex(u[0]);
+    for (std::size_t j = 0; j + 1 < upper_size; ++j) {
+      const Build_vertex& a = *a_vertex;
+      const Build_vertex& b = vertex(u[j + 1]);
+      a_vertex = &b;
+      const bool vertical = a.x == b.x;
+      // The box's top and left sides are in Eu(0) but in no lower chain: no ray crosses them from inside,
+      // so they need no pieces (the merge still runs over them to keep its pointers right).
+      const Index pos = a.position[vertical ? 1 : 0];
+      Index pieces = 0;
+      // A piece starting at the El vertex w[breakpoint_vertex] (none for the first piece of the edge).
+      const auto emit = [&](Index breakpoint_vertex) {
+        if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
+        if (pos != none) {
+          emitted.push_back(Piece{breakpoint_vertex, s, t});
+          range_sum += t - s + 1;
+        }
+        ++pieces;
+      };
+      if (vertical) {
+        // x = b fixed: s fixed (first El edge reaching beyond b); t changes at El vertex y in (lo, hi).
+        const Rank xb = a.x, lo = a.y, hi = b.y;
+        advance_s(xb + 1);
+        while (scan_y <= m && wy(scan_y) <= lo) ++scan_y;
+        advance_t(lo + 1);
+        emit(none);
+        while (scan_y <= m && wy(scan_y) < hi) {
+          const Index breakpoint_vertex = scan_y;
+          const Rank start = wy(scan_y);
+          while (scan_y <= m && wy(scan_y) == start) ++scan_y;
+          advance_t(start + 1);
+          emit(breakpoint_vertex);
+        }
+      } else {
+        // y = c fixed: t fixed (last El vertex below c); s changes at El vertex x in (left, right).
+        const Rank c = a.y, left = a.x, right = b.x;
+        advance_t(c);
+        while (scan_x <= m && wx(scan_x) <= left) ++scan_x;
+        // The piece (its start, next breakpoint or right): s from its right end.
+        const auto next_x = [&]() { return scan_x <= m && wx(scan_x) < right ? wx(scan_x) : right; };
+        advance_s(next_x());
+        emit(none);
+        while (scan_x <= m && wx(scan_x) < right) {
+          const Index breakpoint_vertex = scan_x;
+          const Rank start = wx(scan_x);
+          while (scan_x <= m && wx(scan_x) == start) ++scan_x;
+          advance_s(next_x());
+          emit(breakpoint_vertex);
+        }
+      }
+      if (pos != none) {
+        lower_edge_[static_cast<std::size_t>(pos)].piece_begin = pieces;  // a count until edge_division's prefix sum
+        emitted_position.push_back(pos);
+      }
+    }
+  }
+
+  Keys keys_;
+  Partition_counters counters_;
+  bool has_graph_ = true;
+  // The planar graph (freed after the build unless kept).
+  internal::Large_vector<Build_vertex> vertices_;
+  internal::Large_vector<Index> p_vertex_;
+  internal::Large_vector<Index> upper_, lower_, upper_offset_;  // Eu(k) / El(k) as vertex ids
+  // The traversal structure.
+  internal::Large_vector<Index> lower_offset_;
+  internal::Large_vector<Rank> lower_x_, lower_y_;  // ranks: read only for symbolic ties
+  internal::Large_vector<Lower_vertex> lower_vertex_;
+  internal::Large_vector<Lower_edge> lower_edge_;   // one per position, plus a sentinel for the last piece range
+  internal::Large_vector<Piece> pieces_;
 };
 
 }  // namespace staircast

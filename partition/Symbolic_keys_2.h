@@ -9,10 +9,13 @@
 #define STAIRCAST_PARTITION_SYMBOLIC_KEYS_2_H
 
 #include <staircast/kernel/Quadrant_2.h>
+#include <staircast/partition/internal/Large_array.h>
+#include <staircast/partition/internal/Radix_sort.h>
 #include <staircast/trace/Scene_2.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -38,29 +41,8 @@ class Symbolic_keys_2 {
   // key), so the scene need not outlive it.
   Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : quadrant_(quadrant)
   {
-    const std::size_t n = scene.size();
-    using Sides = Canonical_sides<FT>;
-    std::vector<Key> x_keys, y_keys;
-    x_keys.reserve(2 * n + 2);
-    y_keys.reserve(2 * n + 2);
-    // Slot 0, 1: box near, far; slot 2+2i, 3+2i: rectangle i near, far. Enlargement: near x (canonical
-    // left) -e, far x +e, near y (canonical top) +e', far y (bottom) -e'.
-    x_keys.push_back({&Sides::near_x(scene.box(), quadrant), x_sign(0), x_symbol(0)});
-    x_keys.push_back({&Sides::far_x(scene.box(), quadrant), x_sign(1), x_symbol(1)});
-    y_keys.push_back({&Sides::near_y(scene.box(), quadrant), y_sign(0), y_symbol(0)});
-    y_keys.push_back({&Sides::far_y(scene.box(), quadrant), y_sign(1), y_symbol(1)});
-    for (std::size_t i = 0; i < n; ++i) {
-      const Rect& r = scene.rectangle(i);
-      const Rank near = static_cast<Rank>(2 + 2 * i), far = near + 1;
-      x_keys.push_back({&Sides::near_x(r, quadrant), x_sign(near), x_symbol(near)});
-      x_keys.push_back({&Sides::far_x(r, quadrant), x_sign(far), x_symbol(far)});
-      y_keys.push_back({&Sides::near_y(r, quadrant), y_sign(near), y_symbol(near)});
-      y_keys.push_back({&Sides::far_y(r, quadrant), y_sign(far), y_symbol(far)});
-    }
-    x_rank_ = rank_keys(x_keys, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_x(a, b, q); },
-                        x_order_, x_value_, false);
-    y_rank_ = rank_keys(y_keys, [q = quadrant](const FT& a, const FT& b) { return canonical_compare_y(a, b, q); },
-                        y_order_, y_value_, true);
+    x_rank_ = rank_keys(scene, false, x_order_, x_value_);
+    y_rank_ = rank_keys(scene, true, y_order_, y_value_);
     make_hints();
   }
 
@@ -123,6 +105,12 @@ class Symbolic_keys_2 {
     return {&y_value(r), y_sign(slot), y_symbol(slot)};
   }
 
+  // Whether x rank r is the near x side of a rectangle (not of the box, not a far side).
+  bool is_rectangle_near_x(Rank r) const
+  {
+    const Rank slot = x_order_[static_cast<std::size_t>(r)];
+    return slot >= 2 && slot % 2 == 0;
+  }
   // Which rectangle (or -1 for the box) a rank belongs to.
   std::int32_t owner_of_x(Rank r) const { return owner(x_order_[static_cast<std::size_t>(r)]); }
   std::int32_t owner_of_y(Rank r) const { return owner(y_order_[static_cast<std::size_t>(r)]); }
@@ -153,8 +141,8 @@ class Symbolic_keys_2 {
   static std::uint32_t x_symbol(Rank slot) { return slot < 2 ? 0u : static_cast<std::uint32_t>(2 + 2 * ((slot - 2) / 2)); }
   static std::uint32_t y_symbol(Rank slot) { return x_symbol(slot) + 1; }
 
-  static void derive(const std::vector<Rank>& order_in, const std::vector<FT>& values_in, bool reflected, std::vector<Rank>& order,
-                     std::vector<FT>& values, std::vector<Rank>& rank)
+  static void derive(const internal::Large_vector<Rank>& order_in, const internal::Large_vector<FT>& values_in, bool reflected, internal::Large_vector<Rank>& order,
+                     internal::Large_vector<FT>& values, internal::Large_vector<Rank>& rank)
   {
     const std::size_t count = order_in.size();
     order.resize(count);
@@ -169,39 +157,114 @@ class Symbolic_keys_2 {
     }
   }
 
-  // Sorts the keys (value copies with their slots, contiguous: no indirection while sorting) and returns
-  // the rank per slot; fills the slot and the value per rank.
-  template <class Compare_value>
-  static std::vector<Rank> rank_keys(const std::vector<Key>& keys, Compare_value compare_value, std::vector<Rank>& order,
-                                     std::vector<FT>& values, bool y_axis)
+  // The original coordinate of a slot. Slot 0, 1: box near, far; slot 2+2i, 3+2i: rectangle i near, far.
+  // Enlargement: near x (canonical left) -e, far x +e, near y (canonical top) +e', far y (bottom) -e'.
+  static const FT& slot_value(const Scene_2<FT>& scene, Quadrant_2 q, bool y_axis, std::size_t slot)
   {
-    struct Item {
-      FT value;
-      Rank slot;
-    };
-    std::vector<Item> items;
-    items.reserve(keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) items.push_back({*keys[i].value, static_cast<Rank>(i)});
-    std::sort(items.begin(), items.end(), [&](const Item& a, const Item& b) {
-      const Key ka{&a.value, y_axis ? y_sign(a.slot) : x_sign(a.slot), y_axis ? y_symbol(a.slot) : x_symbol(a.slot)};
-      const Key kb{&b.value, y_axis ? y_sign(b.slot) : x_sign(b.slot), y_axis ? y_symbol(b.slot) : x_symbol(b.slot)};
-      return compare_keys(ka, kb, compare_value) == CGAL::SMALLER;
-    });
-    std::vector<Rank> rank(keys.size());
-    order.resize(keys.size());
+    using Sides = Canonical_sides<FT>;
+    const Rect& r = slot < 2 ? scene.box() : scene.rectangle((slot - 2) / 2);
+    const bool near = slot % 2 == 0;
+    if (y_axis) return near ? Sides::near_y(r, q) : Sides::far_y(r, q);
+    return near ? Sides::near_x(r, q) : Sides::far_x(r, q);
+  }
+
+  // Sorts the keys of one axis and returns the rank per slot; fills the slot and the value per rank.
+  internal::Large_vector<Rank> rank_keys(const Scene_2<FT>& scene, bool y_axis, internal::Large_vector<Rank>& order, internal::Large_vector<FT>& values) const
+  {
+    const Quadrant_2 q = quadrant_;
+    const std::size_t count = 2 * scene.size() + 2;
+    order.resize(count);
     values.clear();
-    values.reserve(keys.size());
-    for (std::size_t r = 0; r < items.size(); ++r) {
-      rank[static_cast<std::size_t>(items[r].slot)] = static_cast<Rank>(r);
-      order[r] = items[r].slot;
-      values.push_back(std::move(items[r].value));
+    if (!sort_as_doubles(scene, y_axis, order, values)) {
+      const bool reversed = y_axis ? q.flip_y() : q.flip_x();
+      for (std::size_t slot = 0; slot < count; ++slot) order[slot] = static_cast<Rank>(slot);
+      std::sort(order.begin(), order.end(), [&](Rank a, Rank b) {
+        const Key ka = key_of_slot(&slot_value(scene, q, y_axis, static_cast<std::size_t>(a)), y_axis, a);
+        const Key kb = key_of_slot(&slot_value(scene, q, y_axis, static_cast<std::size_t>(b)), y_axis, b);
+        return compare_keys(ka, kb, [reversed](const FT& u, const FT& v) { return reversed ? CGAL::compare(v, u) : CGAL::compare(u, v); }) ==
+               CGAL::SMALLER;
+      });
+    }
+    internal::Large_vector<Rank> rank(count);
+    for (std::size_t r = 0; r < count; ++r) rank[static_cast<std::size_t>(order[r])] = static_cast<Rank>(r);
+    if (values.empty()) {
+      values.reserve(count);
+      for (std::size_t r = 0; r < count; ++r) values.push_back(slot_value(scene, q, y_axis, static_cast<std::size_t>(order[r])));
     }
     return rank;
   }
 
+  static Key key_of_slot(const FT* value, bool y_axis, Rank slot)
+  {
+    return Key{value, y_axis ? y_sign(slot) : x_sign(slot), y_axis ? y_symbol(slot) : x_symbol(slot)};
+  }
+
+  // An unsigned integer whose order is the order of the doubles (-0 and +0 equal; no NaN), or its reverse.
+  static std::uint64_t order_bits(double v, bool reversed)
+  {
+    if (v == 0) v = 0;  // -0 == +0
+    std::uint64_t u;
+    std::memcpy(&u, &v, sizeof u);
+    u = (u >> 63) != 0 ? ~u : (u | (std::uint64_t(1) << 63));
+    return reversed ? ~u : u;
+  }
+  static double from_order_bits(std::uint64_t u, bool reversed)
+  {
+    if (reversed) u = ~u;
+    u = (u >> 63) != 0 ? (u & ~(std::uint64_t(1) << 63)) : ~u;
+    double v;
+    std::memcpy(&v, &u, sizeof v);
+    return v;
+  }
+
+  // When every value is exactly a double (always for double input; checked, a property of the numbers), the
+  // keys are radix-sorted by the order bits of their values, which is exact since comparing doubles is.
+  // The sort is stable, and the records enter it in the order compare_keys gives keys of equal value: keys
+  // of sign -1 by increasing symbol, then keys of sign +1 by decreasing symbol (the symbol grows with the
+  // slot, and each symbol has one key of each sign). Returns false (order untouched) when some value is not
+  // a double. When FT is double, also fills the values per rank, decoded from the sorted bits (sequential
+  // memory, where reading them from the scene by slot would be a cache miss each).
+  bool sort_as_doubles(const Scene_2<FT>& scene, bool y_axis, internal::Large_vector<Rank>& order,
+                       internal::Large_vector<FT>& values) const
+  {
+    struct Item {
+      std::uint64_t bits;
+      Rank slot;
+    };
+    const bool reversed = y_axis ? quadrant_.flip_y() : quadrant_.flip_x();
+    const std::size_t count = order.size();
+    internal::Large_vector<Item> items;
+    items.reserve(count);
+    const auto add = [&](std::size_t slot) {
+      const double h = hint_of(slot_value(scene, quadrant_, y_axis, slot));
+      items.push_back(Item{order_bits(h, reversed), static_cast<Rank>(slot)});
+      return h == h;
+    };
+    // x: near (even) slots have sign -1, far (odd) +1; y: the reverse. count = 2n + 2 is even.
+    const std::size_t first_negative = y_axis ? 1 : 0, last_positive = y_axis ? count - 2 : count - 1;
+    for (std::size_t slot = first_negative; slot < count; slot += 2)
+      if (!add(slot)) return false;
+    for (std::size_t slot = last_positive;; slot -= 2) {
+      if (!add(slot)) return false;
+      if (slot < 2) break;
+    }
+    internal::Large_vector<Item> scratch;
+    internal::stable_radix_sort(items, scratch, [](const Item& item) { return item.bits; });
+    for (std::size_t r = 0; r < count; ++r) order[r] = items[r].slot;
+    if constexpr (std::is_floating_point<FT>::value) {
+      values.resize(count);
+      for (std::size_t r = 0; r < count; ++r) {
+        const double v = from_order_bits(items[r].bits, reversed);
+        // a zero keeps its sign as given (the bits of -0 and +0 are one)
+        values[r] = v != 0 ? v : slot_value(scene, quadrant_, y_axis, static_cast<std::size_t>(items[r].slot));
+      }
+    }
+    return true;
+  }
+
   Quadrant_2 quadrant_;
-  std::vector<FT> x_value_, y_value_;     // coordinate of each rank
-  std::vector<double> x_hint_, y_hint_;   // exact kernels: hint_of(value) per rank (empty for double)
+  internal::Large_vector<FT> x_value_, y_value_;     // coordinate of each rank
+  internal::Large_vector<double> x_hint_, y_hint_;   // exact kernels: hint_of(value) per rank (empty for double)
 
   void make_hints()
   {
@@ -212,8 +275,8 @@ class Symbolic_keys_2 {
       for (std::size_t r = 0; r < y_value_.size(); ++r) y_hint_[r] = hint_of(y_value_[r]);
     }
   }
-  std::vector<Rank> x_rank_, y_rank_;     // rank of each slot
-  std::vector<Rank> x_order_, y_order_;   // slot of each rank
+  internal::Large_vector<Rank> x_rank_, y_rank_;     // rank of each slot
+  internal::Large_vector<Rank> x_order_, y_order_;   // slot of each rank
 };
 
 }  // namespace staircast

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Large_vector<T>: a std::vector whose blocks of 8 MiB and more are aligned to 2 MiB and advised as
+// transparent huge pages (Linux, madvise(MADV_HUGEPAGE)); smaller blocks come from std::allocator.
+//
+// Why: a build at n = 10^6 writes about a gigabyte of fresh arrays. With 4 KiB pages that is a quarter of a
+// million page faults, which on the 2-core VM of docs/benchmarks.md cost more than the sweep itself (perf:
+// 14 % of the whole build, 24 % of the key sort, in the fault handler); and a ray crossing a few hundred
+// regions of a 200 MB structure misses the TLB at almost every region. 2 MiB pages divide both by 512.
+// The advice is only advice: where the kernel refuses it (THP "never") the memory is ordinary memory.
+// Cost: at most 2 MiB of unused tail per large block (the block is rounded up to whole huge pages).
+// Define STAIRCAST_NO_HUGE_PAGES to use std::allocator throughout.
+#ifndef STAIRCAST_PARTITION_INTERNAL_LARGE_ARRAY_H
+#define STAIRCAST_PARTITION_INTERNAL_LARGE_ARRAY_H
+
+#include <cstddef>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <new>
+#include <vector>
+
+#if defined(__linux__) && !defined(STAIRCAST_NO_HUGE_PAGES)
+#include <sys/mman.h>
+#if defined(MADV_HUGEPAGE)
+#define STAIRCAST_HUGE_PAGES 1
+#endif
+#endif
+
+namespace staircast {
+namespace internal {
+
+template <class T>
+class Large_array_allocator {
+ public:
+  using value_type = T;
+
+  Large_array_allocator() noexcept = default;
+  template <class U>
+  Large_array_allocator(const Large_array_allocator<U>&) noexcept
+  {
+  }
+
+  T* allocate(std::size_t n)
+  {
+#if defined(STAIRCAST_HUGE_PAGES)
+    if (is_large(n)) {
+      if (n > std::numeric_limits<std::size_t>::max() / sizeof(T) - huge_page) throw std::bad_array_new_length();
+      const std::size_t bytes = rounded(n);
+      void* p = nullptr;
+      if (posix_memalign(&p, alignment(), bytes) != 0) throw std::bad_alloc();
+      (void)madvise(p, bytes, MADV_HUGEPAGE);  // advice: on failure the pages are ordinary ones
+      return static_cast<T*>(p);
+    }
+#endif
+    return std::allocator<T>().allocate(n);
+  }
+
+  void deallocate(T* p, std::size_t n) noexcept
+  {
+#if defined(STAIRCAST_HUGE_PAGES)
+    if (is_large(n)) {
+      std::free(p);
+      return;
+    }
+#endif
+    std::allocator<T>().deallocate(p, n);
+  }
+
+  friend bool operator==(const Large_array_allocator&, const Large_array_allocator&) noexcept { return true; }
+  friend bool operator!=(const Large_array_allocator&, const Large_array_allocator&) noexcept { return false; }
+
+ private:
+  static constexpr std::size_t huge_page = std::size_t(2) << 20;
+  static constexpr std::size_t threshold = std::size_t(8) << 20;
+  static bool is_large(std::size_t n) { return n >= threshold / sizeof(T); }
+  static std::size_t rounded(std::size_t n) { return (n * sizeof(T) + huge_page - 1) / huge_page * huge_page; }
+  static std::size_t alignment() { return alignof(T) > huge_page ? alignof(T) : huge_page; }
+};
+
+template <class T>
+using Large_vector = std::vector<T, Large_array_allocator<T>>;
+
+}  // namespace internal
+}  // namespace staircast
+
+#endif
