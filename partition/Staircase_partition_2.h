@@ -257,15 +257,25 @@ class Staircase_partition_2 {
   Build_vertex& vertex(Index v) { return vertices_[static_cast<std::size_t>(v)]; }
   static std::size_t out_slot(Direction d) { return d == Direction::north ? 1 : 0; }
 
-  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner, Rank h_wall, Rank v_wall)
+  // A coordinate as the traversal stores it: the value (or a pointer to it) and, for exact kernels, its
+  // double hint. The sweep carries these along with the open lines instead of reading the key tables
+  // at random for every vertex.
+  struct Coordinate {
+    Stored_value value;
+    double hint;
+  };
+  Coordinate x_coordinate(Rank r) const { return Coordinate{stored(keys_.x_value(r)), keys_.x_hint(r)}; }
+  Coordinate y_coordinate(Rank r) const { return Coordinate{stored(keys_.y_value(r)), keys_.y_hint(r)}; }
+
+  Index add_vertex(Rank x, Rank y, const Coordinate& xc, const Coordinate& yc, Index h_owner, Index v_owner, Rank h_wall, Rank v_wall)
   {
     const Index id = static_cast<Index>(vertices_.size());
     Lower_vertex value;
-    value.x = stored(keys_.x_value(x));
-    value.y = stored(keys_.y_value(y));
+    value.x = xc.value;
+    value.y = yc.value;
     if constexpr (!std::is_floating_point<FT>::value) {
-      value.hx = keys_.x_hint(x);
-      value.hy = keys_.y_hint(y);
+      value.hx = xc.hint;
+      value.hy = yc.hint;
     }
     vertices_.push_back(Build_vertex{x, y, h_owner, v_owner, h_wall, v_wall, {none, none, none, none}, {none, none}, {none, none}, value});
     return id;
@@ -290,28 +300,50 @@ class Staircase_partition_2 {
   {
     const std::size_t n = counters_.n;
     vertices_.reserve(3 * n + 4);  // 3n + 4 vertices without crossings (AN section 5); more where rectangles overlap
-    const Index o1 = add_vertex(keys_.box_near_x(), keys_.box_far_y(), box_bottom, box_left, 0, 0);
-    const Index o2 = add_vertex(keys_.box_far_x(), keys_.box_far_y(), box_bottom, box_right, 0, 0);
-    const Index o3 = add_vertex(keys_.box_far_x(), keys_.box_near_y(), box_top, box_right, 0, 0);
-    const Index o4 = add_vertex(keys_.box_near_x(), keys_.box_near_y(), box_top, box_left, 0, 0);
+    const Rank near_x = keys_.box_near_x(), far_x = keys_.box_far_x(), near_y = keys_.box_near_y(), far_y = keys_.box_far_y();
+    const Coordinate near_xc = x_coordinate(near_x), far_xc = x_coordinate(far_x), near_yc = y_coordinate(near_y), far_yc = y_coordinate(far_y);
+    const Index o1 = add_vertex(near_x, far_y, near_xc, far_yc, box_bottom, box_left, 0, 0);
+    const Index o2 = add_vertex(far_x, far_y, far_xc, far_yc, box_bottom, box_right, 0, 0);
+    const Index o3 = add_vertex(far_x, near_y, far_xc, near_yc, box_top, box_right, 0, 0);
+    const Index o4 = add_vertex(near_x, near_y, near_xc, near_yc, box_top, box_left, 0, 0);
     const Rank universe = static_cast<Rank>(keys_.rank_count());
-    // The open line at each y rank (a top side's rank): its rectangle, the end of its top side (far x), and
-    // its easternmost vertex so far; one record, since the sweep reads all three together.
+    // The rectangles in sweep order with the ranks the sweep needs, gathered first: a loop of independent
+    // loads keeps many cache misses in flight, where the sweep itself would wait for each.
+    struct Item {
+      Index a;
+      Rank px, py, vy, hx;  // near x and y (P_a), far y (V_a.y), far x (H_a.x)
+    };
+    internal::Large_vector<Item> items;
+    items.reserve(n);
+    for (Rank x = 0; x < universe; ++x) {
+      if (!keys_.is_rectangle_near_x(x)) continue;  // the box or a far side
+      const std::size_t a = static_cast<std::size_t>(keys_.owner_of_x(x));
+      items.push_back(Item{static_cast<Index>(a), x, keys_.near_y(a), keys_.far_y(a), keys_.far_x(a)});
+    }
+    // The open line at each y rank (a top side's rank): its rectangle, its easternmost vertex so far, the
+    // end of its top side (far x) and its y coordinate; one record, since the sweep reads them together.
     struct Line {
       Index owner, last;
       Rank far_x;
+      Coordinate y;
     };
     internal::Large_vector<Line> line(static_cast<std::size_t>(universe));
     p_vertex_.assign(n, none);
     internal::Rank_set open_lines(universe);
     Index last_on_bottom = o1;
+    constexpr std::size_t ahead = 8;  // rectangles whose top coordinate and line slot are prefetched
 
-    for (Rank x = 0; x < universe; ++x) {
-      if (!keys_.is_rectangle_near_x(x)) continue;  // the box or a far side
-      const Index a = keys_.owner_of_x(x);
+    for (std::size_t j = 0; j < items.size(); ++j) {
+      if (j + ahead < items.size()) {
+        internal::prefetch(&keys_.y_value(items[j + ahead].py));
+        internal::prefetch(&line[static_cast<std::size_t>(items[j + ahead].py)]);
+      }
+      const Item& item = items[j];
+      const Index a = item.a;
       const std::size_t ai = static_cast<std::size_t>(a);
-      const Rank px = x, py = keys_.near_y(ai), vy = keys_.far_y(ai), hx = keys_.far_x(ai);
-      const Index p = add_vertex(px, py, a, a, hx, vy);
+      const Rank px = item.px, py = item.py, vy = item.vy, hx = item.hx;
+      const Coordinate pxc = x_coordinate(px), pyc = y_coordinate(py);
+      const Index p = add_vertex(px, py, pxc, pyc, a, a, hx, vy);
       p_vertex_[ai] = p;
       Index last_on_v = p;
       // Open lines between V_a and P_a meet the left side of a: a crossing while their top side still spans
@@ -319,7 +351,7 @@ class Staircase_partition_2 {
       for (Rank y = open_lines.predecessor(py); y != internal::Rank_set::none && y > vy;) {
         const Rank next = open_lines.predecessor(y);
         Line& l = line[static_cast<std::size_t>(y)];
-        const Index w = add_vertex(px, y, l.owner, a, l.far_x, vy);
+        const Index w = add_vertex(px, y, pxc, l.y, l.owner, a, l.far_x, vy);
         link_east(l.last, w);
         l.last = w;
         link_north(w, last_on_v);
@@ -331,14 +363,14 @@ class Staircase_partition_2 {
       // Step 4: the drop from V_a lands on the highest open line below V_a, or on the bottom side.
       const Rank below = open_lines.predecessor(vy);
       if (below == internal::Rank_set::none) {
-        const Index q = add_vertex(px, keys_.box_far_y(), box_bottom, a, 0, vy);
+        const Index q = add_vertex(px, far_y, pxc, far_yc, box_bottom, a, 0, vy);
         link_east(last_on_bottom, q);
         last_on_bottom = q;
         link_north(q, last_on_v);
         ++counters_.chains;
       } else {
         Line& l = line[static_cast<std::size_t>(below)];
-        const Index q = add_vertex(px, below, l.owner, a, l.far_x, vy);
+        const Index q = add_vertex(px, below, pxc, l.y, l.owner, a, l.far_x, vy);
         link_east(l.last, q);
         l.last = q;
         link_north(q, last_on_v);
@@ -348,13 +380,13 @@ class Staircase_partition_2 {
         }
       }
       open_lines.insert(py);
-      line[static_cast<std::size_t>(py)] = Line{a, p, hx};
+      line[static_cast<std::size_t>(py)] = Line{a, p, hx, pyc};
     }
     // Lines still open end on the right side of the box (step 5 with r_i = none).
     Index last_on_right = o2;
     open_lines.for_each_ascending([&](Rank y) {
       Line& l = line[static_cast<std::size_t>(y)];
-      const Index w = add_vertex(keys_.box_far_x(), y, l.owner, box_right, l.far_x, 0);
+      const Index w = add_vertex(far_x, y, far_xc, l.y, l.owner, box_right, l.far_x, 0);
       link_east(l.last, w);
       link_north(last_on_right, w);
       last_on_right = w;
@@ -388,56 +420,25 @@ class Staircase_partition_2 {
     lower_vertex_.reserve(chain_slots - 2);
     lower_edge_.reserve(chain_slots - 1);
     const std::size_t step_limit = counters_.m_e + 1;
-    const auto has = [&](Index v, Direction d) { return neighbor(v, d) != none; };
     while (!starts.empty()) {
       const Index s = starts.back();
       starts.pop_back();
       const Index k = static_cast<Index>(upper_offset_.size() - 1);
-      if (!has(s, Direction::north) || !has(s, Direction::east))
+      if (!has(vertex(s), Direction::north) || !has(vertex(s), Direction::east))
         throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
-      // Upper chain.
+      // The two chains are walked in lockstep: each step of either waits for one vertex record from
+      // memory, and the two walks are independent, so their loads overlap.
       upper_.push_back(s);
-      Index v = s;
-      Direction go = Direction::north;
-      for (std::size_t steps = 0;; ++steps) {
-        if (steps > step_limit) throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " does not close");
-        Build_vertex& bv = vertex(v);
-        const std::size_t d = out_slot(go);
-        if (bv.below[d] != none) throw Partition_error("AL2: edge in two upper chains");
-        bv.below[d] = k;
-        if (bv.position[d] != none) lower_edge_[static_cast<std::size_t>(bv.position[d])].below = k;
-        v = bv.adjacent[static_cast<std::size_t>(go)];
-        upper_.push_back(v);
-        if (go == Direction::east && has(v, Direction::south)) break;
-        if (has(v, Direction::east)) go = Direction::east;
-        else if (has(v, Direction::north)) go = Direction::north;
-        else throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " is stuck");
+      Index uv = s, lv = s;
+      Direction ugo = Direction::north, lgo = Direction::east;
+      bool upper_open = true, lower_open = true;
+      for (std::size_t steps = 0; upper_open || lower_open; ++steps) {
+        if (steps > step_limit) throw Partition_error("AL2: a chain of region " + std::to_string(k) + " does not close");
+        if (upper_open) upper_open = upper_step(k, uv, ugo);
+        if (lower_open) lower_open = lower_step(k, lv, lgo, starts);
       }
-      const Index upper_end_vertex = v;
-      // Lower chain.
-      v = s;
-      go = Direction::east;
-      for (std::size_t steps = 0;; ++steps) {
-        if (steps > step_limit) throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " does not close");
-        Build_vertex& bv = vertex(v);
-        const Index pos = push_position(v);
-        const std::size_t d = out_slot(go);
-        if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
-        bv.position[d] = pos;
-        Lower_edge& rec = lower_edge_.back();
-        rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
-        rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
-        rec.wall_end = d == 1 ? bv.v_wall : bv.h_wall;
-        const Direction arrived = go;
-        v = bv.adjacent[static_cast<std::size_t>(go)];
-        if (arrived == Direction::north && has(v, Direction::west)) break;
-        if (arrived == Direction::east && has(v, Direction::north) && has(v, Direction::east)) starts.push_back(v);
-        if (has(v, Direction::north)) go = Direction::north;
-        else if (has(v, Direction::east)) go = Direction::east;
-        else throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " is stuck");
-      }
-      push_position(v);  // the end vertex: no edge of this chain leaves it
-      if (v != upper_end_vertex) throw Partition_error("AL2: the chains of region " + std::to_string(k) + " end apart");
+      push_position(lv);  // the end vertex: no edge of this chain leaves it
+      if (uv != lv) throw Partition_error("AL2: the chains of region " + std::to_string(k) + " end apart");
       upper_offset_.push_back(static_cast<Index>(upper_.size()));
       lower_offset_.push_back(static_cast<Index>(lower_.size()));
       if (upper_offset_.size() - 1 > counters_.formula_m_b())
@@ -446,6 +447,52 @@ class Staircase_partition_2 {
     counters_.m_b = region_count();
     lower_edge_.push_back(Lower_edge{none, none, 0, 0});  // the sentinel: end of the last position's pieces
   }
+
+  // One edge of the upper chain of region k from v in direction go: the chain turns east whenever it can
+  // and stops on arriving east at a vertex with a south edge. Returns whether the chain goes on.
+  bool upper_step(Index k, Index& v, Direction& go)
+  {
+    Build_vertex& bv = vertex(v);
+    const std::size_t d = out_slot(go);
+    if (bv.below[d] != none) throw Partition_error("AL2: edge in two upper chains");
+    bv.below[d] = k;
+    if (bv.position[d] != none) lower_edge_[static_cast<std::size_t>(bv.position[d])].below = k;
+    v = bv.adjacent[static_cast<std::size_t>(go)];
+    upper_.push_back(v);
+    const Build_vertex& next = vertex(v);
+    if (go == Direction::east && has(next, Direction::south)) return false;
+    const bool east = has(next, Direction::east);
+    if (!east && !has(next, Direction::north)) throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " is stuck");
+    // Arithmetic, not a branch: the turn is unpredictable, and a mispredicted branch would also discard
+    // the other chain's load issued behind it.
+    go = static_cast<Direction>(east ? 1 : 0);
+    return true;
+  }
+  // One edge of the lower chain of region k: the chain turns north whenever it can, stops on arriving north
+  // at a vertex with a west edge, and pushes every vertex where it arrives east and could go both north and
+  // east. Writes the traversal record of the edge's position.
+  bool lower_step(Index k, Index& v, Direction& go, internal::Large_vector<Index>& starts)
+  {
+    Build_vertex& bv = vertex(v);
+    const Index pos = push_position(v);
+    const std::size_t d = out_slot(go);
+    if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
+    bv.position[d] = pos;
+    Lower_edge& rec = lower_edge_.back();
+    rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
+    rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
+    rec.wall_end = d == 1 ? bv.v_wall : bv.h_wall;
+    const Direction arrived = go;
+    v = bv.adjacent[static_cast<std::size_t>(go)];
+    const Build_vertex& next = vertex(v);
+    if (arrived == Direction::north && has(next, Direction::west)) return false;
+    const bool north = has(next, Direction::north), east = has(next, Direction::east);
+    if (arrived == Direction::east && north && east) starts.push_back(v);
+    if (!north && !east) throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " is stuck");
+    go = static_cast<Direction>(north ? 0 : 1);  // arithmetic, as in upper_step
+    return true;
+  }
+  static bool has(const Build_vertex& v, Direction d) { return v.adjacent[static_cast<std::size_t>(d)] != none; }
 
   // Appends v to the current lower chain with an empty edge record; returns its position.
   Index push_position(Index v)
@@ -529,7 +576,10 @@ class Staircase_partition_2 {
     const auto advance_s = [&](Rank bound) { while (s < m - 1 && wx(s + 1) < bound) ++s; };
     const auto advance_t = [&](Rank bound) { while (t < m - 1 && wy(t + 1) < bound) ++t; };
     const Build_vertex* a_vertex = &vertex(u[0]);
+    constexpr std::size_t ahead = 16;  // vertices prefetched ahead: the upper chain is a list of ids known now
+    for (std::size_t j = 0; j < ahead && j < upper_size; ++j) internal::prefetch(&vertex(u[j]));
     for (std::size_t j = 0; j + 1 < upper_size; ++j) {
+      if (j + ahead < upper_size) internal::prefetch(&vertex(u[j + ahead]));
       const Build_vertex& a = *a_vertex;
       const Build_vertex& b = vertex(u[j + 1]);
       a_vertex = &b;

@@ -199,23 +199,12 @@ class Symbolic_keys_2 {
     return Key{value, y_axis ? y_sign(slot) : x_sign(slot), y_axis ? y_symbol(slot) : x_symbol(slot)};
   }
 
-  // An unsigned integer whose order is the order of the doubles (-0 and +0 equal; no NaN), or its reverse.
   static std::uint64_t order_bits(double v, bool reversed)
   {
-    if (v == 0) v = 0;  // -0 == +0
-    std::uint64_t u;
-    std::memcpy(&u, &v, sizeof u);
-    u = (u >> 63) != 0 ? ~u : (u | (std::uint64_t(1) << 63));
+    const std::uint64_t u = internal::double_order_bits(v);
     return reversed ? ~u : u;
   }
-  static double from_order_bits(std::uint64_t u, bool reversed)
-  {
-    if (reversed) u = ~u;
-    u = (u >> 63) != 0 ? (u & ~(std::uint64_t(1) << 63)) : ~u;
-    double v;
-    std::memcpy(&v, &u, sizeof v);
-    return v;
-  }
+  static double from_order_bits(std::uint64_t u, bool reversed) { return internal::double_from_order_bits(reversed ? ~u : u); }
 
   // When every value is exactly a double (always for double input; checked, a property of the numbers), the
   // keys are radix-sorted by the order bits of their values, which is exact since comparing doubles is.

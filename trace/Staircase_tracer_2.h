@@ -377,20 +377,58 @@ class Staircase_tracer_2 {
       for (const FT& y : g.rows) g.row_hints.push_back(Partition::Keys::hint_of(y));
     }
     g.region.assign(g.rows.size() * g.columns.size(), 0);
+    // The anchors' coordinates are key values, so every decision of a row's walk compares ranks, never
+    // numbers: a vertex lies below the eastward ray at height Y (side < 0) iff its y rank is before the
+    // first key after Y, and the x key at rank r lies after the column C iff r >= the first key after C.
+    std::vector<Rank> column_cut(g.columns.size());
+    for (std::size_t c = 0; c < g.columns.size(); ++c) column_cut[c] = first_key_after(keys, g.columns[c], quadrant, false);
     for (std::size_t r = 0; r < g.rows.size(); ++r) {
-      const Ray east = canonical_east(quadrant, g.columns.front(), g.rows[r]);
-      const internal::Canonical_query_2<Traits> q(traits_, east, quadrant);
+      const Rank row_cut = first_key_after(keys, g.rows[r], quadrant, true);
+      const auto below_row = [&](Index pos) { return p.lower_y(pos) < row_cut; };
       Index k = 0, lo = 0, hi = last_candidate(p, 0);
       std::size_t c = 0;
       for (std::size_t step = 0; step <= p.region_count() && c < g.columns.size(); ++step) {
-        const Index pos = crossing_position(q, p, k, lo, hi);
-        const auto key = keys.x_key(p.lower_x(pos));
-        while (c < g.columns.size() && before_key_x(q, g.columns[c], key)) g.region[r * g.columns.size() + c++] = k;
+        // crossing_position and enter_below for this ray, by ranks
+        const Index base = p.lower_position_begin(k);
+        Index a = lo, b = hi + 1;
+        while (b - a > 1) {
+          const Index mid = a + (b - a) / 2;
+          if (below_row(base + mid)) a = mid;
+          else b = mid;
+        }
+        const Index pos = base + a;
+        const Rank x = p.lower_x(pos);
+        while (c < g.columns.size() && x >= column_cut[c]) g.region[r * g.columns.size() + c++] = k;
         if (p.lower_edge_owner(pos) < 0) break;
-        enter_below(q, p, pos, k, lo, hi);
+        Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
+        k = p.lower_edge_below(pos);
+        const Index below_base = p.lower_position_begin(k);
+        while (pb - pa > 1) {
+          const Index mid = pa + (pb - pa) / 2;
+          if (below_row(below_base + p.piece_vertex(mid))) pa = mid;
+          else pb = mid;
+        }
+        lo = p.piece_s(pa);
+        hi = p.piece_t(pa);
       }
     }
   }
+
+  // The first rank whose key lies after the plain value v on its axis in the canonical order (a greater
+  // value, or an equal one with sign +1: the symbolic rule for a tie). Binary search, exact comparisons.
+  static Rank first_key_after(const typename Partition::Keys& keys, const FT& v, Quadrant_2 quadrant, bool y_axis)
+  {
+    Rank lo = 0, hi = static_cast<Rank>(keys.rank_count());
+    while (lo < hi) {
+      const Rank mid = lo + (hi - lo) / 2;
+      const auto key = y_axis ? keys.y_key(mid) : keys.x_key(mid);
+      const CGAL::Comparison_result c = y_axis ? canonical_compare_y(*key.value, v, quadrant) : canonical_compare_x(*key.value, v, quadrant);
+      if (c == CGAL::LARGER || (c == CGAL::EQUAL && key.sign > 0)) hi = mid;
+      else lo = mid + 1;
+    }
+    return lo;
+  }
+
 
   // The region containing the origin (inside the closed box): from the anchor up-left of it, east along the
   // anchor's row to the origin's x, then south to the origin.

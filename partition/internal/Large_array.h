@@ -81,6 +81,17 @@ class Large_array_allocator {
 template <class T>
 using Large_vector = std::vector<T, Large_array_allocator<T>>;
 
+// Asks for the cache line at p ahead of its use, where the address is known several steps early (a list
+// of vertex ids to be visited) and a dependent load would otherwise wait for memory at each step.
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p, 0, 3);
+#else
+  (void)p;
+#endif
+}
+
 }  // namespace internal
 }  // namespace staircast
 

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace staircast {
@@ -49,6 +50,23 @@ void stable_radix_sort(Vector& items, Vector& scratch, Key key)
     in_scratch = !in_scratch;
   }
   if (in_scratch) items.swap(scratch);
+}
+
+// An unsigned integer whose order is the order of the doubles (-0 and +0 equal; no NaN).
+inline std::uint64_t double_order_bits(double v)
+{
+  if (v == 0) v = 0;  // -0 == +0
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  return (u >> 63) != 0 ? ~u : (u | (std::uint64_t(1) << 63));
+}
+// The inverse of double_order_bits (a zero comes back as +0).
+inline double double_from_order_bits(std::uint64_t u)
+{
+  u = (u >> 63) != 0 ? (u & ~(std::uint64_t(1) << 63)) : ~u;
+  double v;
+  std::memcpy(&v, &u, sizeof v);
+  return v;
 }
 
 }  // namespace internal
