@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <type_traits>
 #include <stdexcept>
 #include <string>
@@ -402,9 +403,21 @@ class Staircase_partition_2 {
   // stops on arriving east at a vertex with a south edge; the lower chain turns north whenever it can, stops
   // on arriving north at a vertex with a west edge, and pushes every vertex where it arrives east and could go
   // both north and east (a start of the region in that vertex's NE sector).
-  // The lower chain writes the traversal records of its positions as it goes. An edge's B_e is known once
-  // the upper chain holding it has been walked, which may come before or after its lower chain: whichever of
-  // the two comes second completes the record.
+  //
+  // Each step of a chain waits for one vertex record from memory (a step east jumps over every vertex the
+  // sweep created in between), and the chains of different regions are independent: so up to `lanes`
+  // regions are walked at once, each with its two chains in lockstep, and their loads overlap. Regions are
+  // numbered as they start (region 0 starts at O1) and their chains appended to the structure in that order.
+  struct Region_walk {
+    Index k = 0;
+    Index upper_v = 0, lower_v = 0;
+    Direction upper_go = Direction::north, lower_go = Direction::east;
+    bool upper_open = false, lower_open = false;
+    std::size_t steps = 0;
+    std::vector<Index> upper;  // Eu(k) from its start
+    std::vector<Index> lower;  // El(k) from its start, each vertex with the out-slot of its edge in the low bit
+  };
+
   void regions()
   {
     upper_offset_.assign(1, 0);
@@ -420,79 +433,135 @@ class Staircase_partition_2 {
     lower_vertex_.reserve(chain_slots - 2);
     lower_edge_.reserve(chain_slots - 1);
     const std::size_t step_limit = counters_.m_e + 1;
-    while (!starts.empty()) {
-      const Index s = starts.back();
-      starts.pop_back();
-      const Index k = static_cast<Index>(upper_offset_.size() - 1);
-      if (!has(vertex(s), Direction::north) || !has(vertex(s), Direction::east))
-        throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
-      // The two chains are walked in lockstep: each step of either waits for one vertex record from
-      // memory, and the two walks are independent, so their loads overlap.
-      upper_.push_back(s);
-      Index uv = s, lv = s;
-      Direction ugo = Direction::north, lgo = Direction::east;
-      bool upper_open = true, lower_open = true;
-      for (std::size_t steps = 0; upper_open || lower_open; ++steps) {
-        if (steps > step_limit) throw Partition_error("AL2: a chain of region " + std::to_string(k) + " does not close");
-        if (upper_open) upper_open = upper_step(k, uv, ugo);
-        if (lower_open) lower_open = lower_step(k, lv, lgo, starts);
+    constexpr std::size_t lanes = 4;  // more measured no faster on the paper workload
+    std::vector<std::unique_ptr<Region_walk>> lane(lanes), spare;
+    std::vector<std::unique_ptr<Region_walk>> finished;  // by k - appended, waiting for the regions before
+    Index started = 0, appended = 0;
+    std::size_t active = 0;
+    for (;;) {
+      for (auto& w : lane) {
+        if (w || starts.empty()) continue;
+        w = start_region(started++, starts, spare);
+        ++active;
       }
-      push_position(lv);  // the end vertex: no edge of this chain leaves it
-      if (uv != lv) throw Partition_error("AL2: the chains of region " + std::to_string(k) + " end apart");
-      upper_offset_.push_back(static_cast<Index>(upper_.size()));
-      lower_offset_.push_back(static_cast<Index>(lower_.size()));
-      if (upper_offset_.size() - 1 > counters_.formula_m_b())
-        throw Partition_error("AL2: more regions than Euler's formula allows");
+      if (active == 0) break;
+      for (auto& w : lane) {
+        if (!w) continue;
+        if (++w->steps > step_limit) throw Partition_error("AL2: a chain of region " + std::to_string(w->k) + " does not close");
+        if (w->upper_open) w->upper_open = upper_step(*w);
+        if (w->lower_open) w->lower_open = lower_step(*w, starts);
+        if (w->upper_open || w->lower_open) continue;
+        if (w->upper_v != w->lower_v) throw Partition_error("AL2: the chains of region " + std::to_string(w->k) + " end apart");
+        w->lower.push_back(2 * w->lower_v);  // the end vertex: no edge of this chain leaves it
+        const std::size_t slot = static_cast<std::size_t>(w->k - appended);
+        if (finished.size() <= slot) finished.resize(slot + 1);
+        finished[slot] = std::move(w);
+        --active;
+        std::size_t ready = 0;
+        while (ready < finished.size() && finished[ready]) {
+          append_region(*finished[ready]);
+          spare.push_back(std::move(finished[ready]));
+          ++ready;
+          ++appended;
+        }
+        finished.erase(finished.begin(), finished.begin() + static_cast<std::ptrdiff_t>(ready));
+      }
     }
+    if (appended != started) throw Partition_error("AL2: a region was not completed");
     counters_.m_b = region_count();
     lower_edge_.push_back(Lower_edge{none, none, 0, 0});  // the sentinel: end of the last position's pieces
   }
 
-  // One edge of the upper chain of region k from v in direction go: the chain turns east whenever it can
-  // and stops on arriving east at a vertex with a south edge. Returns whether the chain goes on.
-  bool upper_step(Index k, Index& v, Direction& go)
+  std::unique_ptr<Region_walk> start_region(Index k, internal::Large_vector<Index>& starts, std::vector<std::unique_ptr<Region_walk>>& spare)
   {
-    Build_vertex& bv = vertex(v);
-    const std::size_t d = out_slot(go);
+    if (static_cast<std::size_t>(k) >= counters_.formula_m_b()) throw Partition_error("AL2: more regions than Euler's formula allows");
+    const Index s = starts.back();
+    starts.pop_back();
+    if (!has(vertex(s), Direction::north) || !has(vertex(s), Direction::east))
+      throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
+    std::unique_ptr<Region_walk> w;
+    if (spare.empty()) {
+      w = std::make_unique<Region_walk>();
+    } else {
+      w = std::move(spare.back());
+      spare.pop_back();
+    }
+    w->k = k;
+    w->upper_v = w->lower_v = s;
+    w->upper_go = Direction::north;
+    w->lower_go = Direction::east;
+    w->upper_open = w->lower_open = true;
+    w->steps = 0;
+    w->upper.assign(1, s);
+    w->lower.clear();
+    return w;
+  }
+
+  // One edge of the upper chain: it turns east whenever it can and stops on arriving east at a vertex with
+  // a south edge. Returns whether the chain goes on.
+  bool upper_step(Region_walk& w)
+  {
+    Build_vertex& bv = vertex(w.upper_v);
+    const std::size_t d = out_slot(w.upper_go);
     if (bv.below[d] != none) throw Partition_error("AL2: edge in two upper chains");
-    bv.below[d] = k;
-    if (bv.position[d] != none) lower_edge_[static_cast<std::size_t>(bv.position[d])].below = k;
-    v = bv.adjacent[static_cast<std::size_t>(go)];
-    upper_.push_back(v);
+    bv.below[d] = w.k;
+    if (bv.position[d] != none) lower_edge_[static_cast<std::size_t>(bv.position[d])].below = w.k;
+    const Index v = bv.adjacent[static_cast<std::size_t>(w.upper_go)];
+    w.upper_v = v;
+    w.upper.push_back(v);
     const Build_vertex& next = vertex(v);
-    if (go == Direction::east && has(next, Direction::south)) return false;
+    if (w.upper_go == Direction::east && has(next, Direction::south)) return false;
     const bool east = has(next, Direction::east);
-    if (!east && !has(next, Direction::north)) throw Partition_error("AL2: upper chain of region " + std::to_string(k) + " is stuck");
+    if (!east && !has(next, Direction::north)) throw Partition_error("AL2: upper chain of region " + std::to_string(w.k) + " is stuck");
     // Arithmetic, not a branch: the turn is unpredictable, and a mispredicted branch would also discard
-    // the other chain's load issued behind it.
-    go = static_cast<Direction>(east ? 1 : 0);
+    // the other chains' loads issued behind it.
+    w.upper_go = static_cast<Direction>(east ? 1 : 0);
     return true;
   }
-  // One edge of the lower chain of region k: the chain turns north whenever it can, stops on arriving north
-  // at a vertex with a west edge, and pushes every vertex where it arrives east and could go both north and
-  // east. Writes the traversal record of the edge's position.
-  bool lower_step(Index k, Index& v, Direction& go, internal::Large_vector<Index>& starts)
+  // One edge of the lower chain: it turns north whenever it can, stops on arriving north at a vertex with a
+  // west edge, and pushes every vertex where it arrives east and could go both north and east.
+  bool lower_step(Region_walk& w, internal::Large_vector<Index>& starts)
   {
-    Build_vertex& bv = vertex(v);
-    const Index pos = push_position(v);
-    const std::size_t d = out_slot(go);
-    if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
-    bv.position[d] = pos;
-    Lower_edge& rec = lower_edge_.back();
-    rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
-    rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
-    rec.wall_end = d == 1 ? bv.v_wall : bv.h_wall;
-    const Direction arrived = go;
-    v = bv.adjacent[static_cast<std::size_t>(go)];
+    const Build_vertex& bv = vertex(w.lower_v);
+    const Direction arrived = w.lower_go;
+    w.lower.push_back(2 * w.lower_v + static_cast<Index>(out_slot(arrived)));
+    const Index v = bv.adjacent[static_cast<std::size_t>(arrived)];
+    w.lower_v = v;
     const Build_vertex& next = vertex(v);
     if (arrived == Direction::north && has(next, Direction::west)) return false;
     const bool north = has(next, Direction::north), east = has(next, Direction::east);
     if (arrived == Direction::east && north && east) starts.push_back(v);
-    if (!north && !east) throw Partition_error("AL2: lower chain of region " + std::to_string(k) + " is stuck");
-    go = static_cast<Direction>(north ? 0 : 1);  // arithmetic, as in upper_step
+    if (!north && !east) throw Partition_error("AL2: lower chain of region " + std::to_string(w.k) + " is stuck");
+    w.lower_go = static_cast<Direction>(north ? 0 : 1);  // arithmetic, as in upper_step
     return true;
   }
   static bool has(const Build_vertex& v, Direction d) { return v.adjacent[static_cast<std::size_t>(d)] != none; }
+
+  // Appends region w's chains to the structure and writes the traversal records of El(k): the edge at each
+  // position learns B_e now if its upper chain was walked before, else that walk writes it (upper_step).
+  void append_region(const Region_walk& w)
+  {
+    upper_.insert(upper_.end(), w.upper.begin(), w.upper.end());
+    constexpr std::size_t ahead = 16;  // the chain's vertex ids are known: prefetch their records
+    const std::size_t count = w.lower.size();
+    for (std::size_t j = 0; j < ahead && j < count; ++j) internal::prefetch(&vertex(w.lower[j] / 2));
+    for (std::size_t j = 0; j < count; ++j) {
+      if (j + ahead < count) internal::prefetch(&vertex(w.lower[j + ahead] / 2));
+      const Index v = w.lower[j] / 2;
+      const Index pos = push_position(v);
+      if (j + 1 == count) break;  // the end vertex
+      Build_vertex& bv = vertex(v);
+      const std::size_t d = static_cast<std::size_t>(w.lower[j] & 1);
+      if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
+      bv.position[d] = pos;
+      Lower_edge& rec = lower_edge_.back();
+      rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
+      rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
+      rec.wall_end = d == 1 ? bv.v_wall : bv.h_wall;
+    }
+    upper_offset_.push_back(static_cast<Index>(upper_.size()));
+    lower_offset_.push_back(static_cast<Index>(lower_.size()));
+  }
 
   // Appends v to the current lower chain with an empty edge record; returns its position.
   Index push_position(Index v)

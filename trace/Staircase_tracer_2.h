@@ -47,7 +47,7 @@ enum class Point_location : std::uint8_t {
 
 // Wall-clock seconds spent building (for benchmarks and reports); zero for what was not built.
 struct Build_statistics {
-  double stabbing = 0;           // the stabbing grid for the t = 0 answers (constructor)
+  double stabbing = 0;           // the stabbing grid for the t = 0 answers (first closed-mode query)
   double keys = 0;               // the one sort of the keys, shared by all quadrants
   double partition[4] = {};      // per quadrant (Quadrant_2::index()): keys by reflection, AL1, AL2, Mf/Ms/Mt
   double location[4] = {};       // per quadrant: the anchor grid of point location
@@ -72,12 +72,13 @@ class Staircase_tracer_2 {
   using Rank = typename Partition::Rank;
   static_assert(internal::is_ray_shooting_traits<Traits>::value, STAIRCAST_TRAITS_CONCEPT_MESSAGE);
 
-  // O(n log n) for the stabbing grid; each quadrant's partition is built when a ray of that quadrant first
-  // arrives (O(n log n + n1) each).
+  // O(n) (the scene is copied). Everything else is built on first use: the stabbing grid (O(n log n)) by
+  // the first query that needs it, each quadrant's partition (O(n log n + n1)) when a ray of that quadrant
+  // first arrives; or all of it by build_all().
   explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits(), Tracer_options options = Tracer_options())
       : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options),
-        stabbing_(timed(stabbing_seconds_, [&] { return Stabbing_grid_2<FT>(*scene_); })),
-        slots_(std::make_unique<std::array<Slot, 4>>()), key_slot_(std::make_unique<Key_slot>())
+        stabbing_slot_(std::make_unique<Stabbing_slot>()), slots_(std::make_unique<std::array<Slot, 4>>()),
+        key_slot_(std::make_unique<Key_slot>())
   {
   }
   Staircase_tracer_2(Scene scene, Tracer_options options) : Staircase_tracer_2(std::move(scene), Traits(), options) {}
@@ -85,15 +86,22 @@ class Staircase_tracer_2 {
   const Scene& scene() const { return *scene_; }
   static constexpr const char* name() { return "tr1"; }
 
-  // Builds all four quadrant structures now (on two threads when `parallel`).
+  // Builds the stabbing grid and all four quadrant structures now (on two threads when `parallel`: one
+  // sorts the keys while the other builds the stabbing grid, then each builds two quadrants).
   void build_all(bool parallel = false) const
   {
-    base_keys();  // sorted once; every quadrant derives its keys from it
     if (!parallel) {
+      stabbing();
+      base_keys();  // sorted once; every quadrant derives its keys from it
       for (Quadrant_2 q : Quadrant_2::all()) partition(q);
       return;
     }
-    std::thread other([&] { partition(Quadrant_2::all()[0]); partition(Quadrant_2::all()[2]); });
+    std::thread other([&] {
+      stabbing();
+      partition(Quadrant_2::all()[0]);  // waits for the keys if they are not sorted yet
+      partition(Quadrant_2::all()[2]);
+    });
+    base_keys();
     partition(Quadrant_2::all()[1]);
     partition(Quadrant_2::all()[3]);
     other.join();
@@ -108,7 +116,7 @@ class Staircase_tracer_2 {
   Build_statistics build_statistics() const
   {
     Build_statistics b;
-    b.stabbing = stabbing_seconds_;
+    b.stabbing = stabbing_slot_->seconds;
     b.keys = key_slot_->seconds;
     for (std::size_t i = 0; i < 4; ++i) {
       b.partition[i] = (*slots_)[i].partition_seconds;
@@ -127,7 +135,7 @@ class Staircase_tracer_2 {
     const internal::Entry<FT> exit = q.box_exit(scene_->box());
     if (!exit.valid()) return Hit::make_miss();
     if (mode == Origin_mode::closed) {
-      const std::size_t stabbed = stabbing_.least_containing(*scene_, ray.ox, ray.oy);
+      const std::size_t stabbed = stabbing().least_containing(*scene_, ray.ox, ray.oy);
       if (stabbed != Stabbing_grid_2<FT>::none) return q.make_inside(stabbed);
     }
     const internal::Entry<FT> e = trace(q, structure(q.quadrant()), mode, stats);
@@ -201,6 +209,20 @@ class Staircase_tracer_2 {
     const Partition* partition = nullptr;
     double partition_seconds = 0, location_seconds = 0;
   };
+
+  // The stabbing grid, built on first use (thread-safe).
+  struct Stabbing_slot {
+    std::once_flag once;
+    std::unique_ptr<Stabbing_grid_2<FT>> grid;
+    double seconds = 0;
+  };
+  const Stabbing_grid_2<FT>& stabbing() const
+  {
+    std::call_once(stabbing_slot_->once, [&] {
+      stabbing_slot_->grid = timed(stabbing_slot_->seconds, [&] { return std::make_unique<Stabbing_grid_2<FT>>(*scene_); });
+    });
+    return *stabbing_slot_->grid;
+  }
 
   // The keys of quadrant x+y-, sorted once (O(n log n)); the other quadrants derive theirs in O(n).
   struct Key_slot {
@@ -382,36 +404,70 @@ class Staircase_tracer_2 {
     // first key after Y, and the x key at rank r lies after the column C iff r >= the first key after C.
     std::vector<Rank> column_cut(g.columns.size());
     for (std::size_t c = 0; c < g.columns.size(); ++c) column_cut[c] = first_key_after(keys, g.columns[c], quadrant, false);
-    for (std::size_t r = 0; r < g.rows.size(); ++r) {
-      const Rank row_cut = first_key_after(keys, g.rows[r], quadrant, true);
-      const auto below_row = [&](Index pos) { return p.lower_y(pos) < row_cut; };
-      Index k = 0, lo = 0, hi = last_candidate(p, 0);
-      std::size_t c = 0;
-      for (std::size_t step = 0; step <= p.region_count() && c < g.columns.size(); ++step) {
-        // crossing_position and enter_below for this ray, by ranks
-        const Index base = p.lower_position_begin(k);
-        Index a = lo, b = hi + 1;
-        while (b - a > 1) {
-          const Index mid = a + (b - a) / 2;
-          if (below_row(base + mid)) a = mid;
-          else b = mid;
+    // Rows are walked `lanes` at a time in lockstep: each step of a walk waits for memory (chain
+    // coordinates, pieces, edge records at random places), and walks of different rows are independent,
+    // so their loads overlap.
+    struct Walk {
+      std::size_t row, column;
+      Rank row_cut;
+      Index k, lo, hi;
+      bool open;
+    };
+    constexpr std::size_t lanes = 8;
+    const std::size_t columns = g.columns.size();
+    for (std::size_t first = 0; first < g.rows.size(); first += lanes) {
+      std::array<Walk, lanes> walk;
+      std::size_t open = 0;
+      for (std::size_t l = 0; l < lanes; ++l) {
+        const std::size_t r = first + l;
+        walk[l] = Walk{r, 0, 0, 0, 0, last_candidate(p, 0), r < g.rows.size()};
+        if (walk[l].open) {
+          walk[l].row_cut = first_key_after(keys, g.rows[r], quadrant, true);
+          ++open;
         }
-        const Index pos = base + a;
-        const Rank x = p.lower_x(pos);
-        while (c < g.columns.size() && x >= column_cut[c]) g.region[r * g.columns.size() + c++] = k;
-        if (p.lower_edge_owner(pos) < 0) break;
-        Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
-        k = p.lower_edge_below(pos);
-        const Index below_base = p.lower_position_begin(k);
-        while (pb - pa > 1) {
-          const Index mid = pa + (pb - pa) / 2;
-          if (below_row(below_base + p.piece_vertex(mid))) pa = mid;
-          else pb = mid;
+      }
+      for (std::size_t step = 0; open > 0; ++step) {
+        if (step > p.region_count() + 1) throw Partition_error("anchor grid: a row walk does not end");
+        for (Walk& w : walk) {
+          if (!w.open) continue;
+          if (!anchor_step(p, w.row_cut, column_cut, w.k, w.lo, w.hi, w.column, &g.region[w.row * columns])) {
+            w.open = false;
+            --open;
+          }
         }
-        lo = p.piece_s(pa);
-        hi = p.piece_t(pa);
       }
     }
+  }
+
+  // One region of an anchor row's walk, by ranks (crossing_position and enter_below for an eastward ray):
+  // a vertex lies below the ray iff its y rank is before row_cut. Records region k for the columns before
+  // the crossing; returns false when the walk has ended (box boundary or all columns done).
+  static bool anchor_step(const Partition& p, Rank row_cut, const std::vector<Rank>& column_cut, Index& k, Index& lo, Index& hi,
+                          std::size_t& column, Index* region_row)
+  {
+    const auto below_row = [&](Index pos) { return p.lower_y(pos) < row_cut; };
+    const Index base = p.lower_position_begin(k);
+    Index a = lo, b = hi + 1;
+    while (b - a > 1) {
+      const Index mid = a + (b - a) / 2;
+      if (below_row(base + mid)) a = mid;
+      else b = mid;
+    }
+    const Index pos = base + a;
+    const Rank x = p.lower_x(pos);
+    while (column < column_cut.size() && x >= column_cut[column]) region_row[column++] = k;
+    if (column == column_cut.size() || p.lower_edge_owner(pos) < 0) return false;
+    Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
+    k = p.lower_edge_below(pos);
+    const Index below_base = p.lower_position_begin(k);
+    while (pb - pa > 1) {
+      const Index mid = pa + (pb - pa) / 2;
+      if (below_row(below_base + p.piece_vertex(mid))) pa = mid;
+      else pb = mid;
+    }
+    lo = p.piece_s(pa);
+    hi = p.piece_t(pa);
+    return true;
   }
 
   // The first rank whose key lies after the plain value v on its axis in the canonical order (a greater
@@ -545,11 +601,10 @@ class Staircase_tracer_2 {
   }
 
   std::unique_ptr<Scene> scene_;  // on the heap: the structures' addresses survive moving the tracer
-  double stabbing_seconds_ = 0;   // declared before stabbing_: set while stabbing_ is constructed
   Traits traits_;
   Tracer_options options_;
   Units units_;
-  Stabbing_grid_2<FT> stabbing_;
+  std::unique_ptr<Stabbing_slot> stabbing_slot_;  // slots on the heap: once_flags do not move
   std::unique_ptr<std::array<Slot, 4>> slots_;
   std::unique_ptr<Key_slot> key_slot_;
 };
