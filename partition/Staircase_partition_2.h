@@ -248,37 +248,18 @@ class Staircase_partition_2 {
   struct Build_vertex {
     Rank x, y;
     Index h_owner, v_owner;  // the rectangle or box side whose horizontal / vertical line passes through v
-    Rank h_wall, v_wall;     // the wall ends of the owners' lines: far x of h_owner, far y of v_owner
     Index adjacent[4];       // N, E, S, W
     Index below[2];          // per edge leaving v (east: 0, north: 1): B_e, set by the upper chain holding e
     Index position[2];       // per edge leaving v: its El position, set by the lower chain holding e
-    Lower_vertex value;      // the coordinates the traversal reads
   };
   const Build_vertex& vertex(Index v) const { return vertices_[static_cast<std::size_t>(v)]; }
   Build_vertex& vertex(Index v) { return vertices_[static_cast<std::size_t>(v)]; }
   static std::size_t out_slot(Direction d) { return d == Direction::north ? 1 : 0; }
 
-  // A coordinate as the traversal stores it: the value (or a pointer to it) and, for exact kernels, its
-  // double hint. The sweep carries these along with the open lines instead of reading the key tables
-  // at random for every vertex.
-  struct Coordinate {
-    Stored_value value;
-    double hint;
-  };
-  Coordinate x_coordinate(Rank r) const { return Coordinate{stored(keys_.x_value(r)), keys_.x_hint(r)}; }
-  Coordinate y_coordinate(Rank r) const { return Coordinate{stored(keys_.y_value(r)), keys_.y_hint(r)}; }
-
-  Index add_vertex(Rank x, Rank y, const Coordinate& xc, const Coordinate& yc, Index h_owner, Index v_owner, Rank h_wall, Rank v_wall)
+  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
   {
     const Index id = static_cast<Index>(vertices_.size());
-    Lower_vertex value;
-    value.x = xc.value;
-    value.y = yc.value;
-    if constexpr (!std::is_floating_point<FT>::value) {
-      value.hx = xc.hint;
-      value.hy = yc.hint;
-    }
-    vertices_.push_back(Build_vertex{x, y, h_owner, v_owner, h_wall, v_wall, {none, none, none, none}, {none, none}, {none, none}, value});
+    vertices_.push_back(Build_vertex{x, y, h_owner, v_owner, {none, none, none, none}, {none, none}, {none, none}});
     return id;
   }
   Index& adj(Index v, Direction d) { return vertex(v).adjacent[static_cast<std::size_t>(d)]; }
@@ -302,11 +283,10 @@ class Staircase_partition_2 {
     const std::size_t n = counters_.n;
     vertices_.reserve(3 * n + 4);  // 3n + 4 vertices without crossings (AN section 5); more where rectangles overlap
     const Rank near_x = keys_.box_near_x(), far_x = keys_.box_far_x(), near_y = keys_.box_near_y(), far_y = keys_.box_far_y();
-    const Coordinate near_xc = x_coordinate(near_x), far_xc = x_coordinate(far_x), near_yc = y_coordinate(near_y), far_yc = y_coordinate(far_y);
-    const Index o1 = add_vertex(near_x, far_y, near_xc, far_yc, box_bottom, box_left, 0, 0);
-    const Index o2 = add_vertex(far_x, far_y, far_xc, far_yc, box_bottom, box_right, 0, 0);
-    const Index o3 = add_vertex(far_x, near_y, far_xc, near_yc, box_top, box_right, 0, 0);
-    const Index o4 = add_vertex(near_x, near_y, near_xc, near_yc, box_top, box_left, 0, 0);
+    const Index o1 = add_vertex(near_x, far_y, box_bottom, box_left);
+    const Index o2 = add_vertex(far_x, far_y, box_bottom, box_right);
+    const Index o3 = add_vertex(far_x, near_y, box_top, box_right);
+    const Index o4 = add_vertex(near_x, near_y, box_top, box_left);
     const Rank universe = static_cast<Rank>(keys_.rank_count());
     // The rectangles in sweep order with the ranks the sweep needs, gathered first: a loop of independent
     // loads keeps many cache misses in flight, where the sweep itself would wait for each.
@@ -321,30 +301,25 @@ class Staircase_partition_2 {
       const std::size_t a = static_cast<std::size_t>(keys_.owner_of_x(x));
       items.push_back(Item{static_cast<Index>(a), x, keys_.near_y(a), keys_.far_y(a), keys_.far_x(a)});
     }
-    // The open line at each y rank (a top side's rank): its rectangle, its easternmost vertex so far, the
-    // end of its top side (far x) and its y coordinate; one record, since the sweep reads them together.
+    // The open line at each y rank (a top side's rank): its rectangle, its easternmost vertex so far and the
+    // end of its top side (far x); one record, since the sweep reads them together.
     struct Line {
       Index owner, last;
       Rank far_x;
-      Coordinate y;
     };
     internal::Large_vector<Line> line(static_cast<std::size_t>(universe));
     p_vertex_.assign(n, none);
     internal::Rank_set open_lines(universe);
     Index last_on_bottom = o1;
-    constexpr std::size_t ahead = 8;  // rectangles whose top coordinate and line slot are prefetched
+    constexpr std::size_t ahead = 8;  // rectangles whose line slot is prefetched
 
     for (std::size_t j = 0; j < items.size(); ++j) {
-      if (j + ahead < items.size()) {
-        internal::prefetch(&keys_.y_value(items[j + ahead].py));
-        internal::prefetch(&line[static_cast<std::size_t>(items[j + ahead].py)]);
-      }
+      if (j + ahead < items.size()) internal::prefetch(&line[static_cast<std::size_t>(items[j + ahead].py)]);
       const Item& item = items[j];
       const Index a = item.a;
       const std::size_t ai = static_cast<std::size_t>(a);
       const Rank px = item.px, py = item.py, vy = item.vy, hx = item.hx;
-      const Coordinate pxc = x_coordinate(px), pyc = y_coordinate(py);
-      const Index p = add_vertex(px, py, pxc, pyc, a, a, hx, vy);
+      const Index p = add_vertex(px, py, a, a);
       p_vertex_[ai] = p;
       Index last_on_v = p;
       // Open lines between V_a and P_a meet the left side of a: a crossing while their top side still spans
@@ -352,7 +327,7 @@ class Staircase_partition_2 {
       for (Rank y = open_lines.predecessor(py); y != internal::Rank_set::none && y > vy;) {
         const Rank next = open_lines.predecessor(y);
         Line& l = line[static_cast<std::size_t>(y)];
-        const Index w = add_vertex(px, y, pxc, l.y, l.owner, a, l.far_x, vy);
+        const Index w = add_vertex(px, y, l.owner, a);
         link_east(l.last, w);
         l.last = w;
         link_north(w, last_on_v);
@@ -364,14 +339,14 @@ class Staircase_partition_2 {
       // Step 4: the drop from V_a lands on the highest open line below V_a, or on the bottom side.
       const Rank below = open_lines.predecessor(vy);
       if (below == internal::Rank_set::none) {
-        const Index q = add_vertex(px, far_y, pxc, far_yc, box_bottom, a, 0, vy);
+        const Index q = add_vertex(px, far_y, box_bottom, a);
         link_east(last_on_bottom, q);
         last_on_bottom = q;
         link_north(q, last_on_v);
         ++counters_.chains;
       } else {
         Line& l = line[static_cast<std::size_t>(below)];
-        const Index q = add_vertex(px, below, pxc, l.y, l.owner, a, l.far_x, vy);
+        const Index q = add_vertex(px, below, l.owner, a);
         link_east(l.last, q);
         l.last = q;
         link_north(q, last_on_v);
@@ -381,13 +356,13 @@ class Staircase_partition_2 {
         }
       }
       open_lines.insert(py);
-      line[static_cast<std::size_t>(py)] = Line{a, p, hx, pyc};
+      line[static_cast<std::size_t>(py)] = Line{a, p, hx};
     }
     // Lines still open end on the right side of the box (step 5 with r_i = none).
     Index last_on_right = o2;
     open_lines.for_each_ascending([&](Rank y) {
       Line& l = line[static_cast<std::size_t>(y)];
-      const Index w = add_vertex(far_x, y, far_xc, l.y, l.owner, box_right, l.far_x, 0);
+      const Index w = add_vertex(far_x, y, l.owner, box_right);
       link_east(l.last, w);
       link_north(last_on_right, w);
       last_on_right = w;
@@ -537,43 +512,62 @@ class Staircase_partition_2 {
   }
   static bool has(const Build_vertex& v, Direction d) { return v.adjacent[static_cast<std::size_t>(d)] != none; }
 
-  // Appends region w's chains to the structure and writes the traversal records of El(k): the edge at each
-  // position learns B_e now if its upper chain was walked before, else that walk writes it (upper_step).
+  // Appends region w's chains to the structure and writes the traversal records of El(k): each vertex's
+  // coordinates and each edge's owner and wall end (the owner's far side) from the key tables; B_e now if
+  // the edge's upper chain was walked before, else that walk writes it (upper_step).
+  // The chain's vertex ids are known, so their records are prefetched far ahead and, once they are in, the
+  // key table entries they point to a little less far ahead.
   void append_region(const Region_walk& w)
   {
     upper_.insert(upper_.end(), w.upper.begin(), w.upper.end());
-    constexpr std::size_t ahead = 16;  // the chain's vertex ids are known: prefetch their records
+    constexpr std::size_t far_ahead = 16, near_ahead = 8;
     const std::size_t count = w.lower.size();
-    for (std::size_t j = 0; j < ahead && j < count; ++j) internal::prefetch(&vertex(w.lower[j] / 2));
+    const auto vertex_at = [&](std::size_t j) -> const Build_vertex& { return vertex(w.lower[j] / 2); };
+    const auto slot_at = [&](std::size_t j) { return static_cast<std::size_t>(w.lower[j] & 1); };
+    for (std::size_t j = 0; j < far_ahead && j < count; ++j) internal::prefetch(&vertex_at(j));
+    for (std::size_t j = 0; j < near_ahead && j < count; ++j) prefetch_keys(vertex_at(j), slot_at(j));
     for (std::size_t j = 0; j < count; ++j) {
-      if (j + ahead < count) internal::prefetch(&vertex(w.lower[j + ahead] / 2));
+      if (j + far_ahead < count) internal::prefetch(&vertex_at(j + far_ahead));
+      if (j + near_ahead < count) prefetch_keys(vertex_at(j + near_ahead), slot_at(j + near_ahead));
       const Index v = w.lower[j] / 2;
-      const Index pos = push_position(v);
-      if (j + 1 == count) break;  // the end vertex
       Build_vertex& bv = vertex(v);
-      const std::size_t d = static_cast<std::size_t>(w.lower[j] & 1);
-      if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
-      bv.position[d] = pos;
-      Lower_edge& rec = lower_edge_.back();
-      rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
-      rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
-      rec.wall_end = d == 1 ? bv.v_wall : bv.h_wall;
+      const Index pos = static_cast<Index>(lower_.size());
+      lower_.push_back(v);
+      lower_x_.push_back(bv.x);
+      lower_y_.push_back(bv.y);
+      lower_vertex_.push_back(lower_vertex_of(bv));
+      Lower_edge rec{none, none, 0, 0};
+      if (j + 1 < count) {  // not the end vertex: the chain's edge leaves v
+        const std::size_t d = slot_at(j);
+        if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
+        bv.position[d] = pos;
+        rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
+        rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
+        if (rec.owner >= 0) rec.wall_end = d == 1 ? keys_.far_y(static_cast<std::size_t>(rec.owner)) : keys_.far_x(static_cast<std::size_t>(rec.owner));
+      }
+      lower_edge_.push_back(rec);
     }
     upper_offset_.push_back(static_cast<Index>(upper_.size()));
     lower_offset_.push_back(static_cast<Index>(lower_.size()));
   }
 
-  // Appends v to the current lower chain with an empty edge record; returns its position.
-  Index push_position(Index v)
+  Lower_vertex lower_vertex_of(const Build_vertex& bv) const
   {
-    const Build_vertex& bv = vertex(v);
-    const Index pos = static_cast<Index>(lower_.size());
-    lower_.push_back(v);
-    lower_x_.push_back(bv.x);
-    lower_y_.push_back(bv.y);
-    lower_vertex_.push_back(bv.value);
-    lower_edge_.push_back(Lower_edge{none, none, 0, 0});
-    return pos;
+    Lower_vertex value;
+    value.x = stored(keys_.x_value(bv.x));
+    value.y = stored(keys_.y_value(bv.y));
+    if constexpr (!std::is_floating_point<FT>::value) {
+      value.hx = keys_.x_hint(bv.x);
+      value.hy = keys_.y_hint(bv.y);
+    }
+    return value;
+  }
+  void prefetch_keys(const Build_vertex& bv, std::size_t d) const
+  {
+    internal::prefetch(&keys_.x_value(bv.x));
+    internal::prefetch(&keys_.y_value(bv.y));
+    const Index owner = d == 1 ? bv.v_owner : bv.h_owner;
+    if (owner >= 0) internal::prefetch(keys_.far_rank_address(static_cast<std::size_t>(owner), d == 1));
   }
 
   void free_graph()

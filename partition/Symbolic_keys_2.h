@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace staircast {
@@ -39,51 +40,57 @@ class Symbolic_keys_2 {
 
   // Keys of `scene` in the canonical frame of `quadrant`. Copies the coordinate values it needs (one FT per
   // key), so the scene need not outlive it.
-  Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : quadrant_(quadrant)
+  Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : quadrant_(quadrant), last_(static_cast<Rank>(2 * scene.size() + 1))
   {
-    x_rank_ = rank_keys(scene, false, x_order_, x_value_);
-    y_rank_ = rank_keys(scene, true, y_order_, y_value_);
-    make_hints();
+    x_ = sorted_axis(scene, false);
+    y_ = sorted_axis(scene, true);
   }
 
-  // The keys of another quadrant of the same scene, derived from `reference` in O(n) without sorting: a
-  // reflection reverses the order of one axis and swaps the near and far key of every rectangle (and of the
-  // box), since the enlarged reflected rectangle is the reflected enlarged one.
-  Symbolic_keys_2(const Symbolic_keys_2& reference, Quadrant_2 quadrant) : quadrant_(quadrant)
+  // The keys of another quadrant of the same scene, derived from `reference` in O(1): a reflection reverses
+  // the order of one axis and swaps the near and far key of every rectangle (and of the box), since the
+  // enlarged reflected rectangle is the reflected enlarged one. So the sorted tables are shared (read
+  // through the reflection), not copied.
+  Symbolic_keys_2(const Symbolic_keys_2& reference, Quadrant_2 quadrant)
+      : quadrant_(quadrant), last_(reference.last_), x_(reference.x_), y_(reference.y_),
+        x_reversed_(reference.x_reversed_ != (reference.quadrant_.flip_x() != quadrant.flip_x())),
+        y_reversed_(reference.y_reversed_ != (reference.quadrant_.flip_y() != quadrant.flip_y()))
   {
-    derive(reference.x_order_, reference.x_value_, reference.quadrant_.flip_x() != quadrant.flip_x(), x_order_, x_value_, x_rank_);
-    derive(reference.y_order_, reference.y_value_, reference.quadrant_.flip_y() != quadrant.flip_y(), y_order_, y_value_, y_rank_);
-    make_hints();
   }
 
   Quadrant_2 quadrant() const { return quadrant_; }
-  std::size_t rank_count() const { return x_order_.size(); }  // same for x and y: 2n + 2
+  std::size_t rank_count() const { return static_cast<std::size_t>(last_) + 1; }  // same for x and y: 2n + 2
 
   // Ranks of the canonical sides of rectangle i and of the box.
-  Rank near_x(std::size_t i) const { return x_rank_[2 + 2 * i]; }
-  Rank far_x(std::size_t i) const { return x_rank_[3 + 2 * i]; }
-  Rank near_y(std::size_t i) const { return y_rank_[2 + 2 * i]; }
-  Rank far_y(std::size_t i) const { return y_rank_[3 + 2 * i]; }
-  Rank box_near_x() const { return x_rank_[0]; }
-  Rank box_far_x() const { return x_rank_[1]; }
-  Rank box_near_y() const { return y_rank_[0]; }
-  Rank box_far_y() const { return y_rank_[1]; }
+  Rank near_x(std::size_t i) const { return x_rank(2 + 2 * i); }
+  Rank far_x(std::size_t i) const { return x_rank(3 + 2 * i); }
+  Rank near_y(std::size_t i) const { return y_rank(2 + 2 * i); }
+  Rank far_y(std::size_t i) const { return y_rank(3 + 2 * i); }
+  // Where the rank of far_y(i) (y_axis) or far_x(i) is stored, for prefetching.
+  const Rank* far_rank_address(std::size_t i, bool y_axis) const
+  {
+    const std::size_t slot = 3 + 2 * i;
+    return y_axis ? &y_->rank[y_reversed_ ? slot ^ 1 : slot] : &x_->rank[x_reversed_ ? slot ^ 1 : slot];
+  }
+  Rank box_near_x() const { return x_rank(0); }
+  Rank box_far_x() const { return x_rank(1); }
+  Rank box_near_y() const { return y_rank(0); }
+  Rank box_far_y() const { return y_rank(1); }
 
   // The key of a rank: its original coordinate, infinitesimal sign and index. y ranks grow upwards in the
   // canonical frame (rank order = canonical y order).
-  const FT& x_value(Rank r) const { return x_value_[static_cast<std::size_t>(r)]; }
-  const FT& y_value(Rank r) const { return y_value_[static_cast<std::size_t>(r)]; }
+  const FT& x_value(Rank r) const { return x_->value[at(x_reversed_, r)]; }
+  const FT& y_value(Rank r) const { return y_->value[at(y_reversed_, r)]; }
   // The value as a double when it is exactly one, else NaN (hint_of): lets the side test of an exact kernel
   // take the double filter without touching the number itself.
   double x_hint(Rank r) const
   {
     if constexpr (std::is_floating_point<FT>::value) return x_value(r);
-    else return x_hint_[static_cast<std::size_t>(r)];
+    else return x_->hint[at(x_reversed_, r)];
   }
   double y_hint(Rank r) const
   {
     if constexpr (std::is_floating_point<FT>::value) return y_value(r);
-    else return y_hint_[static_cast<std::size_t>(r)];
+    else return y_->hint[at(y_reversed_, r)];
   }
   static double hint_of(const FT& v)
   {
@@ -96,30 +103,28 @@ class Symbolic_keys_2 {
   }
   Key x_key(Rank r) const
   {
-    const Rank slot = x_order_[static_cast<std::size_t>(r)];
+    const Rank slot = x_slot(r);
     return {&x_value(r), x_sign(slot), x_symbol(slot)};
   }
   Key y_key(Rank r) const
   {
-    const Rank slot = y_order_[static_cast<std::size_t>(r)];
+    const Rank slot = y_slot(r);
     return {&y_value(r), y_sign(slot), y_symbol(slot)};
   }
 
   // Whether x rank r is the near x side of a rectangle (not of the box, not a far side).
   bool is_rectangle_near_x(Rank r) const
   {
-    const Rank slot = x_order_[static_cast<std::size_t>(r)];
+    const Rank slot = x_slot(r);
     return slot >= 2 && slot % 2 == 0;
   }
   // Which rectangle (or -1 for the box) a rank belongs to.
-  std::int32_t owner_of_x(Rank r) const { return owner(x_order_[static_cast<std::size_t>(r)]); }
-  std::int32_t owner_of_y(Rank r) const { return owner(y_order_[static_cast<std::size_t>(r)]); }
+  std::int32_t owner_of_x(Rank r) const { return owner(x_slot(r)); }
+  std::int32_t owner_of_y(Rank r) const { return owner(y_slot(r)); }
 
-  std::size_t bytes() const
-  {
-    return (x_value_.capacity() + y_value_.capacity()) * sizeof(FT) + (x_hint_.capacity() + y_hint_.capacity()) * sizeof(double) +
-           (x_rank_.capacity() + y_rank_.capacity() + x_order_.capacity() + y_order_.capacity()) * sizeof(Rank);
-  }
+  // This key set's share of the sorted tables: their bytes divided among the key sets that share them (the
+  // quadrants of one scene), so that summing over quadrants counts the tables once.
+  std::size_t bytes() const { return share(x_) + share(y_); }
 
   // The total order of keys (AN section 10): by value; on equal values the infinitesimal of smaller index
   // decides by its sign; on the same index (two sides of one rectangle) the signs decide.
@@ -141,20 +146,35 @@ class Symbolic_keys_2 {
   static std::uint32_t x_symbol(Rank slot) { return slot < 2 ? 0u : static_cast<std::uint32_t>(2 + 2 * ((slot - 2) / 2)); }
   static std::uint32_t y_symbol(Rank slot) { return x_symbol(slot) + 1; }
 
-  static void derive(const internal::Large_vector<Rank>& order_in, const internal::Large_vector<FT>& values_in, bool reflected, internal::Large_vector<Rank>& order,
-                     internal::Large_vector<FT>& values, internal::Large_vector<Rank>& rank)
-  {
-    const std::size_t count = order_in.size();
-    order.resize(count);
-    rank.resize(count);
-    values.clear();
-    values.reserve(count);
-    for (std::size_t r = 0; r < count; ++r) {
-      const std::size_t from = reflected ? count - 1 - r : r;
-      order[r] = reflected ? (order_in[from] ^ 1) : order_in[from];  // slots 2i and 2i+1: near and far
-      values.push_back(values_in[from]);
-      rank[static_cast<std::size_t>(order[r])] = static_cast<Rank>(r);
+  // One axis's keys, sorted once for the reference quadrant and shared by its reflections.
+  struct Axis_table {
+    internal::Large_vector<FT> value;     // coordinate per rank
+    internal::Large_vector<double> hint;  // exact kernels: hint_of(value) per rank (empty for double)
+    internal::Large_vector<Rank> rank;    // rank per slot
+    internal::Large_vector<Rank> order;   // slot per rank
+    std::size_t bytes() const
+    {
+      return value.capacity() * sizeof(FT) + hint.capacity() * sizeof(double) + (rank.capacity() + order.capacity()) * sizeof(Rank);
     }
+  };
+  static std::size_t share(const std::shared_ptr<const Axis_table>& t) { return t->bytes() / static_cast<std::size_t>(t.use_count()); }
+  // Rank r seen through the reflection: the reference rank last - r; a slot's rank: that of its mirror
+  // slot (near and far swapped), reflected; the slot at a rank likewise.
+  std::size_t at(bool reversed, Rank r) const { return static_cast<std::size_t>(reversed ? last_ - r : r); }
+  Rank x_rank(std::size_t slot) const { return x_reversed_ ? last_ - x_->rank[slot ^ 1] : x_->rank[slot]; }
+  Rank y_rank(std::size_t slot) const { return y_reversed_ ? last_ - y_->rank[slot ^ 1] : y_->rank[slot]; }
+  Rank x_slot(Rank r) const { return x_reversed_ ? x_->order[at(true, r)] ^ 1 : x_->order[static_cast<std::size_t>(r)]; }
+  Rank y_slot(Rank r) const { return y_reversed_ ? y_->order[at(true, r)] ^ 1 : y_->order[static_cast<std::size_t>(r)]; }
+
+  std::shared_ptr<const Axis_table> sorted_axis(const Scene_2<FT>& scene, bool y_axis) const
+  {
+    auto t = std::make_shared<Axis_table>();
+    t->rank = rank_keys(scene, y_axis, t->order, t->value);
+    if constexpr (!std::is_floating_point<FT>::value) {
+      t->hint.resize(t->value.size());
+      for (std::size_t r = 0; r < t->value.size(); ++r) t->hint[r] = hint_of(t->value[r]);
+    }
+    return t;
   }
 
   // The original coordinate of a slot. Slot 0, 1: box near, far; slot 2+2i, 3+2i: rectangle i near, far.
@@ -252,20 +272,9 @@ class Symbolic_keys_2 {
   }
 
   Quadrant_2 quadrant_;
-  internal::Large_vector<FT> x_value_, y_value_;     // coordinate of each rank
-  internal::Large_vector<double> x_hint_, y_hint_;   // exact kernels: hint_of(value) per rank (empty for double)
-
-  void make_hints()
-  {
-    if constexpr (!std::is_floating_point<FT>::value) {
-      x_hint_.resize(x_value_.size());
-      y_hint_.resize(y_value_.size());
-      for (std::size_t r = 0; r < x_value_.size(); ++r) x_hint_[r] = hint_of(x_value_[r]);
-      for (std::size_t r = 0; r < y_value_.size(); ++r) y_hint_[r] = hint_of(y_value_[r]);
-    }
-  }
-  internal::Large_vector<Rank> x_rank_, y_rank_;     // rank of each slot
-  internal::Large_vector<Rank> x_order_, y_order_;   // slot of each rank
+  Rank last_;  // the largest rank, 2n + 1
+  std::shared_ptr<const Axis_table> x_, y_;
+  bool x_reversed_ = false, y_reversed_ = false;  // read through a reflection of the reference order
 };
 
 }  // namespace staircast

@@ -29,31 +29,24 @@ class Stabbing_grid_2 {
   {
     const auto& rects = scene.rectangles();
     const std::size_t side = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(rects.size()))));
-    columns_ = boundaries(rects, side, false);
-    rows_ = boundaries(rects, side, true);
+    // The cells of every rectangle's sides (2i: min side, 2i + 1: max side), per axis.
+    internal::Large_vector<std::uint32_t> column_of(2 * rects.size()), row_of(2 * rects.size());
+    columns_ = axis(rects, side, false, column_of);
+    rows_ = axis(rects, side, true, row_of);
     const std::size_t nx = columns_.size() + 1, ny = rows_.size() + 1;
-    // Each rectangle's cell range, located once; then count per cell, and fill in index order.
-    struct Span {
-      std::uint32_t c0, c1, r0, r1;
-    };
-    internal::Large_vector<Span> span(rects.size());
+    // Count per cell, then fill in index order.
     internal::Large_vector<std::uint32_t> count(nx * ny + 1, 0);
-    for (std::size_t i = 0; i < rects.size(); ++i) {
-      const Span sp{static_cast<std::uint32_t>(column(rects[i].xmin)), static_cast<std::uint32_t>(column(rects[i].xmax)),
-                    static_cast<std::uint32_t>(row(rects[i].ymin)), static_cast<std::uint32_t>(row(rects[i].ymax))};
-      span[i] = sp;
-      for (std::size_t r = sp.r0; r <= sp.r1; ++r)
-        for (std::size_t c = sp.c0; c <= sp.c1; ++c) ++count[r * nx + c];
-    }
+    const auto for_each_cell = [&](std::size_t i, auto f) {
+      for (std::size_t r = row_of[2 * i]; r <= row_of[2 * i + 1]; ++r)
+        for (std::size_t c = column_of[2 * i]; c <= column_of[2 * i + 1]; ++c) f(r * nx + c);
+    };
+    for (std::size_t i = 0; i < rects.size(); ++i) for_each_cell(i, [&](std::size_t cell) { ++count[cell]; });
     offset_.assign(nx * ny + 1, 0);
     for (std::size_t c = 0; c < nx * ny; ++c) offset_[c + 1] = offset_[c] + count[c];
     entries_.resize(offset_.back());
     std::copy(offset_.begin(), offset_.end() - 1, count.begin());  // the next free entry of each cell
-    for (std::size_t i = 0; i < rects.size(); ++i) {
-      const Span sp = span[i];
-      for (std::size_t r = sp.r0; r <= sp.r1; ++r)
-        for (std::size_t c = sp.c0; c <= sp.c1; ++c) entries_[count[r * nx + c]++] = static_cast<std::uint32_t>(i);
-    }
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      for_each_cell(i, [&](std::size_t cell) { entries_[count[cell]++] = static_cast<std::uint32_t>(i); });
   }
 
   // The least i with (x, y) in rectangle i (closed), or none. `scene` is the one the grid was built on.
@@ -87,36 +80,55 @@ class Stabbing_grid_2 {
   std::size_t column(const FT& x) const { return locate(columns_, x); }
   std::size_t row(const FT& y) const { return locate(rows_, y); }
 
-  // `count` quantiles of the distinct side coordinates of one axis.
-  static std::vector<FT> boundaries(const std::vector<Rectangle_2<FT>>& rects, std::size_t count, bool y_axis)
+  // The boundaries of one axis, `count` quantiles of the distinct side coordinates, and the cell of every
+  // side (the number of boundaries <= its coordinate): one sort of the 2n sides, then passes in that order,
+  // so no side is located by a search.
+  static std::vector<FT> axis(const std::vector<Rectangle_2<FT>>& rects, std::size_t count, bool y_axis,
+                              internal::Large_vector<std::uint32_t>& cell)
   {
-    internal::Large_vector<FT> v;
-    v.reserve(2 * rects.size());
-    for (const auto& r : rects) {
-      v.push_back(y_axis ? r.ymin : r.xmin);
-      v.push_back(y_axis ? r.ymax : r.xmax);
-    }
-    sort_values(v);
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    if (v.size() <= count) return std::vector<FT>(v.begin(), v.end());
+    const auto value = [&](std::uint32_t s) -> const FT& {
+      const Rectangle_2<FT>& r = rects[s / 2];
+      return y_axis ? (s % 2 != 0 ? r.ymax : r.ymin) : (s % 2 != 0 ? r.xmax : r.xmin);
+    };
+    const internal::Large_vector<std::uint32_t> order = sorted_sides(rects.size(), value);
+    internal::Large_vector<std::uint32_t> distinct;  // the first side of each distinct value, in order
+    distinct.reserve(order.size());
+    for (std::size_t j = 0; j < order.size(); ++j)
+      if (j == 0 || CGAL::compare(value(order[j - 1]), value(order[j])) != CGAL::EQUAL) distinct.push_back(order[j]);
     std::vector<FT> b;
-    b.reserve(count);
-    for (std::size_t k = 1; k <= count; ++k) b.push_back(v[k * v.size() / (count + 1)]);
-    b.erase(std::unique(b.begin(), b.end()), b.end());
+    if (distinct.size() <= count) {
+      for (std::uint32_t s : distinct) b.push_back(value(s));
+    } else {
+      for (std::size_t k = 1; k <= count; ++k) b.push_back(value(distinct[k * distinct.size() / (count + 1)]));
+      b.erase(std::unique(b.begin(), b.end()), b.end());
+    }
+    std::size_t at = 0;  // boundaries <= the current value
+    for (std::uint32_t s : order) {
+      while (at < b.size() && CGAL::compare(b[at], value(s)) != CGAL::LARGER) ++at;
+      cell[s] = static_cast<std::uint32_t>(at);
+    }
     return b;
   }
-  // Doubles by a radix sort of their order bits (a third of std::sort's time at 10^6), other numbers by
-  // comparison. Only the values matter here: which of -0 and +0 comes first does not.
-  static void sort_values(internal::Large_vector<FT>& v)
+  // The 2n sides in increasing order of value: doubles by a radix sort of their order bits (a third of
+  // std::sort's time at 10^6), other numbers by comparison. Ties in any order.
+  template <class Value>
+  static internal::Large_vector<std::uint32_t> sorted_sides(std::size_t n, Value value)
   {
+    internal::Large_vector<std::uint32_t> order(2 * n);
     if constexpr (std::is_floating_point<FT>::value) {
-      internal::Large_vector<std::uint64_t> bits(v.size()), scratch;
-      for (std::size_t i = 0; i < v.size(); ++i) bits[i] = internal::double_order_bits(v[i]);
-      internal::stable_radix_sort(bits, scratch, [](std::uint64_t u) { return u; });
-      for (std::size_t i = 0; i < v.size(); ++i) v[i] = internal::double_from_order_bits(bits[i]);
+      struct Item {
+        std::uint64_t bits;
+        std::uint32_t side;
+      };
+      internal::Large_vector<Item> items(2 * n), scratch;
+      for (std::uint32_t s = 0; s < 2 * n; ++s) items[s] = Item{internal::double_order_bits(value(s)), s};
+      internal::stable_radix_sort(items, scratch, [](const Item& item) { return item.bits; });
+      for (std::size_t j = 0; j < items.size(); ++j) order[j] = items[j].side;
     } else {
-      std::sort(v.begin(), v.end());
+      for (std::uint32_t s = 0; s < 2 * n; ++s) order[s] = s;
+      std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return CGAL::compare(value(a), value(b)) == CGAL::SMALLER; });
     }
+    return order;
   }
 
   std::vector<FT> columns_, rows_;
