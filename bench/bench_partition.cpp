@@ -4,7 +4,7 @@
 // n = 10^3 .. 10^6, per kernel number type, for one quadrant and for all four; the growth per decade of n is
 // printed next to n log n's. Timing: one warm-up build, then the median of several, one thread.
 //
-//   bench_partition [--max-n N] [--reps R]
+//   bench_partition [--max-n N] [--reps R] [--kernel epick|epeck|exact]
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/partition/Staircase_partition_2.h>
@@ -80,9 +80,11 @@ int main(int argc, char** argv)
 {
   std::size_t max_n = 1000000;
   int reps = 5;
+  std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max-n")) max_n = std::strtoull(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--kernel")) only = argv[i + 1];
   }
   std::cout << "partition build, paper workload, median of " << reps << " builds after a warm-up, one thread\n"
             << "growth = time(n) / time(n/10); n log n would give " << std::fixed << std::setprecision(2)
@@ -93,6 +95,7 @@ int main(int argc, char** argv)
             << "B/rect/q" << std::setw(14) << "+graph B/rect" << '\n';
   const auto row = [&](const char* name, auto tag) {
     using K = decltype(tag);
+    if (!only.empty() && only != name) return;
     double prev1 = 0, prev4 = 0;
     for (std::size_t n = 1000; n <= max_n; n *= 10) {
       const Scene_2<double> scene = generate_paper_scene(n, 1);
