@@ -97,43 +97,52 @@ class Staircase_partition_2 {
   const Partition_counters& counters() const { return counters_; }
 
   // ================= the traversal structure (always present) =================
-  // Region k's lower chain El(k) is the run of positions [lower_position_begin(k), lower_position_end(k)) of
-  // vertex coordinates; the edge from position j to j+1 carries its records at position j.
+  // Region k's lower chain El(k) is the run of positions [lower_position_begin(k), lower_position_end(k));
+  // the edge from position j to j+1 carries its records at position j. All of a position is one record
+  // (the vertex's ranks and coordinates, the edge's links, owner, wall end and pieces): a tracer crossing a
+  // region reads it together, and each separate array would be one more cache miss per region.
   Index lower_position_begin(Index k) const { return lower_offset_[static_cast<std::size_t>(k)]; }
   Index lower_position_end(Index k) const { return lower_offset_[static_cast<std::size_t>(k) + 1]; }
-  Rank lower_x(Index pos) const { return lower_x_[static_cast<std::size_t>(pos)]; }
-  Rank lower_y(Index pos) const { return lower_y_[static_cast<std::size_t>(pos)]; }
-  // The coordinates of the vertex at pos (its keys' values), stored beside the chain so that a binary search
-  // reads contiguous memory instead of the key tables.
-  const FT& lower_x_value(Index pos) const { return value_of(lower_vertex_[static_cast<std::size_t>(pos)].x); }
-  const FT& lower_y_value(Index pos) const { return value_of(lower_vertex_[static_cast<std::size_t>(pos)].y); }
+  Rank lower_x(Index pos) const { return position(pos).x_rank; }
+  Rank lower_y(Index pos) const { return position(pos).y_rank; }
+  // The coordinates of the vertex at pos (its keys' values).
+  const FT& lower_x_value(Index pos) const { return value_of(position(pos).x); }
+  const FT& lower_y_value(Index pos) const { return value_of(position(pos).y); }
   // The same as doubles when they are exactly doubles, else NaN (exact kernels: Keys::hint_of).
   double lower_x_hint(Index pos) const
   {
-    if constexpr (std::is_floating_point<FT>::value) return lower_vertex_[static_cast<std::size_t>(pos)].x;
-    else return lower_vertex_[static_cast<std::size_t>(pos)].hx;
+    if constexpr (std::is_floating_point<FT>::value) return position(pos).x;
+    else return position(pos).hx;
   }
   double lower_y_hint(Index pos) const
   {
-    if constexpr (std::is_floating_point<FT>::value) return lower_vertex_[static_cast<std::size_t>(pos)].y;
-    else return lower_vertex_[static_cast<std::size_t>(pos)].hy;
+    if constexpr (std::is_floating_point<FT>::value) return position(pos).y;
+    else return position(pos).hy;
   }
   bool lower_edge_is_vertical(Index pos) const { return lower_x(pos) == lower_x(pos + 1); }
   // B_e of the El edge at pos: the region it leads into (none: the box boundary).
-  Index lower_edge_below(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].below; }
+  Index lower_edge_below(Index pos) const { return position(pos).below; }
   // R_e: the rectangle whose line contains the edge, or a box side (< 0).
-  Index lower_edge_owner(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].owner; }
-  // The rank of the owner's wall end on the edge's line: H_i.x on a horizontal edge of h_i, V_i.y on a
-  // vertical edge of v_i (the wall test compares the crossing with it).
-  Rank lower_edge_wall_end(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].wall_end; }
+  Index lower_edge_owner(Index pos) const { return position(pos).owner; }
+  // The owner's wall end on the edge's line: H_i.x on a horizontal edge of h_i, V_i.y on a vertical edge of
+  // v_i (the wall test compares the crossing with it): its rank, its value and the value's double hint.
+  Rank lower_edge_wall_end(Index pos) const { return position(pos).wall_rank; }
+  const FT& lower_edge_wall_value(Index pos) const { return value_of(position(pos).wall); }
+  double lower_edge_wall_hint(Index pos) const
+  {
+    if constexpr (std::is_floating_point<FT>::value) return position(pos).wall;
+    else return position(pos).hwall;
+  }
   // Its Mf pieces (as an upper edge of the region below).
-  Index lower_edge_piece_begin(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos)].piece_begin; }
-  Index lower_edge_piece_end(Index pos) const { return lower_edge_[static_cast<std::size_t>(pos) + 1].piece_begin; }
+  Index lower_edge_piece_begin(Index pos) const { return position(pos).piece_begin; }
+  Index lower_edge_piece_end(Index pos) const { return position(pos + 1).piece_begin; }
+  // Asks for the cache line of the pieces of the edge at pos, ahead of knowing whether that edge is crossed.
+  void prefetch_pieces(Index pos) const { internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]); }
 
   // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
   std::size_t bytes() const
   {
-    return keys_.bytes() + capacity_bytes(lower_offset_, lower_x_, lower_y_, lower_vertex_, lower_edge_, pieces_);
+    return keys_.bytes() + capacity_bytes(lower_offset_, positions_, pieces_);
   }
   std::size_t graph_bytes() const { return capacity_bytes(vertices_, p_vertex_, upper_, lower_, upper_offset_); }
   bool has_graph() const { return has_graph_; }
@@ -191,20 +200,20 @@ class Staircase_partition_2 {
   Index position_of_edge(Index e) const { return vertex(edge_source(e)).position[e & 1]; }
 
   // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
-  //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as offsets from the region's first position ----
+  //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as positions (absolute, not offsets in the
+  //      chain: the tracer goes from a piece to the candidates without looking up the region) ----
   Index piece_begin(Index e) const { return lower_edge_piece_begin(position_of_edge(e)); }
   Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge(e)); }
-  // The x rank (horizontal edge) or y rank (vertical edge) where piece p starts; unused for the first piece.
-  // The breakpoint of piece p (p > first) is a vertex of El(B_e): its offset from that chain's first
-  // position. Its x (horizontal e) or y (vertical e) is the breakpoint: no copy, and the tracer reads it from
-  // the chain it is about to search anyway.
+  // The breakpoint of piece p (p > first) is a vertex of El(B_e), here its position; its x (horizontal e)
+  // or y (vertical e) is the breakpoint: no copy, and the tracer reads it from the chain it is about to
+  // search anyway. Unused for the first piece.
   Index piece_vertex(Index p) const { return pieces_[static_cast<std::size_t>(p)].vertex; }
   Index piece_s(Index p) const { return pieces_[static_cast<std::size_t>(p)].s; }
   Index piece_t(Index p) const { return pieces_[static_cast<std::size_t>(p)].t; }
   // The breakpoint's rank, given the edge's position (graph-free; for tests and tools).
   Rank piece_breakpoint(Index p, Index edge_pos) const
   {
-    const Index at = lower_position_begin(lower_edge_below(edge_pos)) + piece_vertex(p);
+    const Index at = piece_vertex(p);
     return lower_edge_is_vertical(edge_pos) ? lower_y(at) : lower_x(at);
   }
 
@@ -223,23 +232,21 @@ class Staircase_partition_2 {
     if constexpr (std::is_pointer<Stored_value>::value) return *v;
     else return v;
   }
-  // Hot records of the traversal, each one read as a unit: a vertex's coordinates, an edge's links, a piece.
-  // Exact kernels keep each coordinate's double hint beside it: the side test then reads no number object.
-  struct Plain_vertex {
-    Stored_value x, y;
+  // Hot records of the traversal, each one read as a unit: a position (vertex and edge), a piece. Exact
+  // kernels keep each coordinate's double hint beside it: the side test then reads no number object.
+  struct No_hints {};
+  struct Position_hints {
+    double hx, hy, hwall;
   };
-  struct Hinted_vertex {
-    Stored_value x, y;
-    double hx, hy;
-  };
-  using Lower_vertex = std::conditional_t<std::is_floating_point<FT>::value, Plain_vertex, Hinted_vertex>;
-  struct Lower_edge {
-    Index below, owner, piece_begin;
-    Rank wall_end;
+  struct Lower_position : std::conditional_t<std::is_floating_point<FT>::value, No_hints, Position_hints> {
+    Stored_value x, y;  // the vertex
+    Stored_value wall;  // the edge's wall end (owner >= 0)
+    Rank x_rank, y_rank, wall_rank;
+    Index owner, below, piece_begin;
   };
   struct Piece {
-    Index vertex;  // breakpoint: offset of a vertex in El(below); unused for the first piece
-    Index s, t;
+    Index vertex;  // breakpoint: the position of a vertex of El(below); unused for the first piece
+    Index s, t;    // the candidate positions
   };
   // One vertex of the planar graph while it is built: all the sweep knows of it and all that AL2 and the
   // Mf division ask of it, in one record. The chains visit vertices in an order far from their ids (a step
@@ -403,10 +410,7 @@ class Staircase_partition_2 {
     const std::size_t chain_slots = counters_.m_e + counters_.formula_m_b();
     upper_.reserve(chain_slots);
     lower_.reserve(chain_slots - 2);
-    lower_x_.reserve(chain_slots - 2);
-    lower_y_.reserve(chain_slots - 2);
-    lower_vertex_.reserve(chain_slots - 2);
-    lower_edge_.reserve(chain_slots - 1);
+    positions_.reserve(chain_slots - 1);
     const std::size_t step_limit = counters_.m_e + 1;
     constexpr std::size_t lanes = 4;  // more measured no faster on the paper workload
     std::vector<std::unique_ptr<Region_walk>> lane(lanes), spare;
@@ -444,7 +448,7 @@ class Staircase_partition_2 {
     }
     if (appended != started) throw Partition_error("AL2: a region was not completed");
     counters_.m_b = region_count();
-    lower_edge_.push_back(Lower_edge{none, none, 0, 0});  // the sentinel: end of the last position's pieces
+    positions_.push_back(sentinel_position());  // the end of the last position's pieces
   }
 
   std::unique_ptr<Region_walk> start_region(Index k, internal::Large_vector<Index>& starts, std::vector<std::unique_ptr<Region_walk>>& spare)
@@ -480,7 +484,7 @@ class Staircase_partition_2 {
     const std::size_t d = out_slot(w.upper_go);
     if (bv.below[d] != none) throw Partition_error("AL2: edge in two upper chains");
     bv.below[d] = w.k;
-    if (bv.position[d] != none) lower_edge_[static_cast<std::size_t>(bv.position[d])].below = w.k;
+    if (bv.position[d] != none) position(bv.position[d]).below = w.k;
     const Index v = bv.adjacent[static_cast<std::size_t>(w.upper_go)];
     w.upper_v = v;
     w.upper.push_back(v);
@@ -520,47 +524,63 @@ class Staircase_partition_2 {
   void append_region(const Region_walk& w)
   {
     upper_.insert(upper_.end(), w.upper.begin(), w.upper.end());
-    constexpr std::size_t far_ahead = 16, near_ahead = 8;
+    // Prefetch stages: the vertex record, then the key entries it names (coordinates, the owner's far
+    // rank), then the coordinate of that far rank (the wall end).
+    constexpr std::size_t ahead_vertex = 16, ahead_keys = 8, ahead_wall = 4;
     const std::size_t count = w.lower.size();
     const auto vertex_at = [&](std::size_t j) -> const Build_vertex& { return vertex(w.lower[j] / 2); };
     const auto slot_at = [&](std::size_t j) { return static_cast<std::size_t>(w.lower[j] & 1); };
-    for (std::size_t j = 0; j < far_ahead && j < count; ++j) internal::prefetch(&vertex_at(j));
-    for (std::size_t j = 0; j < near_ahead && j < count; ++j) prefetch_keys(vertex_at(j), slot_at(j));
+    for (std::size_t j = 0; j < ahead_vertex && j < count; ++j) internal::prefetch(&vertex_at(j));
+    for (std::size_t j = 0; j < ahead_keys && j < count; ++j) prefetch_keys(vertex_at(j), slot_at(j));
+    for (std::size_t j = 0; j < ahead_wall && j < count; ++j) prefetch_wall(vertex_at(j), slot_at(j));
     for (std::size_t j = 0; j < count; ++j) {
-      if (j + far_ahead < count) internal::prefetch(&vertex_at(j + far_ahead));
-      if (j + near_ahead < count) prefetch_keys(vertex_at(j + near_ahead), slot_at(j + near_ahead));
+      if (j + ahead_vertex < count) internal::prefetch(&vertex_at(j + ahead_vertex));
+      if (j + ahead_keys < count) prefetch_keys(vertex_at(j + ahead_keys), slot_at(j + ahead_keys));
+      if (j + ahead_wall < count) prefetch_wall(vertex_at(j + ahead_wall), slot_at(j + ahead_wall));
       const Index v = w.lower[j] / 2;
       Build_vertex& bv = vertex(v);
       const Index pos = static_cast<Index>(lower_.size());
       lower_.push_back(v);
-      lower_x_.push_back(bv.x);
-      lower_y_.push_back(bv.y);
-      lower_vertex_.push_back(lower_vertex_of(bv));
-      Lower_edge rec{none, none, 0, 0};
+      Lower_position rec = sentinel_position();
+      rec.x_rank = bv.x;
+      rec.y_rank = bv.y;
+      rec.x = stored(keys_.x_value(bv.x));
+      rec.y = stored(keys_.y_value(bv.y));
+      if constexpr (!std::is_floating_point<FT>::value) {
+        rec.hx = keys_.x_hint(bv.x);
+        rec.hy = keys_.y_hint(bv.y);
+      }
       if (j + 1 < count) {  // not the end vertex: the chain's edge leaves v
         const std::size_t d = slot_at(j);
         if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
         bv.position[d] = pos;
         rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
         rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
-        if (rec.owner >= 0) rec.wall_end = d == 1 ? keys_.far_y(static_cast<std::size_t>(rec.owner)) : keys_.far_x(static_cast<std::size_t>(rec.owner));
+        if (rec.owner >= 0) set_wall(rec, d == 1);
       }
-      lower_edge_.push_back(rec);
+      positions_.push_back(rec);
     }
     upper_offset_.push_back(static_cast<Index>(upper_.size()));
     lower_offset_.push_back(static_cast<Index>(lower_.size()));
   }
 
-  Lower_vertex lower_vertex_of(const Build_vertex& bv) const
+  // A record with no vertex and no edge (its piece_begin is the running count until edge_division).
+  Lower_position sentinel_position() const
   {
-    Lower_vertex value;
-    value.x = stored(keys_.x_value(bv.x));
-    value.y = stored(keys_.y_value(bv.y));
-    if constexpr (!std::is_floating_point<FT>::value) {
-      value.hx = keys_.x_hint(bv.x);
-      value.hy = keys_.y_hint(bv.y);
-    }
-    return value;
+    Lower_position rec{};
+    rec.x = rec.y = rec.wall = stored(keys_.x_value(0));
+    rec.x_rank = rec.y_rank = rec.wall_rank = 0;
+    rec.owner = rec.below = none;
+    rec.piece_begin = 0;
+    return rec;
+  }
+  // The owner's wall end: far y of a vertical edge's owner (V_i.y), far x of a horizontal one's (H_i.x).
+  void set_wall(Lower_position& rec, bool vertical) const
+  {
+    const std::size_t i = static_cast<std::size_t>(rec.owner);
+    rec.wall_rank = vertical ? keys_.far_y(i) : keys_.far_x(i);
+    rec.wall = stored(vertical ? keys_.y_value(rec.wall_rank) : keys_.x_value(rec.wall_rank));
+    if constexpr (!std::is_floating_point<FT>::value) rec.hwall = vertical ? keys_.y_hint(rec.wall_rank) : keys_.x_hint(rec.wall_rank);
   }
   void prefetch_keys(const Build_vertex& bv, std::size_t d) const
   {
@@ -569,6 +589,15 @@ class Staircase_partition_2 {
     const Index owner = d == 1 ? bv.v_owner : bv.h_owner;
     if (owner >= 0) internal::prefetch(keys_.far_rank_address(static_cast<std::size_t>(owner), d == 1));
   }
+  void prefetch_wall(const Build_vertex& bv, std::size_t d) const
+  {
+    const Index owner = d == 1 ? bv.v_owner : bv.h_owner;
+    if (owner < 0) return;
+    const std::size_t i = static_cast<std::size_t>(owner);
+    internal::prefetch(d == 1 ? &keys_.y_value(keys_.far_y(i)) : &keys_.x_value(keys_.far_x(i)));
+  }
+  Lower_position& position(Index pos) { return positions_[static_cast<std::size_t>(pos)]; }
+  const Lower_position& position(Index pos) const { return positions_[static_cast<std::size_t>(pos)]; }
 
   void free_graph()
   {
@@ -580,11 +609,8 @@ class Staircase_partition_2 {
   void shrink()
   {
     // No-ops when the reservations were exact (they are, by the counts of section 5 of the AN).
-    lower_vertex_.shrink_to_fit();
-    lower_edge_.shrink_to_fit();
+    positions_.shrink_to_fit();
     lower_offset_.shrink_to_fit();
-    lower_x_.shrink_to_fit();
-    lower_y_.shrink_to_fit();
   }
 
   template <class... V>
@@ -596,19 +622,19 @@ class Staircase_partition_2 {
   // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
   // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
   // Pieces are stored in the order of the El positions of their edges (each edge is in one El), so that a
-  // tracer crossing El edge j reads its pieces from lower_edge_[j].piece_begin to lower_edge_[j + 1]'s.
+  // tracer crossing El edge j reads its pieces from positions_[j].piece_begin to positions_[j + 1]'s.
   // The merge emits them region by region in upper-chain order; a counting scatter puts them in place.
   void edge_division()
   {
     internal::Large_vector<Piece> emitted;
     internal::Large_vector<Index> emitted_position;  // per upper edge with pieces, in emission order
-    emitted.reserve(lower_edge_.size());
-    emitted_position.reserve(lower_edge_.size());
+    emitted.reserve(positions_.size());
+    emitted_position.reserve(positions_.size());
     double range_sum = 0;
     for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, emitted_position, range_sum);
     // piece_begin holds each position's count so far: make it the prefix sum.
     Index begin = 0;
-    for (Lower_edge& rec : lower_edge_) {
+    for (Lower_position& rec : positions_) {
       const Index count = rec.piece_begin;
       rec.piece_begin = begin;
       begin += count;
@@ -616,8 +642,8 @@ class Staircase_partition_2 {
     pieces_.resize(emitted.size());
     std::size_t from = 0;
     for (const Index pos : emitted_position) {
-      const Index first = lower_edge_[static_cast<std::size_t>(pos)].piece_begin;
-      const Index last = lower_edge_[static_cast<std::size_t>(pos) + 1].piece_begin;
+      const Index first = position(pos).piece_begin;
+      const Index last = position(pos + 1).piece_begin;
       for (Index p = first; p < last; ++p) pieces_[static_cast<std::size_t>(p)] = emitted[from++];
     }
     if (!pieces_.empty()) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size());
@@ -629,10 +655,9 @@ class Staircase_partition_2 {
     const std::size_t upper_size = static_cast<std::size_t>(upper_end(k) - u);
     const Index base = lower_position_begin(k);
     const Index m = lower_position_end(k) - base - 1;  // El has edges 0..m-1
-    const Rank* const lx = lower_x_.data() + base;
-    const Rank* const ly = lower_y_.data() + base;
-    const auto wx = [&](Index j) { return lx[j]; };
-    const auto wy = [&](Index j) { return ly[j]; };
+    const Lower_position* const w = positions_.data() + base;
+    const auto wx = [&](Index j) { return w[j].x_rank; };
+    const auto wy = [&](Index j) { return w[j].y_rank; };
     Index s = 0, t = 0;          // candidate bounds, monotone
     Index scan_x = 0, scan_y = 0;  // next El vertex to consider as a breakpoint
     // s = min{ j : w_{j+1}.x >= bound }, t = max{ j : w_j.y < bound }
@@ -655,7 +680,7 @@ class Staircase_partition_2 {
       const auto emit = [&](Index breakpoint_vertex) {
         if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
         if (pos != none) {
-          emitted.push_back(Piece{breakpoint_vertex, s, t});
+          emitted.push_back(Piece{breakpoint_vertex == none ? none : base + breakpoint_vertex, base + s, base + t});
           range_sum += t - s + 1;
         }
         ++pieces;
@@ -692,7 +717,7 @@ class Staircase_partition_2 {
         }
       }
       if (pos != none) {
-        lower_edge_[static_cast<std::size_t>(pos)].piece_begin = pieces;  // a count until edge_division's prefix sum
+        position(pos).piece_begin = pieces;  // a count until edge_division's prefix sum
         emitted_position.push_back(pos);
       }
     }
@@ -707,9 +732,7 @@ class Staircase_partition_2 {
   internal::Large_vector<Index> upper_, lower_, upper_offset_;  // Eu(k) / El(k) as vertex ids
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
-  internal::Large_vector<Rank> lower_x_, lower_y_;  // ranks: read only for symbolic ties
-  internal::Large_vector<Lower_vertex> lower_vertex_;
-  internal::Large_vector<Lower_edge> lower_edge_;   // one per position, plus a sentinel for the last piece range
+  internal::Large_vector<Lower_position> positions_;  // one per position, plus a sentinel ending the last piece range
   internal::Large_vector<Piece> pieces_;
 };
 

@@ -194,10 +194,11 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
             continue;
           }
           REQUIRE(part.piece_end(e) > part.piece_begin(e));
+          const auto base = part.lower_position_begin(k);  // pieces name positions; the chain's offsets here
           for (auto p = part.piece_begin(e); p < part.piece_end(e); ++p) {
-            REQUIRE(0 <= part.piece_s(p));
+            REQUIRE(0 <= part.piece_s(p) - base);
             REQUIRE(part.piece_s(p) <= part.piece_t(p));
-            REQUIRE(part.piece_t(p) < m);
+            REQUIRE(part.piece_t(p) - base < m);
             const auto pos = part.position_of_edge(e);
             if (p > part.piece_begin(e) + 1) REQUIRE(part.piece_breakpoint(p, pos) > part.piece_breakpoint(p - 1, pos));
             // (s, t) by their definition (ALGORITHM.md section 7) at a point Q inside the piece, in rank
@@ -213,8 +214,8 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
             while (!(part.vertex_x(w[s + 1]) > qx)) ++s;
             for (std::int32_t j = 0; j < m; ++j)
               if (part.vertex_y(w[j]) < qy) t = j;
-            REQUIRE(part.piece_s(p) == s);
-            REQUIRE(part.piece_t(p) == t);
+            REQUIRE(part.piece_s(p) - base == s);
+            REQUIRE(part.piece_t(p) - base == t);
           }
         }
       }

@@ -290,18 +290,21 @@ class Staircase_tracer_2 {
 
   // ---- the steps every walk is made of ----
 
-  // The El(k) edge, among candidates lo..hi, that the ray's line crosses: side < 0 at w_lo and > 0 at
-  // w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
-  static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index k, Index lo, Index hi)
+  // The El(k) edge, among the candidate positions lo..hi, that the ray's line crosses: side < 0 at w_lo and
+  // > 0 at w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
+  static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index lo, Index hi)
   {
-    const Index base = p.lower_position_begin(k);
     Index a = lo, b = hi + 1;
+    // The crossed edge's pieces are the next read; their address is in the records the search reads, so
+    // the pieces of every probe are requested on the way (the crossed edge is a probe or the first).
+    p.prefetch_pieces(a);
     while (b - a > 1) {
       const Index mid = a + (b - a) / 2;
-      if (symbolic_side_at(q, p, base + mid) == CGAL::NEGATIVE) a = mid;
+      p.prefetch_pieces(mid);
+      if (symbolic_side_at(q, p, mid) == CGAL::NEGATIVE) a = mid;
       else b = mid;
     }
-    return base + a;
+    return a;
   }
 
   // Through the El edge at pos into the region below it; the candidate range there from the Mf piece that
@@ -312,10 +315,9 @@ class Staircase_tracer_2 {
     Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
     const bool vertical = p.lower_edge_is_vertical(pos);
     k = p.lower_edge_below(pos);
-    const Index below_base = p.lower_position_begin(k);
     while (pb - pa > 1) {
       const Index mid = pa + (pb - pa) / 2;
-      const Index at = below_base + p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
+      const Index at = p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
       const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at),
                                                     p.lower_x_hint(pos), p.lower_y_hint(at))
                                     : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), p.lower_x_value(at), p.lower_y_value(pos),
@@ -327,7 +329,9 @@ class Staircase_tracer_2 {
     hi = p.piece_t(pa);
   }
 
-  static Index last_candidate(const Partition& p, Index k) { return p.lower_position_end(k) - p.lower_position_begin(k) - 2; }
+  // The candidate positions of a walk starting inside region k: every edge of El(k).
+  static Index first_candidate(const Partition& p, Index k) { return p.lower_position_begin(k); }
+  static Index last_candidate(const Partition& p, Index k) { return p.lower_position_end(k) - 2; }
 
   // v < key in the canonical order, for a plain (unperturbed) value v.
   static bool before_key_x(const internal::Canonical_query_2<Traits>& q, const FT& v, const typename Partition::Keys::Key& key)
@@ -420,7 +424,7 @@ class Staircase_tracer_2 {
       std::size_t open = 0;
       for (std::size_t l = 0; l < lanes; ++l) {
         const std::size_t r = first + l;
-        walk[l] = Walk{r, 0, 0, 0, 0, last_candidate(p, 0), r < g.rows.size()};
+        walk[l] = Walk{r, 0, 0, 0, first_candidate(p, 0), last_candidate(p, 0), r < g.rows.size()};
         if (walk[l].open) {
           walk[l].row_cut = first_key_after(keys, g.rows[r], quadrant, true);
           ++open;
@@ -446,23 +450,21 @@ class Staircase_tracer_2 {
                           std::size_t& column, Index* region_row)
   {
     const auto below_row = [&](Index pos) { return p.lower_y(pos) < row_cut; };
-    const Index base = p.lower_position_begin(k);
     Index a = lo, b = hi + 1;
     while (b - a > 1) {
       const Index mid = a + (b - a) / 2;
-      if (below_row(base + mid)) a = mid;
+      if (below_row(mid)) a = mid;
       else b = mid;
     }
-    const Index pos = base + a;
+    const Index pos = a;
     const Rank x = p.lower_x(pos);
     while (column < column_cut.size() && x >= column_cut[column]) region_row[column++] = k;
     if (column == column_cut.size() || p.lower_edge_owner(pos) < 0) return false;
     Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
     k = p.lower_edge_below(pos);
-    const Index below_base = p.lower_position_begin(k);
     while (pb - pa > 1) {
       const Index mid = pa + (pb - pa) / 2;
-      if (below_row(below_base + p.piece_vertex(mid))) pa = mid;
+      if (below_row(p.piece_vertex(mid))) pa = mid;
       else pb = mid;
     }
     lo = p.piece_s(pa);
@@ -513,19 +515,19 @@ class Staircase_tracer_2 {
     Index k = g.region[r * g.columns.size() + c];
     const Ray east = canonical_east(q.quadrant(), g.columns[c], g.rows[r]);
     const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant());
-    Index lo = 0, hi = last_candidate(p, k);
+    Index lo = first_candidate(p, k), hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
-      const Index pos = crossing_position(qe, p, k, lo, hi);
+      const Index pos = crossing_position(qe, p, lo, hi);
       if (origin_before_x_rank(q, p.keys(), p.lower_x(pos)) || p.lower_edge_owner(pos) < 0) break;
       enter_below(qe, p, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
     const Ray south = canonical_south(q.quadrant(), ray.ox, g.rows[r]);
     const internal::Canonical_query_2<Traits> qs(traits_, south, q.quadrant());
-    lo = 0;
+    lo = first_candidate(p, k);
     hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
-      const Index pos = crossing_position(qs, p, k, lo, hi);
+      const Index pos = crossing_position(qs, p, lo, hi);
       if (!origin_before_y_rank(q, p.keys(), p.lower_y(pos)) || p.lower_edge_owner(pos) < 0) break;
       enter_below(qs, p, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
@@ -555,10 +557,10 @@ class Staircase_tracer_2 {
       k = locate(q, st, stats);
       started = true;
     }
-    Index lo = 0, hi = last_candidate(p, k);
+    Index lo = first_candidate(p, k), hi = last_candidate(p, k);
     const std::size_t limit = p.region_count() + 2;  // a ray visits each region at most once
     for (std::size_t step = 0; step < limit; ++step) {
-      const Index pos = crossing_position(q, p, k, lo, hi);
+      const Index pos = crossing_position(q, p, lo, hi);
       if (stats) {
         (started ? stats->traversal_regions : stats->location_regions) += 1;
         if (started) stats->candidate_edges += static_cast<std::size_t>(hi - lo + 1);
@@ -581,9 +583,9 @@ class Staircase_tracer_2 {
     const auto& keys = p.keys();
     const Rank wall_end = p.lower_edge_wall_end(pos);  // V_i.y on v_i, H_i.x on h_i
     if (p.lower_edge_is_vertical(pos))
-      return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), keys.y_value(wall_end), p.lower_x_hint(pos),
-                           keys.y_hint(wall_end)) == CGAL::NEGATIVE;
-    return symbolic_side(q, keys, wall_end, p.lower_y(pos), keys.x_value(wall_end), p.lower_y_value(pos), keys.x_hint(wall_end),
+      return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), p.lower_edge_wall_value(pos), p.lower_x_hint(pos),
+                           p.lower_edge_wall_hint(pos)) == CGAL::NEGATIVE;
+    return symbolic_side(q, keys, wall_end, p.lower_y(pos), p.lower_edge_wall_value(pos), p.lower_y_value(pos), p.lower_edge_wall_hint(pos),
                          p.lower_y_hint(pos)) == CGAL::POSITIVE;
   }
 
