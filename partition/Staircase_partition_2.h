@@ -138,6 +138,18 @@ class Staircase_partition_2 {
   Index lower_edge_piece_end(Index pos) const { return position(pos + 1).piece_begin; }
   // Asks for the cache line of the pieces of the edge at pos, ahead of knowing whether that edge is crossed.
   void prefetch_pieces(Index pos) const { internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]); }
+  // The same for the records a binary search over the candidate positions lo..hi reads first: its first
+  // probes (the whole range when it is short).
+  void prefetch_positions(Index lo, Index hi) const
+  {
+    const Index count = hi - lo + 1;
+    if (count <= 4) {
+      internal::prefetch(&position(lo));
+      internal::prefetch(&position(hi + 1));
+      return;
+    }
+    for (Index at : {lo, lo + count / 4, lo + count / 2, lo + (3 * count) / 4, hi}) internal::prefetch(&position(at));
+  }
 
   // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
   std::size_t bytes() const

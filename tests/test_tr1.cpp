@@ -147,6 +147,45 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches equal one-by-one tracing", "[tr1][batch]", 
   for (Quadrant_2 q : Quadrant_2::all()) CHECK(parallel.is_built(q));
 }
 
+// trace_batch interleaves the walks of several rays only on large scenes (Tracer_options::interleave_from);
+// forced here on degenerate scenes, so that the lanes' bookkeeping (rays answered before any walk, walks
+// ending at different steps, both origin modes) is checked against the exact oracle and against first_hit.
+TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks equal the exact oracle", "[tr1][batch][lanes]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename TestType::FT;
+  using Oracle = Brute_force_tracer_2<Ray_shooting_traits_2<Kernel_epick>>;  // exact decisions on double input
+  std::vector<Scene_2<double>> scenes = {generate_grid_scene(400, 30, 8), generate_grid_scene(150, 12, 9), generate_paper_scene(500, 3)};
+  scenes.push_back(read_scene<double>((real_scene_dir_path() / "gcd_nangate45_routed_metal2.csv").string()));
+  Tracer_options interleaved;
+  interleaved.interleave_from = 0;
+  std::size_t total = 0;
+  for (const Scene_2<double>& scene0 : scenes) {
+    const auto rays0 = stress_rays(scene0, 120, 23);
+    const Scene_2<FT> scene = convert_scene<FT>(scene0);
+    std::vector<Query_ray_2<FT>> rays;
+    for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+    const Oracle tr2(scene0);
+    const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved);
+    for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+      const auto batch = lanes.trace_batch(rays, mode, 2);
+      REQUIRE(batch.size() == rays.size());
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        const auto want = tr2.first_hit(rays0[i], mode);
+        const auto single = one.first_hit(rays[i], mode);
+        INFO("ray " << i << " mode " << (mode == Origin_mode::closed ? "closed" : "exclude-origin"));
+        REQUIRE(batch[i].kind() == want.kind());
+        REQUIRE(batch[i].feature() == want.feature());
+        if (batch[i].is_hit()) REQUIRE(batch[i].rectangle() == want.rectangle());
+        REQUIRE(batch[i].same_answer(single));
+        if (!batch[i].is_miss()) REQUIRE(batch[i].t() == single.t());
+      }
+      total += rays.size();
+    }
+  }
+  CHECK(total > 2000);
+}
+
 TEST_CASE("TR1 builds only the quadrants its rays need", "[tr1][lazy]")
 {
   using Traits = Ray_shooting_traits_2<Kernel_epick>;

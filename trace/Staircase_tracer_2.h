@@ -28,6 +28,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -57,6 +58,11 @@ struct Tracer_options {
   Point_location location = Point_location::anchor_grid;
   // Anchors per axis and quadrant = anchor_density * sqrt(n) (at least 1).
   double anchor_density = 1.0;
+  // trace_batch interleaves the walks of several rays (trace_lanes) from this many rectangles on: once a
+  // quadrant's structure (about 140 bytes per rectangle) outgrows the caches, each region costs a memory
+  // round trip that other rays' walks can overlap; below, the interleaving is pure overhead. Measured on
+  // the paper workload (docs/benchmarks.md): 0.7x at 10^3 and 10^4, 1.2x at 10^5, 1.8x at 10^6.
+  std::size_t interleave_from = 60000;
 };
 
 template <class Traits_>
@@ -177,7 +183,11 @@ class Staircase_tracer_2 {
         const std::size_t begin = next.fetch_add(chunk);
         if (begin >= rays.size()) return;
         const std::size_t end = std::min(rays.size(), begin + chunk);
-        for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode);
+        if (scene_->size() >= options_.interleave_from) {
+          trace_lanes(rays, begin, end, mode, out);
+        } else {
+          for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode);
+        }
       }
     };
     std::vector<std::thread> pool;
@@ -547,33 +557,138 @@ class Staircase_tracer_2 {
 
   // From the region of the origin (or region 0 when the origin is outside the box, or for line_walk) to the
   // wall entry that ends the ray; an invalid entry when the ray reaches the box boundary.
+  // TR1's walk from the origin's region, one region per step (ALGORITHM.md section 8), so that a batch can
+  // interleave the walks of several rays (trace_lanes) with exactly the steps of a single one.
+  struct Walk {
+    Index k = 0, lo = 0, hi = 0;  // the current region and its candidate positions
+    bool started = false;         // past the origin (line_walk location starts before it)
+    std::size_t step = 0;
+    Index pos = 0;                // the edge crossed last
+  };
+  Walk begin_walk(const internal::Canonical_query_2<Traits>& q, const Structure& st, Trace_statistics* stats) const
+  {
+    const Partition& p = st.partition;
+    Walk w;
+    w.started = !q.origin_in(scene_->box());  // outside: the ray enters the box in region 0
+    if (!w.started && options_.location == Point_location::anchor_grid) {
+      w.k = locate(q, st, stats);
+      w.started = true;
+    }
+    w.lo = first_candidate(p, w.k);
+    w.hi = last_candidate(p, w.k);
+    return w;
+  }
+  // One region of the walk in two halves. cross: the crossed edge of El(k) and the wall test; true when the
+  // walk has ended, with the wall entered in `e` (invalid: the ray leaves the box). enter: into the region
+  // below that edge, with its candidate range from the Mf pieces.
+  bool walk_cross(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode, Trace_statistics* stats, Walk& w,
+                  internal::Entry<FT>& e) const
+  {
+    const Partition& p = st.partition;
+    if (w.step++ >= p.region_count() + 2) {  // a ray visits each region at most once; only an inconsistent (rounded) predicate gets here
+      e = internal::Entry<FT>();
+      return true;
+    }
+    const Index pos = crossing_position(q, p, w.lo, w.hi);
+    if (stats) {
+      (w.started ? stats->traversal_regions : stats->location_regions) += 1;
+      if (w.started) stats->candidate_edges += static_cast<std::size_t>(w.hi - w.lo + 1);
+    }
+    if (!w.started && origin_before(q, p, pos)) w.started = true;
+    const Index owner = p.lower_edge_owner(pos);
+    if (owner < 0) {  // the box boundary: the ray exits
+      e = internal::Entry<FT>();
+      return true;
+    }
+    if (w.started && is_wall_crossing(q, p, pos, owner) &&
+        !(mode == Origin_mode::exclude_origin && q.origin_in(scene_->rectangle(static_cast<std::size_t>(owner))))) {
+      e = wall_entry(q, p, pos, owner);
+      return true;
+    }
+    w.pos = pos;
+    return false;
+  }
+  void walk_enter(const internal::Canonical_query_2<Traits>& q, const Structure& st, Walk& w) const
+  {
+    enter_below(q, st.partition, w.pos, w.k, w.lo, w.hi);
+  }
   internal::Entry<FT> trace(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode,
                             Trace_statistics* stats) const
   {
-    const Partition& p = st.partition;
-    Index k = 0;
-    bool started = !q.origin_in(scene_->box());  // outside: the ray enters the box in region 0
-    if (!started && options_.location == Point_location::anchor_grid) {
-      k = locate(q, st, stats);
-      started = true;
-    }
-    Index lo = first_candidate(p, k), hi = last_candidate(p, k);
-    const std::size_t limit = p.region_count() + 2;  // a ray visits each region at most once
-    for (std::size_t step = 0; step < limit; ++step) {
-      const Index pos = crossing_position(q, p, lo, hi);
-      if (stats) {
-        (started ? stats->traversal_regions : stats->location_regions) += 1;
-        if (started) stats->candidate_edges += static_cast<std::size_t>(hi - lo + 1);
+    Walk w = begin_walk(q, st, stats);
+    internal::Entry<FT> e;
+    while (!walk_cross(q, st, mode, stats, w, e)) walk_enter(q, st, w);
+    return e;
+  }
+
+  // first_hit for rays[begin, end) into out, the walks of `lanes` rays interleaved half-step by half-step:
+  // each half-step reads memory at a random place (the candidates' records, the crossed edge's pieces),
+  // which the half-step before it, `lanes` half-steps earlier, has asked for; walks of different rays are
+  // independent. The answers are those of first_hit: the same steps in another order.
+  void trace_lanes(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
+  {
+    struct Lane {
+      Lane(std::size_t i_, const internal::Canonical_query_2<Traits>& q_, const internal::Entry<FT>& exit_, const Structure& st_, const Walk& w_)
+          : i(i_), q(q_), exit(exit_), st(&st_), w(w_)
+      {
       }
-      if (!started && origin_before(q, p, pos)) started = true;
-      const Index owner = p.lower_edge_owner(pos);
-      if (owner < 0) return internal::Entry<FT>();  // the box boundary: the ray exits
-      if (started && is_wall_crossing(q, p, pos, owner) &&
-          !(mode == Origin_mode::exclude_origin && q.origin_in(scene_->rectangle(static_cast<std::size_t>(owner)))))
-        return wall_entry(q, p, pos, owner);
-      enter_below(q, p, pos, k, lo, hi);
+      std::size_t i;
+      internal::Canonical_query_2<Traits> q;
+      internal::Entry<FT> exit;
+      const Structure* st;
+      Walk w;
+      bool entering = false;  // the next half-step enters the region below w.pos
+    };
+    constexpr std::size_t lanes = 8;
+    std::array<std::optional<Lane>, lanes> lane;
+    std::size_t next = begin;
+    // The next ray that needs a walk into the lane; rays answered without one (misses, origins inside a
+    // rectangle) are answered here.
+    const auto fill = [&](std::optional<Lane>& l) {
+      l.reset();
+      while (next < end) {
+        const std::size_t i = next++;
+        const internal::Canonical_query_2<Traits> q(traits_, rays[i]);
+        const internal::Entry<FT> exit = q.box_exit(scene_->box());
+        if (!exit.valid()) {
+          out[i] = Hit::make_miss();
+          continue;
+        }
+        if (mode == Origin_mode::closed) {
+          const std::size_t stabbed = stabbing().least_containing(*scene_, rays[i].ox, rays[i].oy);
+          if (stabbed != Stabbing_grid_2<FT>::none) {
+            out[i] = q.make_inside(stabbed);
+            continue;
+          }
+        }
+        const Structure& st = structure(q.quadrant());
+        l.emplace(i, q, exit, st, begin_walk(q, st, nullptr));
+        return;
+      }
+    };
+    for (auto& l : lane) fill(l);
+    for (bool any = true; any;) {
+      any = false;
+      for (auto& l : lane) {
+        if (!l) continue;
+        any = true;
+        const Partition& p = l->st->partition;
+        if (l->entering) {
+          walk_enter(l->q, *l->st, l->w);
+          p.prefetch_positions(l->w.lo, l->w.hi);
+          l->entering = false;
+          continue;
+        }
+        internal::Entry<FT> e;
+        if (!walk_cross(l->q, *l->st, mode, nullptr, l->w, e)) {
+          p.prefetch_pieces(l->w.pos);
+          l->entering = true;
+          continue;
+        }
+        out[l->i] = l->q.make_hit(e.valid() ? e : l->exit);
+        fill(l);
+      }
     }
-    return internal::Entry<FT>();  // only an inconsistent (rounded) predicate gets here
   }
 
   // Does the crossing lie on the wall part of the owner's line (AN section 8, step 4)? On h_i: X.x <= H_i.x,
