@@ -231,9 +231,12 @@ class Staircase_partition_2 {
 
  private:
   // ================= the build =================
-  // Coordinate values as copies when FT is small (double, a lazy-exact handle), else as pointers into the
-  // key tables (an mpq_class is 32 bytes); the key tables never move their contents after the build.
-  using Stored_value = std::conditional_t<(sizeof(FT) <= sizeof(void*)), FT, const FT*>;
+  // Coordinate values as copies for double, else as pointers into the key tables, which never move their
+  // contents after the build: an mpq_class is 32 bytes, and copying a lazy-exact handle is an atomic
+  // reference count update on a counter that the other build thread updates too (measured: it made the
+  // two-thread build of four quadrants under epeck no faster than one thread). Exact kernels read the
+  // value only when the double hint beside it cannot decide.
+  using Stored_value = std::conditional_t<std::is_floating_point<FT>::value, FT, const FT*>;
   static Stored_value stored(const FT& v)
   {
     if constexpr (std::is_pointer<Stored_value>::value) return &v;

@@ -7,6 +7,7 @@
 #ifndef STAIRCAST_TRACE_STABBING_GRID_2_H
 #define STAIRCAST_TRACE_STABBING_GRID_2_H
 
+#include <staircast/partition/Symbolic_keys_2.h>
 #include <staircast/partition/internal/Large_array.h>
 #include <staircast/partition/internal/Radix_sort.h>
 #include <staircast/trace/Scene_2.h>
@@ -90,40 +91,60 @@ class Stabbing_grid_2 {
       const Rectangle_2<FT>& r = rects[s / 2];
       return y_axis ? (s % 2 != 0 ? r.ymax : r.ymin) : (s % 2 != 0 ? r.xmax : r.xmin);
     };
-    const internal::Large_vector<std::uint32_t> order = sorted_sides(rects.size(), value);
-    internal::Large_vector<std::uint32_t> distinct;  // the first side of each distinct value, in order
+    internal::Large_vector<double> hint;  // the sorted values as doubles, when they all are doubles
+    const internal::Large_vector<std::uint32_t> order = sorted_sides(rects.size(), value, hint);
+    // Comparisons of sorted values j and j' (of a boundary and a value): by the doubles when there are.
+    const auto same = [&](std::size_t j, std::size_t k) {
+      return hint.empty() ? CGAL::compare(value(order[j]), value(order[k])) == CGAL::EQUAL : hint[j] == hint[k];
+    };
+    internal::Large_vector<std::uint32_t> distinct;  // the sorted index of the first side of each distinct value
     distinct.reserve(order.size());
     for (std::size_t j = 0; j < order.size(); ++j)
-      if (j == 0 || CGAL::compare(value(order[j - 1]), value(order[j])) != CGAL::EQUAL) distinct.push_back(order[j]);
-    std::vector<FT> b;
+      if (j == 0 || !same(j - 1, j)) distinct.push_back(static_cast<std::uint32_t>(j));
+    std::vector<std::uint32_t> chosen;  // the sorted indices of the boundaries
     if (distinct.size() <= count) {
-      for (std::uint32_t s : distinct) b.push_back(value(s));
+      chosen.assign(distinct.begin(), distinct.end());
     } else {
-      for (std::size_t k = 1; k <= count; ++k) b.push_back(value(distinct[k * distinct.size() / (count + 1)]));
-      b.erase(std::unique(b.begin(), b.end()), b.end());
+      for (std::size_t k = 1; k <= count; ++k) {
+        const std::uint32_t j = distinct[k * distinct.size() / (count + 1)];
+        if (chosen.empty() || !same(chosen.back(), j)) chosen.push_back(j);
+      }
     }
-    std::size_t at = 0;  // boundaries <= the current value
-    for (std::uint32_t s : order) {
-      while (at < b.size() && CGAL::compare(b[at], value(s)) != CGAL::LARGER) ++at;
-      cell[s] = static_cast<std::uint32_t>(at);
+    std::vector<FT> b;
+    b.reserve(chosen.size());
+    for (std::uint32_t j : chosen) b.push_back(value(order[j]));
+    std::size_t at = 0;  // boundaries <= the current value (a boundary is the first of its value in order)
+    for (std::size_t j = 0; j < order.size(); ++j) {
+      while (at < chosen.size() && chosen[at] <= j) ++at;
+      cell[order[j]] = static_cast<std::uint32_t>(at);
     }
     return b;
   }
-  // The 2n sides in increasing order of value: doubles by a radix sort of their order bits (a third of
-  // std::sort's time at 10^6), other numbers by comparison. Ties in any order.
+  // The 2n sides in increasing order of value: by a radix sort of the order bits of their doubles when every
+  // value is exactly a double (always for double input; a third of std::sort's time at 10^6, and under
+  // epeck a twentieth: no lazy comparisons), else by comparison. Ties in any order.
   template <class Value>
-  static internal::Large_vector<std::uint32_t> sorted_sides(std::size_t n, Value value)
+  static internal::Large_vector<std::uint32_t> sorted_sides(std::size_t n, Value value, internal::Large_vector<double>& hint)
   {
     internal::Large_vector<std::uint32_t> order(2 * n);
-    if constexpr (std::is_floating_point<FT>::value) {
-      struct Item {
-        std::uint64_t bits;
-        std::uint32_t side;
-      };
-      internal::Large_vector<Item> items(2 * n), scratch;
-      for (std::uint32_t s = 0; s < 2 * n; ++s) items[s] = Item{internal::double_order_bits(value(s)), s};
+    struct Item {
+      std::uint64_t bits;
+      std::uint32_t side;
+    };
+    internal::Large_vector<Item> items(2 * n), scratch;
+    bool doubles = true;
+    for (std::uint32_t s = 0; s < 2 * n && doubles; ++s) {
+      const double h = Symbolic_keys_2<FT>::hint_of(value(s));
+      doubles = h == h;
+      items[s] = Item{doubles ? internal::double_order_bits(h) : 0, s};
+    }
+    if (doubles) {
       internal::stable_radix_sort(items, scratch, [](const Item& item) { return item.bits; });
-      for (std::size_t j = 0; j < items.size(); ++j) order[j] = items[j].side;
+      hint.resize(items.size());
+      for (std::size_t j = 0; j < items.size(); ++j) {
+        order[j] = items[j].side;
+        hint[j] = internal::double_from_order_bits(items[j].bits);
+      }
     } else {
       for (std::uint32_t s = 0; s < 2 * n; ++s) order[s] = s;
       std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return CGAL::compare(value(a), value(b)) == CGAL::SMALLER; });
