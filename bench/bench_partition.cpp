@@ -26,7 +26,7 @@ using namespace staircast;
 namespace {
 
 struct Measure {
-  double one_quadrant_s = 0, four_quadrants_s = 0, tracer_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0;
+  double one_quadrant_s = 0, four_quadrants_s = 0, tracer_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0, tracer_bytes_per_rect = 0;
 };
 
 template <class F>
@@ -67,6 +67,11 @@ Measure measure(const Scene_2<double>& scene0, int reps)
     tracer.build_all(true);
     sink += tracer.partition(Quadrant_2(true, true)).region_count();
   });
+  {
+    const Staircase_tracer_2<Ray_shooting_traits_2<K>> tracer(scene);
+    tracer.build_all(true);
+    m.tracer_bytes_per_rect = static_cast<double>(tracer.bytes()) / 4.0 / static_cast<double>(scene.size());
+  }
   const Staircase_partition_2<FT> p(scene, Quadrant_2(false, false), Partition_options{true});
   m.bytes_per_rect = static_cast<double>(p.bytes()) / static_cast<double>(scene.size());
   m.graph_bytes_per_rect = static_cast<double>(p.graph_bytes()) / static_cast<double>(scene.size());
@@ -92,7 +97,7 @@ int main(int argc, char** argv)
   std::cout << std::left << std::setw(10) << "kernel" << std::right << std::setw(9) << "n" << std::setw(13) << "1 quad ms"
             << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(14)
             << "TR1 all, 2 thr" << std::setw(12)
-            << "B/rect/q" << std::setw(14) << "+graph B/rect" << '\n';
+            << "B/rect/q" << std::setw(14) << "+graph B/rect" << std::setw(14) << "TR1 B/rect/q" << '\n';
   const auto row = [&](const char* name, auto tag) {
     using K = decltype(tag);
     if (!only.empty() && only != name) return;
@@ -105,7 +110,8 @@ int main(int argc, char** argv)
       if (prev1 > 0) std::cout << m.one_quadrant_s / prev1; else std::cout << "-";
       std::cout << std::setw(13) << m.four_quadrants_s * 1e3 << std::setw(9);
       if (prev4 > 0) std::cout << m.four_quadrants_s / prev4; else std::cout << "-";
-      std::cout << std::setw(14) << std::setprecision(2) << m.tracer_s * 1e3 << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect << '\n';
+      std::cout << std::setw(14) << std::setprecision(2) << m.tracer_s * 1e3 << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect
+                << std::setw(14) << m.tracer_bytes_per_rect << '\n';
       prev1 = m.one_quadrant_s;
       prev4 = m.four_quadrants_s;
     }
@@ -118,6 +124,7 @@ int main(int argc, char** argv)
                "sorting its own keys; TR1 all: Staircase_tracer_2 construction + build_all(parallel): stabbing grid,\n"
                "one key sort shared by the quadrants, four partitions with anchor grids, 2 threads. B/rect/q: the traversal structure\n"
                "(keys, lower chains, edge records, Mf pieces) per rectangle and quadrant; +graph: the planar graph\n"
-               "kept only for validation (Partition_options::keep_graph).\n";
+               "kept only for validation (Partition_options::keep_graph). TR1 B/rect/q: all that Staircase_tracer_2 keeps\n"
+               "(four partitions sharing one sorted key table per axis, anchor grids, stabbing grid) / 4 quadrants.\n";
   return 0;
 }

@@ -75,13 +75,17 @@ void run(const char* name, std::size_t n, const Scene_2<double>& scene0, const s
     for (const auto& r : rays) sink += static_cast<std::size_t>(tr1.locate_origin(r));
   });
   const double t1_big = time_tracer(tr1, big, reps);
+  // The same rays through trace_batch on one thread: interleaved walks from Tracer_options::interleave_from on.
+  const double t1_lanes = median_ns(reps, big.size(), [&] {
+    for (const auto& h : tr1.trace_batch(big, Origin_mode::closed, 1)) sink += h.is_hit();
+  });
   // TR2 and TR3 are Theta(n) per ray: fewer rays for large n.
   const std::size_t baseline_rays = std::max<std::size_t>(50, std::min<std::size_t>(rays.size(), 4e7 / double(n) / (slow_kernel ? 20 : 1)));
   const std::vector<Query_ray_2<FT>> few(rays.begin(), rays.begin() + std::min(rays.size(), baseline_rays));
   const double t2 = time_tracer(Brute_force_tracer_2<Traits>(scene), few, std::max(1, reps / 2));
   const double t3 = time_tracer(Sorted_list_tracer_2<Traits>(scene), few, std::max(1, reps / 2));
   std::cout << std::left << std::setw(8) << name << std::right << std::setw(9) << n << std::fixed << std::setprecision(0)
-            << std::setw(11) << t1 << std::setw(11) << loc << std::setw(11) << (t1 - loc) << std::setw(12) << t1_big
+            << std::setw(11) << t1 << std::setw(11) << loc << std::setw(11) << (t1 - loc) << std::setw(12) << t1_big << std::setw(12) << t1_lanes
             << std::setw(13) << t2 << std::setw(12) << t3 << std::setprecision(1) << std::setw(9) << t2 / t1 << std::setw(9)
             << regions << std::setprecision(3) << std::setw(10) << regions / std::sqrt(double(n)) << std::setprecision(2)
             << std::setw(8) << double(stats.candidate_edges) / double(std::max<std::size_t>(1, stats.traversal_regions)) << '\n';
@@ -101,10 +105,11 @@ int main(int argc, char** argv)
   }
   std::cout << "TR1/TR2/TR3 on the paper workload (corners U(0,1)^2, sides U(0,2.5/n)); ns per ray, median of " << reps
             << " passes\n"
-            << "tr1: 45x45 paper rays (x+y-); loc/trav: point location / traversal split; tr1 batch: 20000 random rays, all quadrants\n"
+            << "tr1: 45x45 paper rays (x+y-); loc/trav: point location / traversal split; tr1 batch: 20000 random rays, all quadrants, one\n"
+            << "first_hit after another; batch lanes: the same through trace_batch on one thread (interleaved walks from n = 6e4)\n"
             << "tr2, tr3: on a prefix of the paper rays (Theta(n) each); reg/ray: regions TR1 crosses from the origin\n\n";
   std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(11) << "tr1" << std::setw(11)
-            << "tr1 loc" << std::setw(11) << "tr1 trav" << std::setw(12) << "tr1 batch" << std::setw(13) << "tr2" << std::setw(12)
+            << "tr1 loc" << std::setw(11) << "tr1 trav" << std::setw(12) << "tr1 batch" << std::setw(12) << "batch lanes" << std::setw(13) << "tr2" << std::setw(12)
             << "tr3" << std::setw(9) << "tr2/tr1" << std::setw(9) << "reg/ray" << std::setw(10) << "/sqrt(n)" << std::setw(8)
             << "range" << '\n';
   for (std::size_t n = 100; n <= max_n; n *= 10) {

@@ -88,6 +88,7 @@ class Staircase_partition_2 {
     edge_division();
     if (!options.keep_graph) free_graph();
     shrink();
+    large_ = capacity_bytes(positions_, pieces_) > (std::size_t(8) << 20);
   }
 
  public:
@@ -136,8 +137,13 @@ class Staircase_partition_2 {
   // Its Mf pieces (as an upper edge of the region below).
   Index lower_edge_piece_begin(Index pos) const { return position(pos).piece_begin; }
   Index lower_edge_piece_end(Index pos) const { return position(pos + 1).piece_begin; }
-  // Asks for the cache line of the pieces of the edge at pos, ahead of knowing whether that edge is crossed.
-  void prefetch_pieces(Index pos) const { internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]); }
+  // Asks for the cache line of the pieces of the edge at pos, ahead of knowing whether that edge is crossed;
+  // only in a structure too large for the caches (below, the request is measurably pure overhead: 5% at
+  // n = 100).
+  void prefetch_pieces(Index pos) const
+  {
+    if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]);
+  }
   // The same for the records a binary search over the candidate positions lo..hi reads first: its first
   // probes (the whole range when it is short).
   void prefetch_positions(Index lo, Index hi) const
@@ -747,6 +753,7 @@ class Staircase_partition_2 {
   internal::Large_vector<Index> upper_, lower_, upper_offset_;  // Eu(k) / El(k) as vertex ids
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
+  bool large_ = false;  // the traversal structure exceeds 8 MiB (prefetching pays)
   internal::Large_vector<Lower_position> positions_;  // one per position, plus a sentinel ending the last piece range
   internal::Large_vector<Piece> pieces_;
 };

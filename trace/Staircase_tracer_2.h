@@ -117,7 +117,18 @@ class Staircase_tracer_2 {
   {
     return structure(q).partition;
   }
+  // Memory of one quadrant's structure (its share of the key tables the quadrants share included).
   std::size_t bytes(Quadrant_2 q) const { return structure(q).partition.bytes() + structure(q).anchors.bytes(); }
+  // Memory of everything built so far: the quadrants built, the shared key tables, the stabbing grid.
+  std::size_t bytes() const
+  {
+    std::size_t total = 0;
+    for (const Slot& slot : *slots_)
+      if (slot.partition) total += slot.structure->partition.bytes() + slot.structure->anchors.bytes();
+    if (key_slot_->keys) total += key_slot_->keys->bytes();
+    if (stabbing_slot_->grid) total += stabbing_slot_->grid->bytes();
+    return total;
+  }
   // Build times so far. Read it after the builds it reports on have finished.
   Build_statistics build_statistics() const
   {
@@ -213,8 +224,11 @@ class Staircase_tracer_2 {
     Partition partition;
     Anchor_grid anchors;
   };
+  // Each slot: built once (std::call_once); `ready` publishes the result, so that a query after the build
+  // pays one acquire load instead of a call into call_once.
   struct Slot {
     std::once_flag once;
+    std::atomic<const Structure*> ready{nullptr};
     std::unique_ptr<Structure> structure;
     const Partition* partition = nullptr;
     double partition_seconds = 0, location_seconds = 0;
@@ -223,13 +237,16 @@ class Staircase_tracer_2 {
   // The stabbing grid, built on first use (thread-safe).
   struct Stabbing_slot {
     std::once_flag once;
+    std::atomic<const Stabbing_grid_2<FT>*> ready{nullptr};  // as Slot::ready
     std::unique_ptr<Stabbing_grid_2<FT>> grid;
     double seconds = 0;
   };
   const Stabbing_grid_2<FT>& stabbing() const
   {
+    if (const Stabbing_grid_2<FT>* built = stabbing_slot_->ready.load(std::memory_order_acquire)) return *built;
     std::call_once(stabbing_slot_->once, [&] {
       stabbing_slot_->grid = timed(stabbing_slot_->seconds, [&] { return std::make_unique<Stabbing_grid_2<FT>>(*scene_); });
+      stabbing_slot_->ready.store(stabbing_slot_->grid.get(), std::memory_order_release);
     });
     return *stabbing_slot_->grid;
   }
@@ -251,6 +268,7 @@ class Staircase_tracer_2 {
   const Structure& structure(Quadrant_2 q) const
   {
     Slot& slot = (*slots_)[static_cast<std::size_t>(q.index())];
+    if (const Structure* built = slot.ready.load(std::memory_order_acquire)) return *built;
     std::call_once(slot.once, [&] {
       const auto& keys = base_keys();
       auto st = timed(slot.partition_seconds, [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q), Anchor_grid()}); });
@@ -258,6 +276,7 @@ class Staircase_tracer_2 {
         timed(slot.location_seconds, [&] { build_anchors(*st, q); return 0; });
       slot.partition = &st->partition;
       slot.structure = std::move(st);
+      slot.ready.store(slot.structure.get(), std::memory_order_release);
     });
     return *slot.structure;
   }
