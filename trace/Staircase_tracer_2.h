@@ -112,6 +112,8 @@ class Staircase_tracer_2 {
     partition(Quadrant_2::all()[3]);
     other.join();
   }
+  // The stabbing grid (t = 0 answers in mode closed), built now if it is not yet. Safe from several threads.
+  void build_stabbing_grid() const { stabbing(); }
   // The structure of one quadrant, built on first use. Safe to call from several threads.
   const Partition& partition(Quadrant_2 q) const
   {

@@ -88,6 +88,7 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
     std::unique_ptr<Tracer> tr1;
     m.build_seconds = time_once([&] {
       tr1 = std::make_unique<Tracer>(scene);
+      tr1->build_stabbing_grid();  // what the first closed-mode query would build
       std::set<int> quadrants;  // build what the rays need, one quadrant after the other (one thread)
       for (const auto& r : rays)
         if (!r.has_zero_direction()) quadrants.insert(staircast::Quadrant_2::of(r).index());
