@@ -8,6 +8,7 @@
 
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
+#include <staircast/partition/Staircase_partition_2.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/scene_io.h>
@@ -184,6 +185,47 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks equal the exact orac
     }
   }
   CHECK(total > 2000);
+}
+
+// Coordinates that are not doubles (thirds) take the comparison sorts of the keys and of the stabbing grid
+// instead of the radix sorts on doubles. Scaling by a positive 1/3 keeps every order, so the partition
+// must be the one of the unscaled scene, rank for rank, and TR1 must answer as TR2 under the same kernel.
+TEMPLATE_TEST_CASE("TR1 on coordinates that are not doubles equals TR2", "[tr1][rational]", Kernel_epeck, Kernel_exact)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename TestType::FT;
+  std::size_t total = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const Scene_2<double> g = generate_grid_scene(200, 24, seed);  // ties, duplicates, zero-size rectangles
+    const auto third = [](double v) { return FT(FT(v) / FT(3)); };  // FT(...): no mpq expression template of temporaries
+    std::vector<Rectangle_2<FT>> rects;
+    for (const auto& r : g.rectangles()) rects.push_back({third(r.xmin), third(r.ymin), third(r.xmax), third(r.ymax)});
+    const Rectangle_2<double>& b = g.box();
+    const Scene_2<FT> scaled(std::move(rects), Rectangle_2<FT>{third(b.xmin), third(b.ymin), third(b.xmax), third(b.ymax)});
+    const Scene_2<FT> plain = convert_scene<FT>(g);
+    for (Quadrant_2 q : Quadrant_2::all()) {
+      const Staircase_partition_2<FT> ps(scaled, q), pp(plain, q);
+      REQUIRE(ps.counters().m_b == pp.counters().m_b);
+      REQUIRE(ps.counters().n1 == pp.counters().n1);
+      REQUIRE(ps.counters().n2 == pp.counters().n2);
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        REQUIRE(ps.keys().near_x(i) == pp.keys().near_x(i));
+        REQUIRE(ps.keys().far_y(i) == pp.keys().far_y(i));
+      }
+    }
+    const Staircase_tracer_2<Traits> tr1(scaled);
+    const Brute_force_tracer_2<Traits> tr2(scaled);
+    for (const auto& r : generate_grid_rays(24, 150, seed + 50)) {
+      const Query_ray_2<FT> ray(third(r.ox), third(r.oy), FT(r.dx), FT(r.dy));
+      for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+        const auto a = tr1.first_hit(ray, mode), want = tr2.first_hit(ray, mode);
+        REQUIRE(a.same_answer(want));
+        if (!a.is_miss()) REQUIRE(a.t() == want.t());
+        ++total;
+      }
+    }
+  }
+  CHECK(total > 3000);
 }
 
 TEST_CASE("TR1 builds only the quadrants its rays need", "[tr1][lazy]")

@@ -152,11 +152,7 @@ class Staircase_tracer_2 {
   {
     const internal::Canonical_query_2<Traits> q(traits_, ray);
     const internal::Entry<FT> exit = q.box_exit(scene_->box());
-    if (!exit.valid()) return Hit::make_miss();
-    if (mode == Origin_mode::closed) {
-      const std::size_t stabbed = stabbing().least_containing(*scene_, ray.ox, ray.oy);
-      if (stabbed != Stabbing_grid_2<FT>::none) return q.make_inside(stabbed);
-    }
+    if (const std::optional<Hit> h = answer_without_walk(q, exit, mode)) return *h;
     const internal::Entry<FT> e = trace(q, structure(q.quadrant()), mode, stats);
     return q.make_hit(e.valid() ? e : exit);
   }
@@ -325,14 +321,23 @@ class Staircase_tracer_2 {
   // > 0 at w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
   static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index lo, Index hi)
   {
-    Index a = lo, b = hi + 1;
     // The crossed edge's pieces are the next read; their address is in the records the search reads, so
     // the pieces of every probe are requested on the way (the crossed edge is a probe or the first).
-    p.prefetch_pieces(a);
+    p.prefetch_pieces(lo);
+    return last_below(lo, hi + 1, [&](Index mid) {
+      p.prefetch_pieces(mid);
+      return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE;
+    });
+  }
+  // The last i in [first, end) with below(i), given below(first) and a monotone below: the binary search
+  // every walk step is made of (over candidate positions, over Mf pieces).
+  template <class Below>
+  static Index last_below(Index first, Index end, Below below)
+  {
+    Index a = first, b = end;
     while (b - a > 1) {
       const Index mid = a + (b - a) / 2;
-      p.prefetch_pieces(mid);
-      if (symbolic_side_at(q, p, mid) == CGAL::NEGATIVE) a = mid;
+      if (below(mid)) a = mid;
       else b = mid;
     }
     return a;
@@ -343,19 +348,16 @@ class Staircase_tracer_2 {
   static void enter_below(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index& k, Index& lo,
                           Index& hi)
   {
-    Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
     const bool vertical = p.lower_edge_is_vertical(pos);
     k = p.lower_edge_below(pos);
-    while (pb - pa > 1) {
-      const Index mid = pa + (pb - pa) / 2;
+    const Index pa = last_below(p.lower_edge_piece_begin(pos), p.lower_edge_piece_end(pos), [&](Index mid) {
       const Index at = p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
       const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at),
                                                     p.lower_x_hint(pos), p.lower_y_hint(at))
                                     : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), p.lower_x_value(at), p.lower_y_value(pos),
                                                     p.lower_x_hint(at), p.lower_y_hint(pos));
-      if (s == CGAL::NEGATIVE) pa = mid;
-      else pb = mid;
-    }
+      return s == CGAL::NEGATIVE;
+    });
     lo = p.piece_s(pa);
     hi = p.piece_t(pa);
   }
@@ -481,23 +483,12 @@ class Staircase_tracer_2 {
                           std::size_t& column, Index* region_row)
   {
     const auto below_row = [&](Index pos) { return p.lower_y(pos) < row_cut; };
-    Index a = lo, b = hi + 1;
-    while (b - a > 1) {
-      const Index mid = a + (b - a) / 2;
-      if (below_row(mid)) a = mid;
-      else b = mid;
-    }
-    const Index pos = a;
+    const Index pos = last_below(lo, hi + 1, below_row);
     const Rank x = p.lower_x(pos);
     while (column < column_cut.size() && x >= column_cut[column]) region_row[column++] = k;
     if (column == column_cut.size() || p.lower_edge_owner(pos) < 0) return false;
-    Index pa = p.lower_edge_piece_begin(pos), pb = p.lower_edge_piece_end(pos);
     k = p.lower_edge_below(pos);
-    while (pb - pa > 1) {
-      const Index mid = pa + (pb - pa) / 2;
-      if (below_row(p.piece_vertex(mid))) pa = mid;
-      else pb = mid;
-    }
+    const Index pa = last_below(p.lower_edge_piece_begin(pos), p.lower_edge_piece_end(pos), [&](Index mid) { return below_row(p.piece_vertex(mid)); });
     lo = p.piece_s(pa);
     hi = p.piece_t(pa);
     return true;
@@ -578,6 +569,17 @@ class Staircase_tracer_2 {
 
   // From the region of the origin (or region 0 when the origin is outside the box, or for line_walk) to the
   // wall entry that ends the ray; an invalid entry when the ray reaches the box boundary.
+  // The answers that need no walk: a ray that misses the box, an origin on or in a rectangle (mode closed).
+  std::optional<Hit> answer_without_walk(const internal::Canonical_query_2<Traits>& q, const internal::Entry<FT>& exit, Origin_mode mode) const
+  {
+    if (!exit.valid()) return Hit::make_miss();
+    if (mode == Origin_mode::closed) {
+      const std::size_t stabbed = stabbing().least_containing(*scene_, q.ray().ox, q.ray().oy);
+      if (stabbed != Stabbing_grid_2<FT>::none) return q.make_inside(stabbed);
+    }
+    return std::nullopt;
+  }
+
   // TR1's walk from the origin's region, one region per step (ALGORITHM.md section 8), so that a batch can
   // interleave the walks of several rays (trace_lanes) with exactly the steps of a single one.
   struct Walk {
@@ -671,16 +673,9 @@ class Staircase_tracer_2 {
         const std::size_t i = next++;
         const internal::Canonical_query_2<Traits> q(traits_, rays[i]);
         const internal::Entry<FT> exit = q.box_exit(scene_->box());
-        if (!exit.valid()) {
-          out[i] = Hit::make_miss();
+        if (const std::optional<Hit> h = answer_without_walk(q, exit, mode)) {
+          out[i] = *h;
           continue;
-        }
-        if (mode == Origin_mode::closed) {
-          const std::size_t stabbed = stabbing().least_containing(*scene_, rays[i].ox, rays[i].oy);
-          if (stabbed != Stabbing_grid_2<FT>::none) {
-            out[i] = q.make_inside(stabbed);
-            continue;
-          }
         }
         const Structure& st = structure(q.quadrant());
         l.emplace(i, q, exit, st, begin_walk(q, st, nullptr));
