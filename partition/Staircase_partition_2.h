@@ -16,6 +16,7 @@
 #include <staircast/partition/internal/Rank_set.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <type_traits>
@@ -45,6 +46,14 @@ struct Partition_counters {
   std::size_t formula_m_p() const { return 3 * n + n1 - n2 + 4; }
   std::size_t formula_m_e() const { return 4 * n + 2 * n1 - 2 * n2 + 4; }
   std::size_t formula_m_b() const { return n + n1 - n2 + 1; }
+};
+
+// Wall-clock seconds of the build's phases (benchmarks report the split).
+struct Partition_timings {
+  double sweep = 0;          // AL1 and the graph
+  double chains = 0;         // AL2: walking the chains and laying them out
+  double chains_walk = 0, chains_layout = 0;
+  double division = 0;       // Mf/Ms/Mt
 };
 
 // Build options. The planar graph (vertex adjacency, upper chains, per-edge region records) is needed to
@@ -83,9 +92,10 @@ class Staircase_partition_2 {
   void build(const Scene_2<FT>& scene, Partition_options options)
   {
     counters_.n = scene.size();
-    sweep();
-    regions();
-    edge_division();
+    timed(timings_.sweep, [&] { sweep(); });
+    timed(timings_.chains, [&] { regions(options.keep_graph); });
+    timed(timings_.division, [&] { edge_division(); });
+    decltype(upper_entries_)().swap(upper_entries_);
     if (!options.keep_graph) free_graph();
     shrink();
     large_ = capacity_bytes(positions_, pieces_) > (std::size_t(8) << 20);
@@ -96,6 +106,7 @@ class Staircase_partition_2 {
   const Keys& keys() const { return keys_; }
   Quadrant_2 quadrant() const { return keys_.quadrant(); }
   const Partition_counters& counters() const { return counters_; }
+  const Partition_timings& timings() const { return timings_; }
 
   // ================= the traversal structure (always present) =================
   // Region k's lower chain El(k) is the run of positions [lower_position_begin(k), lower_position_end(k));
@@ -215,7 +226,12 @@ class Staircase_partition_2 {
   const Index* lower_end(Index k) const { return lower_.data() + lower_offset_[static_cast<std::size_t>(k) + 1]; }
   // The position in the traversal structure of a graph edge (each edge is in at most one lower chain; the
   // box's top and left sides are in none).
-  Index position_of_edge(Index e) const { return vertex(edge_source(e)).position[e & 1]; }
+  Index position_of_edge(Index e) const
+  {
+    const Build_vertex& bv = vertex(edge_source(e));
+    const Index k = bv.above[e & 1];
+    return k == none ? none : lower_offset_[static_cast<std::size_t>(k)] + bv.lower_index[e & 1];
+  }
 
   // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
   //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as positions (absolute, not offsets in the
@@ -277,18 +293,65 @@ class Staircase_partition_2 {
     Rank x, y;
     Index h_owner, v_owner;  // the rectangle or box side whose horizontal / vertical line passes through v
     Index adjacent[4];       // N, E, S, W
-    Index below[2];          // per edge leaving v (east: 0, north: 1): B_e, set by the upper chain holding e
-    Index position[2];       // per edge leaving v: its El position, set by the lower chain holding e
+    // Per edge leaving v (east: 0, north: 1), set by the chains that walk it (AL2): the region whose upper
+    // chain holds it (B_e) and its index there; the region whose lower chain holds it and its index there.
+    Index below[2], upper_index[2];
+    Index above[2], lower_index[2];
   };
+  static_assert(sizeof(Build_vertex) == 64, "one cache line per vertex");
   const Build_vertex& vertex(Index v) const { return vertices_[static_cast<std::size_t>(v)]; }
   Build_vertex& vertex(Index v) { return vertices_[static_cast<std::size_t>(v)]; }
   static std::size_t out_slot(Direction d) { return d == Direction::north ? 1 : 0; }
 
-  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
+  // A coordinate as the traversal records hold it: the stored value and (exact kernels) its double hint.
+  struct Plain_coordinate {
+    Stored_value value;
+  };
+  struct Hinted_coordinate {
+    Stored_value value;
+    double hint;
+  };
+  using Coordinate = std::conditional_t<std::is_floating_point<FT>::value, Plain_coordinate, Hinted_coordinate>;
+  Coordinate x_coordinate(Rank r) const { return coordinate(keys_.x_value(r), keys_.x_hint(r)); }
+  Coordinate y_coordinate(Rank r) const { return coordinate(keys_.y_value(r), keys_.y_hint(r)); }
+  static Coordinate coordinate(const FT& v, double hint)
+  {
+    Coordinate c;
+    c.value = stored(v);
+    if constexpr (!std::is_floating_point<FT>::value) c.hint = hint;
+    else (void)hint;
+    return c;
+  }
+  static double hint(const Coordinate& c)
+  {
+    if constexpr (std::is_floating_point<FT>::value) return c.value;
+    else return c.hint;
+  }
+  // A wall end (rank and coordinate) as the sweep knows it when it creates a vertex.
+  struct Wall {
+    Rank rank;
+    Coordinate at;
+  };
+  // What the traversal records of a vertex carry beyond its ranks, found by the sweep where it has them at
+  // hand (the rectangle in sweep order, the open line): found later by rank, each would be a cache miss
+  // in a table of 2n entries (measured: the key tables' misses were 30% of laying out the chains).
+  struct Vertex_values {
+    Coordinate x, y;
+    Coordinate wall[2];  // per edge leaving v (east: 0, north: 1): the owner's wall end, if it has one
+    Rank wall_rank[2];
+  };
+
+  Index add_vertex(Rank x, Rank y, Index h_owner, Index v_owner, Coordinate cx, Coordinate cy, Wall east_wall, Wall north_wall)
   {
     const Index id = static_cast<Index>(vertices_.size());
-    vertices_.push_back(Build_vertex{x, y, h_owner, v_owner, {none, none, none, none}, {none, none}, {none, none}});
+    vertices_.push_back(Build_vertex{x, y, h_owner, v_owner, {none, none, none, none}, {none, none}, {none, none}, {none, none}, {none, none}});
+    vertex_values_.push_back(Vertex_values{cx, cy, {east_wall.at, north_wall.at}, {east_wall.rank, north_wall.rank}});
     return id;
+  }
+  Index add_box_vertex(Rank x, Rank y, Index h_owner, Index v_owner)
+  {
+    const Coordinate cx = x_coordinate(x);
+    return add_vertex(x, y, h_owner, v_owner, cx, y_coordinate(y), Wall{0, cx}, Wall{0, cx});
   }
   Index& adj(Index v, Direction d) { return vertex(v).adjacent[static_cast<std::size_t>(d)]; }
   // west_v lies west of east_v on one horizontal line
@@ -310,30 +373,48 @@ class Staircase_partition_2 {
   {
     const std::size_t n = counters_.n;
     vertices_.reserve(3 * n + 4);  // 3n + 4 vertices without crossings (AN section 5); more where rectangles overlap
+    vertex_values_.reserve(3 * n + 4);
     const Rank near_x = keys_.box_near_x(), far_x = keys_.box_far_x(), near_y = keys_.box_near_y(), far_y = keys_.box_far_y();
-    const Index o1 = add_vertex(near_x, far_y, box_bottom, box_left);
-    const Index o2 = add_vertex(far_x, far_y, box_bottom, box_right);
-    const Index o3 = add_vertex(far_x, near_y, box_top, box_right);
-    const Index o4 = add_vertex(near_x, near_y, box_top, box_left);
+    const Index o1 = add_box_vertex(near_x, far_y, box_bottom, box_left);
+    const Index o2 = add_box_vertex(far_x, far_y, box_bottom, box_right);
+    const Index o3 = add_box_vertex(far_x, near_y, box_top, box_right);
+    const Index o4 = add_box_vertex(near_x, near_y, box_top, box_left);
+    const Coordinate box_far_x = x_coordinate(far_x), box_far_y = y_coordinate(far_y);
     const Rank universe = static_cast<Rank>(keys_.rank_count());
-    // The rectangles in sweep order with the ranks the sweep needs, gathered first: a loop of independent
-    // loads keeps many cache misses in flight, where the sweep itself would wait for each.
+    // The rectangles in sweep order with the ranks and coordinates the sweep needs, gathered first: a loop
+    // of independent loads keeps many cache misses in flight, where the sweep itself would wait for each.
     struct Item {
       Index a;
       Rank px, py, vy, hx;  // near x and y (P_a), far y (V_a.y), far x (H_a.x)
+      Coordinate x, y, far_y, far_x;
     };
     internal::Large_vector<Item> items;
     items.reserve(n);
     for (Rank x = 0; x < universe; ++x) {
       if (!keys_.is_rectangle_near_x(x)) continue;  // the box or a far side
       const std::size_t a = static_cast<std::size_t>(keys_.owner_of_x(x));
-      items.push_back(Item{static_cast<Index>(a), x, keys_.near_y(a), keys_.far_y(a), keys_.far_x(a)});
+      Item item;
+      item.a = static_cast<Index>(a);
+      item.px = x;
+      item.py = keys_.near_y(a);
+      item.vy = keys_.far_y(a);
+      item.hx = keys_.far_x(a);
+      items.push_back(item);
     }
-    // The open line at each y rank (a top side's rank): its rectangle, its easternmost vertex so far and the
-    // end of its top side (far x); one record, since the sweep reads them together.
+    // The coordinates in a second loop: their addresses are known at once there, not behind a rank lookup.
+    for (Item& item : items) {
+      item.x = x_coordinate(item.px);
+      item.y = y_coordinate(item.py);
+      item.far_y = y_coordinate(item.vy);
+      item.far_x = x_coordinate(item.hx);
+    }
+    // The open line at each y rank (a top side's rank): its rectangle, its easternmost vertex so far, its
+    // y and the end of its top side (far x, the wall end of its edges); one record, since the sweep reads
+    // them together.
     struct Line {
       Index owner, last;
-      Rank far_x;
+      Coordinate y;
+      Wall end;
     };
     internal::Large_vector<Line> line(static_cast<std::size_t>(universe));
     p_vertex_.assign(n, none);
@@ -347,7 +428,8 @@ class Staircase_partition_2 {
       const Index a = item.a;
       const std::size_t ai = static_cast<std::size_t>(a);
       const Rank px = item.px, py = item.py, vy = item.vy, hx = item.hx;
-      const Index p = add_vertex(px, py, a, a);
+      const Wall left_wall{vy, item.far_y}, top_wall{hx, item.far_x};  // V_a.y, H_a.x
+      const Index p = add_vertex(px, py, a, a, item.x, item.y, top_wall, left_wall);
       p_vertex_[ai] = p;
       Index last_on_v = p;
       // Open lines between V_a and P_a meet the left side of a: a crossing while their top side still spans
@@ -355,42 +437,42 @@ class Staircase_partition_2 {
       for (Rank y = open_lines.predecessor(py); y != internal::Rank_set::none && y > vy;) {
         const Rank next = open_lines.predecessor(y);
         Line& l = line[static_cast<std::size_t>(y)];
-        const Index w = add_vertex(px, y, l.owner, a);
+        const Index w = add_vertex(px, y, l.owner, a, item.x, l.y, l.end, left_wall);
         link_east(l.last, w);
         l.last = w;
         link_north(w, last_on_v);
         last_on_v = w;
-        if (px < l.far_x) ++counters_.n1;
+        if (px < l.end.rank) ++counters_.n1;
         else open_lines.erase(y);
         y = next;
       }
       // Step 4: the drop from V_a lands on the highest open line below V_a, or on the bottom side.
       const Rank below = open_lines.predecessor(vy);
       if (below == internal::Rank_set::none) {
-        const Index q = add_vertex(px, far_y, box_bottom, a);
+        const Index q = add_vertex(px, far_y, box_bottom, a, item.x, box_far_y, Wall{0, item.x}, left_wall);
         link_east(last_on_bottom, q);
         last_on_bottom = q;
         link_north(q, last_on_v);
         ++counters_.chains;
       } else {
         Line& l = line[static_cast<std::size_t>(below)];
-        const Index q = add_vertex(px, below, l.owner, a);
+        const Index q = add_vertex(px, below, l.owner, a, item.x, l.y, l.end, left_wall);
         link_east(l.last, q);
         l.last = q;
         link_north(q, last_on_v);
-        if (px > l.far_x) {  // beyond H_b: free space, line b ends here
+        if (px > l.end.rank) {  // beyond H_b: free space, line b ends here
           open_lines.erase(below);
           ++counters_.n2;
         }
       }
       open_lines.insert(py);
-      line[static_cast<std::size_t>(py)] = Line{a, p, hx};
+      line[static_cast<std::size_t>(py)] = Line{a, p, item.y, top_wall};
     }
     // Lines still open end on the right side of the box (step 5 with r_i = none).
     Index last_on_right = o2;
     open_lines.for_each_ascending([&](Rank y) {
       Line& l = line[static_cast<std::size_t>(y)];
-      const Index w = add_vertex(far_x, y, l.owner, box_right);
+      const Index w = add_vertex(far_x, y, l.owner, box_right, box_far_x, l.y, l.end, Wall{0, box_far_x});
       link_east(l.last, w);
       link_north(last_on_right, w);
       last_on_right = w;
@@ -404,185 +486,213 @@ class Staircase_partition_2 {
 
   // AL2 (ALGORITHM.md section 6): from each start vertex, the upper chain turns east whenever it can and
   // stops on arriving east at a vertex with a south edge; the lower chain turns north whenever it can, stops
-  // on arriving north at a vertex with a west edge, and pushes every vertex where it arrives east and could go
-  // both north and east (a start of the region in that vertex's NE sector).
+  // on arriving north at a vertex with a west edge, and starts a region at every vertex where it arrives east
+  // and could go both north and east (the region in that vertex's NE sector).
   //
-  // Each step of a chain waits for one vertex record from memory (a step east jumps over every vertex the
-  // sweep created in between), and the chains of different regions are independent: so up to `lanes`
-  // regions are walked at once, each with its two chains in lockstep, and their loads overlap. Regions are
-  // numbered as they start (region 0 starts at O1) and their chains appended to the structure in that order.
-  struct Region_walk {
-    Index k = 0;
-    Index upper_v = 0, lower_v = 0;
-    Direction upper_go = Direction::north, lower_go = Direction::east;
-    bool upper_open = false, lower_open = false;
-    std::size_t steps = 0;
-    std::vector<Index> upper;  // Eu(k) from its start
-    std::vector<Index> lower;  // El(k) from its start, each vertex with the out-slot of its edge in the low bit
+  // The chains are walked in the order of the vertices they stand on, not region by region. A chain's step
+  // east jumps over every vertex the sweep created in between (a region of the paper workload spans the
+  // box), so a walk region by region waits for memory at each step. But vertex ids follow the sweep's x
+  // order and chains only move to larger x (north: the same x), so the vertices are cut into blocks of
+  // consecutive ids, each chain waits in the bucket of the block it stands in, and the blocks are taken in
+  // increasing order: a block's records come from memory about once, while its chains all pass through.
+  // Correctness does not depend on the order (a step reads only the vertex it stands on and labels one edge
+  // that no other chain of its kind may label), locality does. Every step labels a new edge or throws, so
+  // the walk ends on any graph.
+  // A step labels its edge with the chain's region and its index in the chain; the chains are laid out
+  // afterwards in one pass over the vertices in id order (lay_out_chains).
+  struct Chain {
+    Index k;               // its region
+    Index v;               // the vertex it has arrived at, not yet read
+    Index j;               // the edges it has labelled
+    Direction arrived;     // the direction of its last edge
+    bool upper;
   };
+  static constexpr unsigned block_bits = 8;  // 256 vertices, 16 KiB of records (measured best of 2^5..2^15)
+  static std::size_t block_of(Index v) { return static_cast<std::size_t>(v) >> block_bits; }
+  using Buckets = std::vector<std::vector<Chain>>;
 
-  void regions()
+  void regions(bool keep_graph)
   {
-    upper_offset_.assign(1, 0);
-    lower_offset_.assign(1, 0);
-    internal::Large_vector<Index> starts = {corner_o1()};
-    // Each chain holds its start plus one vertex per edge. Every edge is in one upper chain, and every edge
-    // but the box's top and left sides (one edge each: nothing ends on them) in one lower chain.
-    const std::size_t chain_slots = counters_.m_e + counters_.formula_m_b();
-    upper_.reserve(chain_slots);
-    lower_.reserve(chain_slots - 2);
-    positions_.reserve(chain_slots - 1);
-    const std::size_t step_limit = counters_.m_e + 1;
-    constexpr std::size_t lanes = 4;  // more measured no faster on the paper workload
-    std::vector<std::unique_ptr<Region_walk>> lane(lanes), spare;
-    std::vector<std::unique_ptr<Region_walk>> finished;  // by k - appended, waiting for the regions before
-    Index started = 0, appended = 0;
-    std::size_t active = 0;
-    for (;;) {
-      for (auto& w : lane) {
-        if (w || starts.empty()) continue;
-        w = start_region(started++, starts, spare);
-        ++active;
+    const auto walk_start = std::chrono::steady_clock::now();
+    const std::size_t max_regions = counters_.formula_m_b();
+    region_end_.assign(max_regions, none);
+    upper_length_.assign(max_regions, none);
+    lower_length_.assign(max_regions, none);
+    const std::size_t blocks = block_of(static_cast<Index>(vertices_.size())) + 1;
+    Buckets bucket(blocks);
+    Index started = 0;
+    start_region(started, corner_o1(), 0, bucket);
+    constexpr std::size_t ahead = 8;  // chains whose vertex record is prefetched
+    for (std::size_t b = 0; b < blocks; ++b) {
+      // By index and by value: walking adds chains (regions starting in this block) to this bucket.
+      for (std::size_t i = 0; i < bucket[b].size(); ++i) {
+        if (i + ahead < bucket[b].size()) internal::prefetch(&vertex(bucket[b][i + ahead].v));
+        walk(bucket[b][i], b, started, bucket);
       }
-      if (active == 0) break;
-      for (auto& w : lane) {
-        if (!w) continue;
-        if (++w->steps > step_limit) throw Partition_error("AL2: a chain of region " + std::to_string(w->k) + " does not close");
-        if (w->upper_open) w->upper_open = upper_step(*w);
-        if (w->lower_open) w->lower_open = lower_step(*w, starts);
-        if (w->upper_open || w->lower_open) continue;
-        if (w->upper_v != w->lower_v) throw Partition_error("AL2: the chains of region " + std::to_string(w->k) + " end apart");
-        w->lower.push_back(2 * w->lower_v);  // the end vertex: no edge of this chain leaves it
-        const std::size_t slot = static_cast<std::size_t>(w->k - appended);
-        if (finished.size() <= slot) finished.resize(slot + 1);
-        finished[slot] = std::move(w);
-        --active;
-        std::size_t ready = 0;
-        while (ready < finished.size() && finished[ready]) {
-          append_region(*finished[ready]);
-          spare.push_back(std::move(finished[ready]));
-          ++ready;
-          ++appended;
-        }
-        finished.erase(finished.begin(), finished.begin() + static_cast<std::ptrdiff_t>(ready));
-      }
+      std::vector<Chain>().swap(bucket[b]);
     }
-    if (appended != started) throw Partition_error("AL2: a region was not completed");
-    counters_.m_b = region_count();
-    positions_.push_back(sentinel_position());  // the end of the last position's pieces
+    for (Index k = 0; k < started; ++k)
+      if (upper_length_[static_cast<std::size_t>(k)] == none || lower_length_[static_cast<std::size_t>(k)] == none)
+        throw Partition_error("AL2: region " + std::to_string(k) + " was not completed");
+    counters_.m_b = static_cast<std::size_t>(started);
+    timings_.chains_walk = seconds_since(walk_start);
+    timed(timings_.chains_layout, [&] { lay_out_chains(keep_graph); });
   }
 
-  std::unique_ptr<Region_walk> start_region(Index k, internal::Large_vector<Index>& starts, std::vector<std::unique_ptr<Region_walk>>& spare)
+  // Region k = started starts at vertex s (read now: the lower chain that found it has just read it): both
+  // chains take their first edge, the upper one north, the lower one east.
+  void start_region(Index& started, Index s, std::size_t b, Buckets& bucket)
   {
-    if (static_cast<std::size_t>(k) >= counters_.formula_m_b()) throw Partition_error("AL2: more regions than Euler's formula allows");
-    const Index s = starts.back();
-    starts.pop_back();
-    if (!has(vertex(s), Direction::north) || !has(vertex(s), Direction::east))
+    if (static_cast<std::size_t>(started) >= counters_.formula_m_b()) throw Partition_error("AL2: more regions than Euler's formula allows");
+    const Index k = started++;
+    Build_vertex& bv = vertex(s);
+    if (!has(bv, Direction::north) || !has(bv, Direction::east))
       throw Partition_error("AL2: start vertex " + std::to_string(s) + " lacks a north or east edge");
-    std::unique_ptr<Region_walk> w;
-    if (spare.empty()) {
-      w = std::make_unique<Region_walk>();
-    } else {
-      w = std::move(spare.back());
-      spare.pop_back();
+    for (const bool upper : {true, false}) {
+      Chain c{k, s, 0, upper ? Direction::north : Direction::east, upper};
+      take_edge(c, bv, c.arrived);
+      bucket[std::max(block_of(c.v), b)].push_back(c);
     }
-    w->k = k;
-    w->upper_v = w->lower_v = s;
-    w->upper_go = Direction::north;
-    w->lower_go = Direction::east;
-    w->upper_open = w->lower_open = true;
-    w->steps = 0;
-    w->upper.assign(1, s);
-    w->lower.clear();
-    return w;
   }
-
-  // One edge of the upper chain: it turns east whenever it can and stops on arriving east at a vertex with
-  // a south edge. Returns whether the chain goes on.
-  bool upper_step(Region_walk& w)
+  // Labels the edge leaving bv in direction go as the chain's next and moves the chain to its far end.
+  void take_edge(Chain& c, Build_vertex& bv, Direction go)
   {
-    Build_vertex& bv = vertex(w.upper_v);
-    const std::size_t d = out_slot(w.upper_go);
-    if (bv.below[d] != none) throw Partition_error("AL2: edge in two upper chains");
-    bv.below[d] = w.k;
-    if (bv.position[d] != none) position(bv.position[d]).below = w.k;
-    const Index v = bv.adjacent[static_cast<std::size_t>(w.upper_go)];
-    w.upper_v = v;
-    w.upper.push_back(v);
-    const Build_vertex& next = vertex(v);
-    if (w.upper_go == Direction::east && has(next, Direction::south)) return false;
-    const bool east = has(next, Direction::east);
-    if (!east && !has(next, Direction::north)) throw Partition_error("AL2: upper chain of region " + std::to_string(w.k) + " is stuck");
-    // Arithmetic, not a branch: the turn is unpredictable, and a mispredicted branch would also discard
-    // the other chains' loads issued behind it.
-    w.upper_go = static_cast<Direction>(east ? 1 : 0);
+    const std::size_t d = out_slot(go);
+    Index& label = c.upper ? bv.below[d] : bv.above[d];
+    if (label != none) throw Partition_error(c.upper ? "AL2: edge in two upper chains" : "AL2: edge in two lower chains");
+    label = c.k;
+    (c.upper ? bv.upper_index[d] : bv.lower_index[d]) = c.j++;
+    c.v = bv.adjacent[static_cast<std::size_t>(go)];
+    c.arrived = go;
+  }
+  // Walks chain c while it stays in block b or before; then it waits in its block's bucket, or has ended.
+  void walk(Chain c, std::size_t b, Index& started, Buckets& bucket)
+  {
+    for (;;) {
+      if (!(c.upper ? upper_step(c) : lower_step(c, started, b, bucket))) return;
+      const std::size_t at = block_of(c.v);
+      if (at > b) {
+        bucket[at].push_back(c);
+        return;
+      }
+    }
+  }
+  // The upper chain at the vertex it has arrived at: it ends there on arriving east at a vertex with a south
+  // edge, else turns east if it can. Returns whether it goes on.
+  bool upper_step(Chain& c)
+  {
+    Build_vertex& bv = vertex(c.v);
+    if (c.arrived == Direction::east && has(bv, Direction::south)) return close_chain(c);
+    const bool east = has(bv, Direction::east);
+    if (!east && !has(bv, Direction::north)) throw Partition_error("AL2: upper chain of region " + std::to_string(c.k) + " is stuck");
+    take_edge(c, bv, east ? Direction::east : Direction::north);
     return true;
   }
-  // One edge of the lower chain: it turns north whenever it can, stops on arriving north at a vertex with a
-  // west edge, and pushes every vertex where it arrives east and could go both north and east.
-  bool lower_step(Region_walk& w, internal::Large_vector<Index>& starts)
+  // The lower chain at the vertex it has arrived at: it ends there on arriving north at a vertex with a west
+  // edge, else turns north if it can; arriving east where it could go both ways, it starts a region there.
+  bool lower_step(Chain& c, Index& started, std::size_t b, Buckets& bucket)
   {
-    const Build_vertex& bv = vertex(w.lower_v);
-    const Direction arrived = w.lower_go;
-    w.lower.push_back(2 * w.lower_v + static_cast<Index>(out_slot(arrived)));
-    const Index v = bv.adjacent[static_cast<std::size_t>(arrived)];
-    w.lower_v = v;
-    const Build_vertex& next = vertex(v);
-    if (arrived == Direction::north && has(next, Direction::west)) return false;
-    const bool north = has(next, Direction::north), east = has(next, Direction::east);
-    if (arrived == Direction::east && north && east) starts.push_back(v);
-    if (!north && !east) throw Partition_error("AL2: lower chain of region " + std::to_string(w.k) + " is stuck");
-    w.lower_go = static_cast<Direction>(north ? 0 : 1);  // arithmetic, as in upper_step
+    Build_vertex& bv = vertex(c.v);
+    if (c.arrived == Direction::north && has(bv, Direction::west)) return close_chain(c);
+    const bool north = has(bv, Direction::north), east = has(bv, Direction::east);
+    if (!north && !east) throw Partition_error("AL2: lower chain of region " + std::to_string(c.k) + " is stuck");
+    if (c.arrived == Direction::east && north && east) start_region(started, c.v, b, bucket);
+    take_edge(c, bv, north ? Direction::north : Direction::east);
     return true;
+  }
+  // The chain has ended at c.v; the region's other chain must end at the same vertex. Returns false.
+  bool close_chain(const Chain& c)
+  {
+    const std::size_t k = static_cast<std::size_t>(c.k);
+    (c.upper ? upper_length_ : lower_length_)[k] = c.j;
+    if (region_end_[k] == none) region_end_[k] = c.v;
+    else if (region_end_[k] != c.v) throw Partition_error("AL2: the chains of region " + std::to_string(c.k) + " end apart");
+    return false;
   }
   static bool has(const Build_vertex& v, Direction d) { return v.adjacent[static_cast<std::size_t>(d)] != none; }
 
-  // Appends region w's chains to the structure and writes the traversal records of El(k): each vertex's
-  // coordinates and each edge's owner and wall end (the owner's far side) from the key tables; B_e now if
-  // the edge's upper chain was walked before, else that walk writes it (upper_step).
-  // The chain's vertex ids are known, so their records are prefetched far ahead and, once they are in, the
-  // key table entries they point to a little less far ahead.
-  void append_region(const Region_walk& w)
+  // The chains from the labels, in one pass over the vertices in id order: the traversal records of each
+  // El(k) (each vertex's coordinates, each edge's owner, B_e and wall end from the key tables), the entries
+  // of each Eu(k) that edge_division reads, and (keep_graph) both chains as vertex ids. Region k's chains
+  // take the lengths their walks counted, plus their end vertex.
+  void lay_out_chains(bool keep_graph)
   {
-    upper_.insert(upper_.end(), w.upper.begin(), w.upper.end());
-    // Prefetch stages: the vertex record, then the key entries it names (coordinates, the owner's far
-    // rank), then the coordinate of that far rank (the wall end).
-    constexpr std::size_t ahead_vertex = 16, ahead_keys = 8, ahead_wall = 4;
-    const std::size_t count = w.lower.size();
-    const auto vertex_at = [&](std::size_t j) -> const Build_vertex& { return vertex(w.lower[j] / 2); };
-    const auto slot_at = [&](std::size_t j) { return static_cast<std::size_t>(w.lower[j] & 1); };
-    for (std::size_t j = 0; j < ahead_vertex && j < count; ++j) internal::prefetch(&vertex_at(j));
-    for (std::size_t j = 0; j < ahead_keys && j < count; ++j) prefetch_keys(vertex_at(j), slot_at(j));
-    for (std::size_t j = 0; j < ahead_wall && j < count; ++j) prefetch_wall(vertex_at(j), slot_at(j));
-    for (std::size_t j = 0; j < count; ++j) {
-      if (j + ahead_vertex < count) internal::prefetch(&vertex_at(j + ahead_vertex));
-      if (j + ahead_keys < count) prefetch_keys(vertex_at(j + ahead_keys), slot_at(j + ahead_keys));
-      if (j + ahead_wall < count) prefetch_wall(vertex_at(j + ahead_wall), slot_at(j + ahead_wall));
-      const Index v = w.lower[j] / 2;
-      Build_vertex& bv = vertex(v);
-      const Index pos = static_cast<Index>(lower_.size());
-      lower_.push_back(v);
-      Lower_position rec = sentinel_position();
-      rec.x_rank = bv.x;
-      rec.y_rank = bv.y;
-      rec.x = stored(keys_.x_value(bv.x));
-      rec.y = stored(keys_.y_value(bv.y));
-      if constexpr (!std::is_floating_point<FT>::value) {
-        rec.hx = keys_.x_hint(bv.x);
-        rec.hy = keys_.y_hint(bv.y);
-      }
-      if (j + 1 < count) {  // not the end vertex: the chain's edge leaves v
-        const std::size_t d = slot_at(j);
-        if (bv.position[d] != none) throw Partition_error("AL2: edge in two lower chains");
-        bv.position[d] = pos;
-        rec.below = bv.below[d];  // none until its upper chain is walked (none for ever on the box's bottom and right)
-        rec.owner = d == 1 ? bv.v_owner : bv.h_owner;
-        if (rec.owner >= 0) set_wall(rec, d == 1);
-      }
-      positions_.push_back(rec);
+    const std::size_t regions = counters_.m_b;
+    lower_offset_.assign(regions + 1, 0);
+    upper_offset_.assign(regions + 1, 0);
+    for (std::size_t k = 0; k < regions; ++k) {
+      lower_offset_[k + 1] = lower_offset_[k] + lower_length_[k] + 1;
+      upper_offset_[k + 1] = upper_offset_[k] + upper_length_[k] + 1;
     }
-    upper_offset_.push_back(static_cast<Index>(upper_.size()));
-    lower_offset_.push_back(static_cast<Index>(lower_.size()));
+    const std::size_t lower_total = static_cast<std::size_t>(lower_offset_[regions]);
+    const std::size_t upper_total = static_cast<std::size_t>(upper_offset_[regions]);
+    // Every edge but the box's top and left sides (nothing ends on them) is in one lower chain, every edge
+    // but its bottom and right sides (nothing starts below them) in one upper chain: the labels say which.
+    if (lower_total + 2 != counters_.m_e + regions) throw Partition_error("AL2: the lower chains do not hold every edge once");
+    positions_.resize(lower_total + 1);  // and a sentinel: the end of the last position's pieces
+    upper_entries_.resize(upper_total);
+    if (keep_graph) {
+      upper_.resize(upper_total);
+      lower_.resize(lower_total);
+    }
+    const std::size_t count = vertices_.size();
+    for (std::size_t v = 0; v < count; ++v) {
+      const Build_vertex& bv = vertices_[v];
+      const Vertex_values& values = vertex_values_[v];
+      for (const Direction go : {Direction::east, Direction::north}) {
+        if (!has(bv, go)) continue;
+        const std::size_t d = out_slot(go);
+        const Index below = bv.below[d], owner = d == 1 ? bv.v_owner : bv.h_owner;
+        if ((below == none) != (owner == box_bottom || owner == box_right)) throw Partition_error("AL2: an edge is in no upper chain");
+        if ((bv.above[d] == none) != (owner == box_top || owner == box_left)) throw Partition_error("AL2: an edge is in no lower chain");
+        Index pos = none;
+        if (bv.above[d] != none) {
+          pos = lower_offset_[static_cast<std::size_t>(bv.above[d])] + bv.lower_index[d];
+          Lower_position& rec = position(pos);
+          rec = vertex_position(bv, values);
+          rec.below = below;
+          rec.owner = owner;
+          if (owner >= 0) {
+            rec.wall_rank = values.wall_rank[d];
+            rec.wall = values.wall[d].value;
+            if constexpr (!std::is_floating_point<FT>::value) rec.hwall = values.wall[d].hint;
+          }
+          if (keep_graph) lower_[static_cast<std::size_t>(pos)] = static_cast<Index>(v);
+        }
+        if (below == none) continue;
+        const std::size_t at = static_cast<std::size_t>(upper_offset_[static_cast<std::size_t>(below)] + bv.upper_index[d]);
+        upper_entries_[at] = Upper_entry{bv.x, bv.y, pos};
+        if (keep_graph) upper_[at] = static_cast<Index>(v);
+      }
+    }
+    for (std::size_t k = 0; k < regions; ++k) {  // the end vertices
+      const Index end = region_end_[k];
+      const Build_vertex& bv = vertex(end);
+      const Index pos = lower_offset_[k + 1] - 1, at = upper_offset_[k + 1] - 1;
+      position(pos) = vertex_position(bv, vertex_values_[static_cast<std::size_t>(end)]);
+      upper_entries_[static_cast<std::size_t>(at)] = Upper_entry{bv.x, bv.y, none};
+      if (keep_graph) {
+        lower_[static_cast<std::size_t>(pos)] = end;
+        upper_[static_cast<std::size_t>(at)] = end;
+      }
+    }
+    positions_.back() = sentinel_position();
+    for (auto* v : {&region_end_, &upper_length_, &lower_length_}) std::remove_reference_t<decltype(*v)>().swap(*v);
+    decltype(vertex_values_)().swap(vertex_values_);
+  }
+  // The record of a chain vertex with no edge yet (the vertex's ranks and coordinates).
+  Lower_position vertex_position(const Build_vertex& bv, const Vertex_values& values) const
+  {
+    Lower_position rec = sentinel_position();
+    rec.x_rank = bv.x;
+    rec.y_rank = bv.y;
+    rec.x = values.x.value;
+    rec.y = values.y.value;
+    if constexpr (!std::is_floating_point<FT>::value) {
+      rec.hx = values.x.hint;
+      rec.hy = values.y.hint;
+    }
+    return rec;
   }
 
   // A record with no vertex and no edge (its piece_begin is the running count until edge_division).
@@ -594,28 +704,6 @@ class Staircase_partition_2 {
     rec.owner = rec.below = none;
     rec.piece_begin = 0;
     return rec;
-  }
-  // The owner's wall end: far y of a vertical edge's owner (V_i.y), far x of a horizontal one's (H_i.x).
-  void set_wall(Lower_position& rec, bool vertical) const
-  {
-    const std::size_t i = static_cast<std::size_t>(rec.owner);
-    rec.wall_rank = vertical ? keys_.far_y(i) : keys_.far_x(i);
-    rec.wall = stored(vertical ? keys_.y_value(rec.wall_rank) : keys_.x_value(rec.wall_rank));
-    if constexpr (!std::is_floating_point<FT>::value) rec.hwall = vertical ? keys_.y_hint(rec.wall_rank) : keys_.x_hint(rec.wall_rank);
-  }
-  void prefetch_keys(const Build_vertex& bv, std::size_t d) const
-  {
-    internal::prefetch(&keys_.x_value(bv.x));
-    internal::prefetch(&keys_.y_value(bv.y));
-    const Index owner = d == 1 ? bv.v_owner : bv.h_owner;
-    if (owner >= 0) internal::prefetch(keys_.far_rank_address(static_cast<std::size_t>(owner), d == 1));
-  }
-  void prefetch_wall(const Build_vertex& bv, std::size_t d) const
-  {
-    const Index owner = d == 1 ? bv.v_owner : bv.h_owner;
-    if (owner < 0) return;
-    const std::size_t i = static_cast<std::size_t>(owner);
-    internal::prefetch(d == 1 ? &keys_.y_value(keys_.far_y(i)) : &keys_.x_value(keys_.far_x(i)));
   }
   Lower_position& position(Index pos) { return positions_[static_cast<std::size_t>(pos)]; }
   const Lower_position& position(Index pos) const { return positions_[static_cast<std::size_t>(pos)]; }
@@ -672,8 +760,8 @@ class Staircase_partition_2 {
 
   void divide_region(Index k, internal::Large_vector<Piece>& emitted, internal::Large_vector<Index>& emitted_position, double& range_sum)
   {
-    const Index* u = upper_begin(k);
-    const std::size_t upper_size = static_cast<std::size_t>(upper_end(k) - u);
+    const Upper_entry* u = upper_entries_.data() + upper_offset_[static_cast<std::size_t>(k)];
+    const std::size_t upper_size = static_cast<std::size_t>(upper_offset_[static_cast<std::size_t>(k) + 1] - upper_offset_[static_cast<std::size_t>(k)]);
     const Index base = lower_position_begin(k);
     const Index m = lower_position_end(k) - base - 1;  // El has edges 0..m-1
     const Lower_position* const w = positions_.data() + base;
@@ -684,18 +772,13 @@ class Staircase_partition_2 {
     // s = min{ j : w_{j+1}.x >= bound }, t = max{ j : w_j.y < bound }
     const auto advance_s = [&](Rank bound) { while (s < m - 1 && wx(s + 1) < bound) ++s; };
     const auto advance_t = [&](Rank bound) { while (t < m - 1 && wy(t + 1) < bound) ++t; };
-    const Build_vertex* a_vertex = &vertex(u[0]);
-    constexpr std::size_t ahead = 16;  // vertices prefetched ahead: the upper chain is a list of ids known now
-    for (std::size_t j = 0; j < ahead && j < upper_size; ++j) internal::prefetch(&vertex(u[j]));
     for (std::size_t j = 0; j + 1 < upper_size; ++j) {
-      if (j + ahead < upper_size) internal::prefetch(&vertex(u[j + ahead]));
-      const Build_vertex& a = *a_vertex;
-      const Build_vertex& b = vertex(u[j + 1]);
-      a_vertex = &b;
+      const Upper_entry& a = u[j];
+      const Upper_entry& b = u[j + 1];
       const bool vertical = a.x == b.x;
       // The box's top and left sides are in Eu(0) but in no lower chain: no ray crosses them from inside,
       // so they need no pieces (the merge still runs over them to keep its pointers right).
-      const Index pos = a.position[vertical ? 1 : 0];
+      const Index pos = a.pos;
       Index pieces = 0;
       // A piece starting at the El vertex w[breakpoint_vertex] (none for the first piece of the edge).
       const auto emit = [&](Index breakpoint_vertex) {
@@ -744,13 +827,34 @@ class Staircase_partition_2 {
     }
   }
 
+  template <class F>
+  static void timed(double& seconds, F f)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    seconds = seconds_since(start);
+  }
+  static double seconds_since(std::chrono::steady_clock::time_point start)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
   Keys keys_;
   Partition_counters counters_;
+  Partition_timings timings_;
   bool has_graph_ = true;
   // The planar graph (freed after the build unless kept).
   internal::Large_vector<Build_vertex> vertices_;
   internal::Large_vector<Index> p_vertex_;
   internal::Large_vector<Index> upper_, lower_, upper_offset_;  // Eu(k) / El(k) as vertex ids
+  // While building: per region, its chains' lengths and end vertex (AL2); Eu(k) as edge_division reads it.
+  struct Upper_entry {
+    Rank x, y;  // the vertex
+    Index pos;  // the El position of the edge leaving it along Eu(k) (none: the box's top and left sides)
+  };
+  internal::Large_vector<Vertex_values> vertex_values_;
+  internal::Large_vector<Index> region_end_, upper_length_, lower_length_;
+  internal::Large_vector<Upper_entry> upper_entries_;
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
   bool large_ = false;  // the traversal structure exceeds 8 MiB (prefetching pays)
