@@ -18,6 +18,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,17 @@ namespace {
 
 struct Measure {
   double one_quadrant_s = 0, four_quadrants_s = 0, tracer_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0, tracer_bytes_per_rect = 0;
+  // Medians over the timed builds: the phases of one quadrant; what TR1's build_all spent on each part (the
+  // two threads' times added up).
+  double sweep_s = 0, walk_s = 0, layout_s = 0, division_s = 0;
+  double keys_s = 0, stabbing_s = 0, partitions_s = 0, anchors_s = 0;
 };
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
 
 template <class F>
 double median_seconds(int reps, F f)
@@ -51,9 +62,15 @@ Measure measure(const Scene_2<double>& scene0, int reps)
   const Scene_2<FT> scene = convert_scene<FT>(scene0);
   Measure m;
   std::size_t sink = 0;
+  std::vector<double> sweep, walk, layout, division, keys, stabbing, partitions, anchors;
   m.one_quadrant_s = median_seconds(reps, [&] {
     const Staircase_partition_2<FT> p(scene, Quadrant_2(false, false));
     sink += p.region_count();
+    const Partition_timings& t = p.timings();
+    sweep.push_back(t.sweep);
+    walk.push_back(t.chains_walk);
+    layout.push_back(t.chains_layout);
+    division.push_back(t.division);
   });
   m.four_quadrants_s = median_seconds(reps, [&] {
     for (Quadrant_2 q : Quadrant_2::all()) {
@@ -66,7 +83,20 @@ Measure measure(const Scene_2<double>& scene0, int reps)
     const Staircase_tracer_2<Ray_shooting_traits_2<K>> tracer(scene);
     tracer.build_all(true);
     sink += tracer.partition(Quadrant_2(true, true)).region_count();
+    const Build_statistics b = tracer.build_statistics();
+    keys.push_back(b.keys);
+    stabbing.push_back(b.stabbing);
+    partitions.push_back(b.partition[0] + b.partition[1] + b.partition[2] + b.partition[3]);
+    anchors.push_back(b.location[0] + b.location[1] + b.location[2] + b.location[3]);
   });
+  m.sweep_s = median(sweep);
+  m.walk_s = median(walk);
+  m.layout_s = median(layout);
+  m.division_s = median(division);
+  m.keys_s = median(keys);
+  m.stabbing_s = median(stabbing);
+  m.partitions_s = median(partitions);
+  m.anchors_s = median(anchors);
   {
     const Staircase_tracer_2<Ray_shooting_traits_2<K>> tracer(scene);
     tracer.build_all(true);
@@ -98,6 +128,7 @@ int main(int argc, char** argv)
             << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(14)
             << "TR1 all, 2 thr" << std::setw(12)
             << "B/rect/q" << std::setw(14) << "+graph B/rect" << std::setw(14) << "TR1 B/rect/q" << '\n';
+  std::vector<std::string> phase_rows;
   const auto row = [&](const char* name, auto tag) {
     using K = decltype(tag);
     if (!only.empty() && only != name) return;
@@ -105,6 +136,11 @@ int main(int argc, char** argv)
     for (std::size_t n = 1000; n <= max_n; n *= 10) {
       const Scene_2<double> scene = generate_paper_scene(n, 1);
       const Measure m = measure<K>(scene, n >= 1000000 ? std::max(1, reps / 2) : reps);
+      std::ostringstream phases;
+      phases << std::left << std::setw(10) << name << std::right << std::setw(9) << n << std::fixed << std::setprecision(1);
+      for (double v : {m.sweep_s, m.walk_s, m.layout_s, m.division_s, m.keys_s, m.stabbing_s, m.partitions_s, m.anchors_s})
+        phases << std::setw(11) << v * 1e3;
+      phase_rows.push_back(phases.str());
       std::cout << std::left << std::setw(10) << name << std::right << std::setw(9) << n << std::setw(13) << std::setprecision(2)
                 << m.one_quadrant_s * 1e3 << std::setw(9);
       if (prev1 > 0) std::cout << m.one_quadrant_s / prev1; else std::cout << "-";
@@ -119,6 +155,13 @@ int main(int argc, char** argv)
   row("epick", Kernel_epick());  // FT = double, as for the double kernel: the same partition
   row("epeck", Kernel_epeck());
   row("exact", Kernel_exact());
+  std::cout << "\nwhere the time goes, ms (medians): one quadrant's build (AL1 sweep, AL2 chain walk, chain layout,\n"
+               "Mf division) and TR1 all's parts, the two threads' times added (key sort, stabbing grid, 4 partitions,\n"
+               "4 anchor grids)\n";
+  std::cout << std::left << std::setw(10) << "kernel" << std::right << std::setw(9) << "n";
+  for (const char* h : {"sweep", "walk", "layout", "division", "keys", "stabbing", "partitions", "anchors"}) std::cout << std::setw(11) << h;
+  std::cout << '\n';
+  for (const std::string& r : phase_rows) std::cout << r << '\n';
   std::cout << "\nepick has the number type of the double kernel (double): the partition compares input coordinates\n"
                "only, so it is the same build for both. 1 quad / 4 quads: Staircase_partition_2 alone, each quadrant\n"
                "sorting its own keys; TR1 all: Staircase_tracer_2 construction + build_all(parallel): stabbing grid,\n"

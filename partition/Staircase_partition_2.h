@@ -147,7 +147,11 @@ class Staircase_partition_2 {
   }
   // Its Mf pieces (as an upper edge of the region below).
   Index lower_edge_piece_begin(Index pos) const { return position(pos).piece_begin; }
-  Index lower_edge_piece_end(Index pos) const { return position(pos + 1).piece_begin; }
+  Index lower_edge_piece_end(Index pos) const
+  {
+    const Index first = position(pos).piece_begin;
+    return first + pieces_[static_cast<std::size_t>(first)].vertex;  // the first piece holds the count
+  }
   // Asks for the cache line of the pieces of the edge at pos, ahead of knowing whether that edge is crossed;
   // only in a structure too large for the caches (below, the request is measurably pure overhead: 5% at
   // n = 100).
@@ -236,11 +240,21 @@ class Staircase_partition_2 {
   // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
   //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as positions (absolute, not offsets in the
   //      chain: the tracer goes from a piece to the candidates without looking up the region) ----
-  Index piece_begin(Index e) const { return lower_edge_piece_begin(position_of_edge(e)); }
-  Index piece_end(Index e) const { return lower_edge_piece_end(position_of_edge(e)); }
+  // An edge in no lower chain (the box's top and left sides) has none.
+  Index piece_begin(Index e) const
+  {
+    const Index pos = position_of_edge(e);
+    return pos == none ? 0 : lower_edge_piece_begin(pos);
+  }
+  Index piece_end(Index e) const
+  {
+    const Index pos = position_of_edge(e);
+    return pos == none ? 0 : lower_edge_piece_end(pos);
+  }
   // The breakpoint of piece p (p > first) is a vertex of El(B_e), here its position; its x (horizontal e)
   // or y (vertical e) is the breakpoint: no copy, and the tracer reads it from the chain it is about to
-  // search anyway. Unused for the first piece.
+  // search anyway. The first piece of an edge has no breakpoint: there the field holds the edge's count
+  // of pieces.
   Index piece_vertex(Index p) const { return pieces_[static_cast<std::size_t>(p)].vertex; }
   Index piece_s(Index p) const { return pieces_[static_cast<std::size_t>(p)].s; }
   Index piece_t(Index p) const { return pieces_[static_cast<std::size_t>(p)].t; }
@@ -282,7 +296,7 @@ class Staircase_partition_2 {
     Index owner, below, piece_begin;
   };
   struct Piece {
-    Index vertex;  // breakpoint: the position of a vertex of El(below); unused for the first piece
+    Index vertex;  // breakpoint: the position of a vertex of El(below); the first piece: the count
     Index s, t;    // the candidate positions
   };
   // One vertex of the planar graph while it is built: all the sweep knows of it and all that AL2 and the
@@ -629,7 +643,7 @@ class Staircase_partition_2 {
     // Every edge but the box's top and left sides (nothing ends on them) is in one lower chain, every edge
     // but its bottom and right sides (nothing starts below them) in one upper chain: the labels say which.
     if (lower_total + 2 != counters_.m_e + regions) throw Partition_error("AL2: the lower chains do not hold every edge once");
-    positions_.resize(lower_total + 1);  // and a sentinel: the end of the last position's pieces
+    positions_.resize(lower_total + 1);  // and a sentinel record after the last region
     upper_entries_.resize(upper_total);
     if (keep_graph) {
       upper_.resize(upper_total);
@@ -695,7 +709,7 @@ class Staircase_partition_2 {
     return rec;
   }
 
-  // A record with no vertex and no edge (its piece_begin is the running count until edge_division).
+  // A record with no vertex and no edge (no pieces: piece 0 is the empty list).
   Lower_position sentinel_position() const
   {
     Lower_position rec{};
@@ -730,35 +744,23 @@ class Staircase_partition_2 {
 
   // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
   // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
-  // Pieces are stored in the order of the El positions of their edges (each edge is in one El), so that a
-  // tracer crossing El edge j reads its pieces from positions_[j].piece_begin to positions_[j + 1]'s.
-  // The merge emits them region by region in upper-chain order; a counting scatter puts them in place.
+  // Pieces are stored as the merge emits them, region by region in upper-chain order: an edge's pieces are
+  // consecutive, its El position names the first, and the first (whose breakpoint is unused) holds their
+  // count. Piece 0 is an empty list (count 0) for the positions no region lies below.
+  // Every piece after an edge's first consumes a breakpoint, a vertex of El(k) that the merge's x or y scan
+  // then passes: so there are at most (upper edges) + 2 (El vertices) pieces, reserved up front.
   void edge_division()
   {
     internal::Large_vector<Piece> emitted;
-    internal::Large_vector<Index> emitted_position;  // per upper edge with pieces, in emission order
-    emitted.reserve(positions_.size());
-    emitted_position.reserve(positions_.size());
+    emitted.reserve(1 + upper_entries_.size() + 2 * positions_.size());
+    emitted.push_back(Piece{0, none, none});
     double range_sum = 0;
-    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, emitted_position, range_sum);
-    // piece_begin holds each position's count so far: make it the prefix sum.
-    Index begin = 0;
-    for (Lower_position& rec : positions_) {
-      const Index count = rec.piece_begin;
-      rec.piece_begin = begin;
-      begin += count;
-    }
-    pieces_.resize(emitted.size());
-    std::size_t from = 0;
-    for (const Index pos : emitted_position) {
-      const Index first = position(pos).piece_begin;
-      const Index last = position(pos + 1).piece_begin;
-      for (Index p = first; p < last; ++p) pieces_[static_cast<std::size_t>(p)] = emitted[from++];
-    }
-    if (!pieces_.empty()) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size());
+    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, range_sum);
+    pieces_.assign(emitted.begin(), emitted.end());  // exactly sized
+    if (pieces_.size() > 1) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size() - 1);
   }
 
-  void divide_region(Index k, internal::Large_vector<Piece>& emitted, internal::Large_vector<Index>& emitted_position, double& range_sum)
+  void divide_region(Index k, internal::Large_vector<Piece>& emitted, double& range_sum)
   {
     const Upper_entry* u = upper_entries_.data() + upper_offset_[static_cast<std::size_t>(k)];
     const std::size_t upper_size = static_cast<std::size_t>(upper_offset_[static_cast<std::size_t>(k) + 1] - upper_offset_[static_cast<std::size_t>(k)]);
@@ -779,6 +781,7 @@ class Staircase_partition_2 {
       // The box's top and left sides are in Eu(0) but in no lower chain: no ray crosses them from inside,
       // so they need no pieces (the merge still runs over them to keep its pointers right).
       const Index pos = a.pos;
+      const std::size_t first = emitted.size();
       Index pieces = 0;
       // A piece starting at the El vertex w[breakpoint_vertex] (none for the first piece of the edge).
       const auto emit = [&](Index breakpoint_vertex) {
@@ -821,8 +824,8 @@ class Staircase_partition_2 {
         }
       }
       if (pos != none) {
-        position(pos).piece_begin = pieces;  // a count until edge_division's prefix sum
-        emitted_position.push_back(pos);
+        emitted[first].vertex = pieces;
+        position(pos).piece_begin = static_cast<Index>(first);
       }
     }
   }
@@ -858,7 +861,7 @@ class Staircase_partition_2 {
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
   bool large_ = false;  // the traversal structure exceeds 8 MiB (prefetching pays)
-  internal::Large_vector<Lower_position> positions_;  // one per position, plus a sentinel ending the last piece range
+  internal::Large_vector<Lower_position> positions_;  // one per position, plus a sentinel
   internal::Large_vector<Piece> pieces_;
 };
 
