@@ -263,3 +263,39 @@ TEST_CASE("both point-location schemes give TR2's answers", "[tr1][location]")
     }
   }
 }
+
+// Point location starts from the anchor grid, whose anchors lie at key values (rectangle and box sides):
+// origins at every pair of a scene's side coordinates include every anchor, for any density, and the
+// points where the symbolic rules decide which region holds an anchor on an edge's line. TR1 must give
+// TR2's answer from each of them in each quadrant (epick: exact on doubles).
+TEST_CASE("TR1 from every pair of side coordinates equals TR2", "[tr1][location][anchors]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  std::size_t origins = 0;
+  for (std::uint64_t seed = 0; seed < 24; ++seed) {
+    const Scene_2<double> scene = seed % 3 == 0 ? generate_grid_scene(30, 8, seed)
+                                  : seed % 3 == 1 ? generate_nested_scene(25, 8, seed)
+                                                  : generate_paper_scene(30, seed);
+    std::set<double> xs = {scene.box().xmin, scene.box().xmax}, ys = {scene.box().ymin, scene.box().ymax};
+    for (const auto& r : scene.rectangles()) {
+      xs.insert({r.xmin, r.xmax});
+      ys.insert({r.ymin, r.ymax});
+    }
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    for (double density : {0.5, 1.0, 3.0}) {
+      const Staircase_tracer_2<Traits> tr1(scene, Tracer_options{Point_location::anchor_grid, density});
+      for (double x : xs)
+        for (double y : ys) {
+          ++origins;
+          for (const auto& [dx, dy] : {std::make_pair(1.0, -1.0), {1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {3.0, -1.0}, {-1.0, 5.0}}) {
+            const Query_ray_2<double> ray(x, y, dx, dy);
+            for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+              INFO("seed " << seed << " density " << density << " origin " << x << ", " << y << " direction " << dx << ", " << dy);
+              REQUIRE(tr1.first_hit(ray, mode).same_answer(tr2.first_hit(ray, mode)));
+            }
+          }
+        }
+    }
+  }
+  CHECK(origins > 10000);
+}

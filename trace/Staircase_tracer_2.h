@@ -435,63 +435,67 @@ class Staircase_tracer_2 {
       for (const FT& x : g.columns) g.column_hints.push_back(Partition::Keys::hint_of(x));
       for (const FT& y : g.rows) g.row_hints.push_back(Partition::Keys::hint_of(y));
     }
-    g.region.assign(g.rows.size() * g.columns.size(), 0);
-    // The anchors' coordinates are key values, so every decision of a row's walk compares ranks, never
-    // numbers: a vertex lies below the eastward ray at height Y (side < 0) iff its y rank is before the
-    // first key after Y, and the x key at rank r lies after the column C iff r >= the first key after C.
-    std::vector<Rank> column_cut(g.columns.size());
-    for (std::size_t c = 0; c < g.columns.size(); ++c) column_cut[c] = first_key_after(keys, g.columns[c], quadrant, false);
-    // Rows are walked `lanes` at a time in lockstep: each step of a walk waits for memory (chain
-    // coordinates, pieces, edge records at random places), and walks of different rows are independent,
-    // so their loads overlap.
-    struct Walk {
-      std::size_t row, column;
-      Rank row_cut;
-      Index k, lo, hi;
-      bool open;
-    };
-    constexpr std::size_t lanes = 8;
-    const std::size_t columns = g.columns.size();
-    for (std::size_t first = 0; first < g.rows.size(); first += lanes) {
-      std::array<Walk, lanes> walk;
-      std::size_t open = 0;
-      for (std::size_t l = 0; l < lanes; ++l) {
-        const std::size_t r = first + l;
-        walk[l] = Walk{r, 0, 0, 0, first_candidate(p, 0), last_candidate(p, 0), r < g.rows.size()};
-        if (walk[l].open) {
-          walk[l].row_cut = first_key_after(keys, g.rows[r], quadrant, true);
-          ++open;
-        }
-      }
-      for (std::size_t step = 0; open > 0; ++step) {
-        if (step > p.region_count() + 1) throw Partition_error("anchor grid: a row walk does not end");
-        for (Walk& w : walk) {
-          if (!w.open) continue;
-          if (!anchor_step(p, w.row_cut, column_cut, w.k, w.lo, w.hi, w.column, &g.region[w.row * columns])) {
-            w.open = false;
-            --open;
+    // The anchors' coordinates are key values, so every decision compares ranks, never numbers: a vertex
+    // lies below the eastward line at height Y iff its y rank is before the first key after Y, and the x
+    // key at rank r lies after the column C iff r >= the first key after C.
+    const std::size_t columns = g.columns.size(), rows = g.rows.size();
+    std::vector<Rank> column_cut(columns), row_cut(rows);
+    for (std::size_t c = 0; c < columns; ++c) column_cut[c] = first_key_after(keys, g.columns[c], quadrant, false);
+    for (std::size_t r = 0; r < rows; ++r) row_cut[r] = first_key_after(keys, g.rows[r], quadrant, true);
+    // The eastward line through a row crosses exactly the vertical edges that span it (symbolically it
+    // meets no vertex), each from the region west of it into the one east of it (B_e); every vertical edge
+    // but the box's left side is in one lower chain. So the anchor (c, r) lies in B_e of the last vertical
+    // edge spanning row r west of column c, or in region 0 (its upper chain is the box's west side) when
+    // there is none. One pass over the lower chains notes, per row and per first column east of each
+    // spanning edge, the easternmost such edge; one pass per row carries it eastwards. Memory is read in
+    // order, where walking each row region by region waits for memory at every region (measured: 2.1x
+    // slower at n = 10^6). O(m_e log G + G * regions crossed by a row + G^2).
+    g.region.assign(rows * columns, 0);
+    std::vector<Rank> west_x(rows * columns, -1);  // per anchor: x rank of the easternmost edge noted there
+    for (Index k = 0; k < static_cast<Index>(p.region_count()); ++k) {
+      const Index end = p.lower_position_end(k) - 1;  // the chain's end vertex has no edge
+      for (Index pos = p.lower_position_begin(k); pos < end; ++pos) {
+        const Rank x = p.lower_x(pos);
+        if (x != p.lower_x(pos + 1)) continue;  // horizontal
+        const Rank y0 = p.lower_y(pos), y1 = p.lower_y(pos + 1);
+        // rows with y0 < cut <= y1
+        const std::size_t r0 = count_at_most(row_cut, y0);
+        if (r0 == rows || row_cut[r0] > y1) continue;
+        const std::size_t c0 = count_at_most(column_cut, x);
+        if (c0 == columns) continue;  // east of every column
+        const Index below = p.lower_edge_below(pos);
+        for (std::size_t r = r0; r < rows && row_cut[r] <= y1; ++r) {
+          const std::size_t cell = r * columns + c0;
+          if (x > west_x[cell]) {
+            west_x[cell] = x;
+            g.region[cell] = below;
           }
         }
       }
     }
+    for (std::size_t r = 0; r < rows; ++r) {
+      Index current = 0;
+      for (std::size_t c = 0; c < columns; ++c) {
+        const std::size_t cell = r * columns + c;
+        if (west_x[cell] >= 0) current = g.region[cell];
+        g.region[cell] = current;
+      }
+    }
   }
 
-  // One region of an anchor row's walk, by ranks (crossing_position and enter_below for an eastward ray):
-  // a vertex lies below the ray iff its y rank is before row_cut. Records region k for the columns before
-  // the crossing; returns false when the walk has ended (box boundary or all columns done).
-  static bool anchor_step(const Partition& p, Rank row_cut, const std::vector<Rank>& column_cut, Index& k, Index& lo, Index& hi,
-                          std::size_t& column, Index* region_row)
+  // The number of entries <= v of a sorted, non-empty array (std::upper_bound's index), without branches:
+  // the anchor build asks it for a million edges whose answers follow no pattern (measured: the branching
+  // search's mispredictions were most of the anchor build).
+  static std::size_t count_at_most(const std::vector<Rank>& sorted, Rank v)
   {
-    const auto below_row = [&](Index pos) { return p.lower_y(pos) < row_cut; };
-    const Index pos = last_below(lo, hi + 1, below_row);
-    const Rank x = p.lower_x(pos);
-    while (column < column_cut.size() && x >= column_cut[column]) region_row[column++] = k;
-    if (column == column_cut.size() || p.lower_edge_owner(pos) < 0) return false;
-    k = p.lower_edge_below(pos);
-    const Index pa = last_below(p.lower_edge_piece_begin(pos), p.lower_edge_piece_end(pos), [&](Index mid) { return below_row(p.piece_vertex(mid)); });
-    lo = p.piece_s(pa);
-    hi = p.piece_t(pa);
-    return true;
+    const Rank* base = sorted.data();
+    std::size_t length = sorted.size();
+    while (length > 1) {
+      const std::size_t half = length / 2;
+      base = base[half] <= v ? base + half : base;
+      length -= half;
+    }
+    return static_cast<std::size_t>(base - sorted.data()) + (*base <= v ? 1 : 0);
   }
 
   // The first rank whose key lies after the plain value v on its axis in the canonical order (a greater
