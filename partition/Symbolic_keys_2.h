@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -40,8 +41,16 @@ class Symbolic_keys_2 {
 
   // Keys of `scene` in the canonical frame of `quadrant`. Copies the coordinate values it needs (one FT per
   // key), so the scene need not outlive it.
-  Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant) : quadrant_(quadrant), last_(static_cast<Rank>(2 * scene.size() + 1))
+  // With `parallel`, the y axis is sorted on a thread of its own while this one sorts the x axis.
+  Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant, bool parallel = false)
+      : quadrant_(quadrant), last_(static_cast<Rank>(2 * scene.size() + 1))
   {
+    if (parallel) {
+      std::future<std::shared_ptr<const Axis_table>> y = std::async(std::launch::async, [&] { return sorted_axis(scene, true); });
+      x_ = sorted_axis(scene, false);
+      y_ = y.get();
+      return;
+    }
     x_ = sorted_axis(scene, false);
     y_ = sorted_axis(scene, true);
   }

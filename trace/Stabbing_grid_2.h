@@ -13,6 +13,7 @@
 #include <staircast/trace/Scene_2.h>
 
 #include <algorithm>
+#include <future>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -26,14 +27,21 @@ class Stabbing_grid_2 {
   static constexpr std::size_t none = static_cast<std::size_t>(-1);
 
   // O(n log n + cells + listed entries). About n cells for a scene of n rectangles.
-  explicit Stabbing_grid_2(const Scene_2<FT>& scene)
+  // With `parallel`, the rows are found on a thread of their own while this one finds the columns.
+  explicit Stabbing_grid_2(const Scene_2<FT>& scene, bool parallel = false)
   {
     const auto& rects = scene.rectangles();
     const std::size_t side = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(rects.size()))));
     // The cells of every rectangle's sides (2i: min side, 2i + 1: max side), per axis.
     internal::Large_vector<std::uint32_t> column_of(2 * rects.size()), row_of(2 * rects.size());
-    columns_ = axis(rects, side, false, column_of);
-    rows_ = axis(rects, side, true, row_of);
+    if (parallel) {
+      std::future<std::vector<FT>> rows = std::async(std::launch::async, [&] { return axis(rects, side, true, row_of); });
+      columns_ = axis(rects, side, false, column_of);
+      rows_ = rows.get();
+    } else {
+      columns_ = axis(rects, side, false, column_of);
+      rows_ = axis(rects, side, true, row_of);
+    }
     const std::size_t nx = columns_.size() + 1, ny = rows_.size() + 1;
     // Count per cell, then fill in index order.
     internal::Large_vector<std::uint32_t> count(nx * ny + 1, 0);

@@ -96,21 +96,29 @@ class Staircase_tracer_2 {
   // sorts the keys while the other builds the stabbing grid, then each builds two quadrants).
   void build_all(bool parallel = false) const
   {
+    // Each thread builds its quadrants one after another, on the memory the one before freed.
     if (!parallel) {
+      const internal::Block_reuse_scope reuse;
       stabbing();
       base_keys();  // sorted once; every quadrant derives its keys from it
       for (Quadrant_2 q : Quadrant_2::all()) partition(q);
       return;
     }
+    // The key sort comes first and takes both cores (one per axis; the other thread waits for it), then
+    // each thread builds two quadrants, then the stabbing grid (needed by no partition) takes both cores.
     std::thread other([&] {
-      stabbing();
-      partition(Quadrant_2::all()[0]);  // waits for the keys if they are not sorted yet
+      const internal::Block_reuse_scope reuse;
+      partition(Quadrant_2::all()[0]);  // waits for the keys
       partition(Quadrant_2::all()[2]);
     });
-    base_keys();
-    partition(Quadrant_2::all()[1]);
-    partition(Quadrant_2::all()[3]);
+    {
+      const internal::Block_reuse_scope reuse;
+      base_keys(true);
+      partition(Quadrant_2::all()[1]);
+      partition(Quadrant_2::all()[3]);
+    }
     other.join();
+    stabbing(true);
   }
   // The stabbing grid (t = 0 answers in mode closed), built now if it is not yet. Safe from several threads.
   void build_stabbing_grid() const { stabbing(); }
@@ -239,11 +247,12 @@ class Staircase_tracer_2 {
     std::unique_ptr<Stabbing_grid_2<FT>> grid;
     double seconds = 0;
   };
-  const Stabbing_grid_2<FT>& stabbing() const
+  // With `parallel`, its two axes are sorted on two threads.
+  const Stabbing_grid_2<FT>& stabbing(bool parallel = false) const
   {
     if (const Stabbing_grid_2<FT>* built = stabbing_slot_->ready.load(std::memory_order_acquire)) return *built;
     std::call_once(stabbing_slot_->once, [&] {
-      stabbing_slot_->grid = timed(stabbing_slot_->seconds, [&] { return std::make_unique<Stabbing_grid_2<FT>>(*scene_); });
+      stabbing_slot_->grid = timed(stabbing_slot_->seconds, [&] { return std::make_unique<Stabbing_grid_2<FT>>(*scene_, parallel); });
       stabbing_slot_->ready.store(stabbing_slot_->grid.get(), std::memory_order_release);
     });
     return *stabbing_slot_->grid;
@@ -255,10 +264,12 @@ class Staircase_tracer_2 {
     std::unique_ptr<typename Partition::Keys> keys;
     double seconds = 0;
   };
-  const typename Partition::Keys& base_keys() const
+  // With `parallel`, its two axes are sorted on two threads.
+  const typename Partition::Keys& base_keys(bool parallel = false) const
   {
     std::call_once(key_slot_->once, [&] {
-      key_slot_->keys = timed(key_slot_->seconds, [&] { return std::make_unique<typename Partition::Keys>(*scene_, Quadrant_2(false, false)); });
+      key_slot_->keys =
+          timed(key_slot_->seconds, [&] { return std::make_unique<typename Partition::Keys>(*scene_, Quadrant_2(false, false), parallel); });
     });
     return *key_slot_->keys;
   }

@@ -30,6 +30,59 @@
 namespace staircast {
 namespace internal {
 
+// While a Block_reuse_scope is alive on a thread, the large blocks freed on that thread are kept, and a
+// later request of (nearly) the same size there takes one back instead of fresh memory from the system;
+// the scope frees what is left when it ends. Why: the kernel clears every fresh page before handing it out
+// (on the VM of docs/benchmarks.md, 15% of a partition build at n = 10^6), and one thread building several
+// partitions of a scene one after another frees and asks for the same temporary arrays (about 500 MB at
+// n = 10^6) each time.
+class Block_reuse_scope {
+ public:
+  Block_reuse_scope() : previous_(current()) { current() = this; }
+  ~Block_reuse_scope()
+  {
+    for (const Block& b : blocks_) std::free(b.address);
+    current() = previous_;
+  }
+  Block_reuse_scope(const Block_reuse_scope&) = delete;
+  Block_reuse_scope& operator=(const Block_reuse_scope&) = delete;
+
+  static Block_reuse_scope*& current()
+  {
+    thread_local Block_reuse_scope* scope = nullptr;
+    return scope;
+  }
+  // The smallest kept block of at least `bytes` and at most 1/8 more, or null.
+  void* take(std::size_t bytes)
+  {
+    std::size_t best = blocks_.size();
+    for (std::size_t i = 0; i < blocks_.size(); ++i)
+      if (blocks_[i].bytes >= bytes && blocks_[i].bytes - bytes <= bytes / 8 && (best == blocks_.size() || blocks_[i].bytes < blocks_[best].bytes))
+        best = i;
+    if (best == blocks_.size()) return nullptr;
+    void* p = blocks_[best].address;
+    blocks_.erase(blocks_.begin() + static_cast<std::ptrdiff_t>(best));
+    return p;
+  }
+  bool keep(void* p, std::size_t bytes)
+  {
+    try {
+      blocks_.push_back(Block{p, bytes});
+    } catch (...) {
+      return false;  // no room to note it: the caller frees it
+    }
+    return true;
+  }
+
+ private:
+  struct Block {
+    void* address;
+    std::size_t bytes;
+  };
+  std::vector<Block> blocks_;
+  Block_reuse_scope* previous_;
+};
+
 template <class T>
 class Large_array_allocator {
  public:
@@ -47,6 +100,8 @@ class Large_array_allocator {
     if (is_large(n)) {
       if (n > std::numeric_limits<std::size_t>::max() / sizeof(T) - huge_page) throw std::bad_array_new_length();
       const std::size_t bytes = rounded(n);
+      if (Block_reuse_scope* scope = Block_reuse_scope::current())
+        if (void* kept = scope->take(bytes)) return static_cast<T*>(kept);
       void* p = nullptr;
       if (posix_memalign(&p, alignment(), bytes) != 0) throw std::bad_alloc();
       (void)madvise(p, bytes, MADV_HUGEPAGE);  // advice: on failure the pages are ordinary ones
@@ -60,7 +115,8 @@ class Large_array_allocator {
   {
 #if defined(STAIRCAST_HUGE_PAGES)
     if (is_large(n)) {
-      std::free(p);
+      Block_reuse_scope* scope = Block_reuse_scope::current();
+      if (!scope || !scope->keep(p, rounded(n))) std::free(p);
       return;
     }
 #endif
