@@ -27,7 +27,7 @@ using namespace staircast;
 namespace {
 
 struct Measure {
-  double one_quadrant_s = 0, four_quadrants_s = 0, tracer_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0, tracer_bytes_per_rect = 0;
+  double one_quadrant_s = 0, four_quadrants_s = 0, tracer_quadrants_s = 0, tracer_s = 0, bytes_per_rect = 0, graph_bytes_per_rect = 0, tracer_bytes_per_rect = 0;
   // Medians over the timed builds: the phases of one quadrant; what TR1's build_all spent on each part (the
   // two threads' times added up).
   double sweep_s = 0, walk_s = 0, layout_s = 0, division_s = 0;
@@ -78,7 +78,13 @@ Measure measure(const Scene_2<double>& scene0, int reps)
       sink += p.region_count();
     }
   });
-  // What a user of TR1 waits for: stabbing grid, one key sort, four partitions and anchor grids, on 2 threads.
+  // The four quadrant structures as TR1 builds them: one key sort, four partitions and anchor grids, on 2
+  // threads; then with the stabbing grid as well (all that a user of TR1 waits for).
+  m.tracer_quadrants_s = median_seconds(reps, [&] {
+    const Staircase_tracer_2<Ray_shooting_traits_2<K>> tracer(scene);
+    tracer.build_quadrants(true);
+    sink += tracer.partition(Quadrant_2(true, true)).region_count();
+  });
   m.tracer_s = median_seconds(reps, [&] {
     const Staircase_tracer_2<Ray_shooting_traits_2<K>> tracer(scene);
     tracer.build_all(true);
@@ -125,8 +131,8 @@ int main(int argc, char** argv)
             << "growth = time(n) / time(n/10); n log n would give " << std::fixed << std::setprecision(2)
             << 10.0 * std::log(1e4) / std::log(1e3) << " .. " << 10.0 * std::log(1e6) / std::log(1e5) << "\n\n";
   std::cout << std::left << std::setw(10) << "kernel" << std::right << std::setw(9) << "n" << std::setw(13) << "1 quad ms"
-            << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(14)
-            << "TR1 all, 2 thr" << std::setw(12)
+            << std::setw(9) << "growth" << std::setw(13) << "4 quads ms" << std::setw(9) << "growth" << std::setw(16)
+            << "TR1 quads 2 thr" << std::setw(15) << "TR1 all 2 thr" << std::setw(12)
             << "B/rect/q" << std::setw(14) << "+graph B/rect" << std::setw(14) << "TR1 B/rect/q" << '\n';
   std::vector<std::string> phase_rows;
   const auto row = [&](const char* name, auto tag) {
@@ -135,7 +141,7 @@ int main(int argc, char** argv)
     double prev1 = 0, prev4 = 0;
     for (std::size_t n = 1000; n <= max_n; n *= 10) {
       const Scene_2<double> scene = generate_paper_scene(n, 1);
-      const Measure m = measure<K>(scene, n >= 1000000 ? std::max(1, reps / 2) : reps);
+      const Measure m = measure<K>(scene, n >= 1000000 ? std::max(1, (reps / 2) | 1) : reps);  // odd: a true median
       std::ostringstream phases;
       phases << std::left << std::setw(10) << name << std::right << std::setw(9) << n << std::fixed << std::setprecision(1);
       for (double v : {m.sweep_s, m.walk_s, m.layout_s, m.division_s, m.keys_s, m.stabbing_s, m.partitions_s, m.anchors_s})
@@ -146,7 +152,7 @@ int main(int argc, char** argv)
       if (prev1 > 0) std::cout << m.one_quadrant_s / prev1; else std::cout << "-";
       std::cout << std::setw(13) << m.four_quadrants_s * 1e3 << std::setw(9);
       if (prev4 > 0) std::cout << m.four_quadrants_s / prev4; else std::cout << "-";
-      std::cout << std::setw(14) << std::setprecision(2) << m.tracer_s * 1e3 << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect
+      std::cout << std::setw(16) << std::setprecision(2) << m.tracer_quadrants_s * 1e3 << std::setw(15) << m.tracer_s * 1e3 << std::setw(12) << std::setprecision(1) << m.bytes_per_rect << std::setw(14) << m.graph_bytes_per_rect
                 << std::setw(14) << m.tracer_bytes_per_rect << '\n';
       prev1 = m.one_quadrant_s;
       prev4 = m.four_quadrants_s;
@@ -156,16 +162,17 @@ int main(int argc, char** argv)
   row("epeck", Kernel_epeck());
   row("exact", Kernel_exact());
   std::cout << "\nwhere the time goes, ms (medians): one quadrant's build (AL1 sweep, AL2 chain walk, chain layout,\n"
-               "Mf division) and TR1 all's parts, the two threads' times added (key sort, stabbing grid, 4 partitions,\n"
-               "4 anchor grids)\n";
+               "Mf division) and TR1 all's parts: key sort and stabbing grid (wall time, each on both cores), 4 partitions\n"
+               "and 4 anchor grids (the two threads' times added)\n";
   std::cout << std::left << std::setw(10) << "kernel" << std::right << std::setw(9) << "n";
   for (const char* h : {"sweep", "walk", "layout", "division", "keys", "stabbing", "partitions", "anchors"}) std::cout << std::setw(11) << h;
   std::cout << '\n';
   for (const std::string& r : phase_rows) std::cout << r << '\n';
   std::cout << "\nepick has the number type of the double kernel (double): the partition compares input coordinates\n"
                "only, so it is the same build for both. 1 quad / 4 quads: Staircase_partition_2 alone, each quadrant\n"
-               "sorting its own keys; TR1 all: Staircase_tracer_2 construction + build_all(parallel): stabbing grid,\n"
-               "one key sort shared by the quadrants, four partitions with anchor grids, 2 threads. B/rect/q: the traversal structure\n"
+               "sorting its own keys; TR1 quads: Staircase_tracer_2 construction + build_quadrants(parallel): one key\n"
+               "sort shared by the quadrants, four partitions with anchor grids, 2 threads; TR1 all: build_all(parallel),\n"
+               "the same and the stabbing grid (t = 0 answers). B/rect/q: the traversal structure\n"
                "(keys, lower chains, edge records, Mf pieces) per rectangle and quadrant; +graph: the planar graph\n"
                "kept only for validation (Partition_options::keep_graph). TR1 B/rect/q: all that Staircase_tracer_2 keeps\n"
                "(four partitions sharing one sorted key table per axis, anchor grids, stabbing grid) / 4 quadrants.\n";

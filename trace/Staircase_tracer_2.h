@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -92,21 +93,27 @@ class Staircase_tracer_2 {
   const Scene& scene() const { return *scene_; }
   static constexpr const char* name() { return "tr1"; }
 
-  // Builds the stabbing grid and all four quadrant structures now (on two threads when `parallel`: one
-  // sorts the keys while the other builds the stabbing grid, then each builds two quadrants).
+  // Builds all four quadrant structures (the shared key sort, the partitions, their anchor grids) and the
+  // stabbing grid now; with `parallel`, on two threads (build_quadrants, then the grid's two axes at once).
   void build_all(bool parallel = false) const
   {
-    // Each thread builds its quadrants one after another, on the memory the one before freed.
+    build_quadrants(parallel);
+    stabbing(parallel);
+  }
+  // The four quadrant structures alone. With `parallel`: the key sort first, one axis per core (the other
+  // thread waits for it), then each thread builds two quadrants. Each thread builds its quadrants one after
+  // another on the memory the one before freed.
+  void build_quadrants(bool parallel = false) const
+  {
     if (!parallel) {
       const internal::Block_reuse_scope reuse;
-      stabbing();
       base_keys();  // sorted once; every quadrant derives its keys from it
       for (Quadrant_2 q : Quadrant_2::all()) partition(q);
       return;
     }
-    // The key sort comes first and takes both cores (one per axis; the other thread waits for it), then
-    // each thread builds two quadrants, then the stabbing grid (needed by no partition) takes both cores.
-    std::thread other([&] {
+    // A future, not a bare thread: an exception on either thread reaches the caller (the future's
+    // destructor waits for the other thread first).
+    std::future<void> other = std::async(std::launch::async, [&] {
       const internal::Block_reuse_scope reuse;
       partition(Quadrant_2::all()[0]);  // waits for the keys
       partition(Quadrant_2::all()[2]);
@@ -117,8 +124,7 @@ class Staircase_tracer_2 {
       partition(Quadrant_2::all()[1]);
       partition(Quadrant_2::all()[3]);
     }
-    other.join();
-    stabbing(true);
+    other.get();
   }
   // The stabbing grid (t = 0 answers in mode closed), built now if it is not yet. Safe from several threads.
   void build_stabbing_grid() const { stabbing(); }
