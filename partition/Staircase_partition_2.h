@@ -299,10 +299,9 @@ class Staircase_partition_2 {
     Index vertex;  // breakpoint: the position of a vertex of El(below); the first piece: the count
     Index s, t;    // the candidate positions
   };
-  // One vertex of the planar graph while it is built: all the sweep knows of it and all that AL2 and the
-  // Mf division ask of it, in one record. The chains visit vertices in an order far from their ids (a step
-  // east along a line jumps over every vertex created in between), so each separate per-vertex array would
-  // cost a cache miss per step.
+  // One vertex of the planar graph while it is built: its ranks, owners and neighbours from the sweep and
+  // the labels AL2's chains give its edges, in one cache line: a chain step reads and writes it as a unit,
+  // and each separate per-vertex array would be one more cache miss per step.
   struct Build_vertex {
     Rank x, y;
     Index h_owner, v_owner;  // the rectangle or box side whose horizontal / vertical line passes through v
