@@ -131,21 +131,46 @@ class Ray_shooting_traits_2 : public K {
   // (each test then reads only the two coordinates of its point). Same results as Side_of_ray_2.
   struct Prepared_ray {
     const Ray* ray = nullptr;
-    bool doubles = false;  // exact kernels: the ray's numbers are exactly these doubles
+    bool doubles = false;  // the ray's numbers are exactly these doubles (always for FT = double)
     double dx = 0, dy = 0, ox = 0, oy = 0;
+    double static_bound = -1;  // >= 0: every point tested lies in a box, and this bounds the filter's error
   };
   Prepared_ray prepare_ray(const Ray& r) const
   {
     Prepared_ray p;
     p.ray = &r;
-    if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact)
+    if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact) {
       p.doubles = internal::is_exact_double(r.dx, p.dx) && internal::is_exact_double(r.dy, p.dy) &&
                   internal::is_exact_double(r.ox, p.ox) && internal::is_exact_double(r.oy, p.oy);
+    } else {
+      p.doubles = true;
+      p.dx = r.dx;
+      p.dy = r.dy;
+      p.ox = r.ox;
+      p.oy = r.oy;
+    }
+    return p;
+  }
+  // The same for a ray whose side tests all take points of the box [xmin, xmax] x [ymin, ymax] (a tracer's
+  // scene box): a static filter, its error bound computed here once, decides most tests with the
+  // determinant and two comparisons. Same results as prepare_ray(r).
+  Prepared_ray prepare_ray(const Ray& r, const FT& xmin, const FT& xmax, const FT& ymin, const FT& ymax) const
+  {
+    Prepared_ray p = prepare_ray(r);
+    if constexpr (side_evaluation != Side_evaluation::rounded) {
+      double b[4];
+      if (p.doubles && internal::is_exact_double(xmin, b[0]) && internal::is_exact_double(xmax, b[1]) &&
+          internal::is_exact_double(ymin, b[2]) && internal::is_exact_double(ymax, b[3]))
+        p.static_bound = internal::static_side_bound(p.dx, p.dy, p.ox, p.oy, b[0], b[1], b[2], b[3]);
+    }
     return p;
   }
   struct Side_of_prepared_ray_2 {
     CGAL::Sign operator()(const Prepared_ray& p, const FT& vx, const FT& vy) const
     {
+      if constexpr (side_evaluation == Side_evaluation::filtered_double) {
+        if (p.static_bound >= 0) return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, vx, vy);
+      }
       if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
         double x, y;
         if (p.doubles && internal::is_exact_double(vx, x) && internal::is_exact_double(vy, y))
@@ -159,7 +184,10 @@ class Ray_shooting_traits_2 : public K {
     CGAL::Sign operator()(const Prepared_ray& p, const FT& vx, const FT& vy, double hx, double hy) const
     {
       if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact) {
-        if (p.doubles && hx == hx && hy == hy) return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, hx, hy);
+        if (p.doubles && hx == hx && hy == hy) {
+          if (p.static_bound >= 0) return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, hx, hy);
+          return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, hx, hy);
+        }
       }
       return (*this)(p, vx, vy);
     }

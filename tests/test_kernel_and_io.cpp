@@ -78,6 +78,20 @@ TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kern
     REQUIRE(side_epeck(lazy_ray, E(a[4]), E(a[5])) == want);
     const Ray_shooting_traits_2<Kernel_epeck> traits;
     REQUIRE(traits.side_of_prepared_ray_2_object()(traits.prepare_ray(lazy_ray), E(a[4]), E(a[5])) == want);
+    // The static filter: the point in boxes of several sizes around it, from the point itself (where the
+    // static bound is the tightest) to boxes far larger than the distance to the line (the bound is loose
+    // and the semi-static filter decides) and boxes whose bound would overflow (filter switched off).
+    const Ray_shooting_traits_2<Kernel_epick> epick;
+    const Query_ray_2<double> ray(a[2], a[3], a[0], a[1]);
+    for (double grow : {0.0, 1.0, 1e6, 1e300}) {
+      const double gx = grow * (std::fabs(a[4]) + 1), gy = grow * (std::fabs(a[5]) + 1);
+      const double xmin = a[4] - gx, xmax = a[4] + gx, ymin = a[5] - gy, ymax = a[5] + gy;
+      if (!(std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) && std::isfinite(ymax))) continue;
+      INFO("box grown by " << grow);
+      REQUIRE(epick.side_of_prepared_ray_2_object()(epick.prepare_ray(ray, xmin, xmax, ymin, ymax), a[4], a[5]) == want);
+      REQUIRE(traits.side_of_prepared_ray_2_object()(traits.prepare_ray(lazy_ray, E(xmin), E(xmax), E(ymin), E(ymax)), E(a[4]), E(a[5]),
+                                                     a[4], a[5]) == want);
+    }
   }
   CHECK(zeros > 1000);  // the ties really were exercised
 }

@@ -29,7 +29,7 @@ class Brute_force_tracer_2 {
   // Precondition: !ray.has_zero_direction().
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
   {
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
     const internal::Entry<FT> exit = q.box_exit(scene_.box());
     if (!exit.valid()) return Hit::make_miss();  // rectangles lie in the box: none can be met either
     internal::Entry<FT> best;
@@ -48,7 +48,7 @@ class Brute_force_tracer_2 {
   // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
   {
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
     const auto compare_t = traits_.compare_ray_parameter_2_object();
     const auto& rects = scene_.rectangles();
     for (std::size_t i = 0; i < rects.size(); ++i) {

@@ -49,7 +49,7 @@ class Sorted_list_tracer_2 {
 
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
   {
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
     const internal::Entry<FT> exit = q.box_exit(scene_.box());
     if (!exit.valid()) return Hit::make_miss();
     if (mode == Origin_mode::closed) {
@@ -63,7 +63,7 @@ class Sorted_list_tracer_2 {
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
   {
     if (mode == Origin_mode::closed && least_rectangle_containing_origin(ray) != Hit::no_rectangle) return true;
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
     const internal::Entry<FT> best = first_entry(q, internal::Entry<FT>());
     return best.valid() && best.index != Hit::no_rectangle &&
            internal::entry_not_after(q, traits_.compare_ray_parameter_2_object(), best, t_max);

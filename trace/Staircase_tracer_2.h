@@ -164,7 +164,7 @@ class Staircase_tracer_2 {
 
   Hit first_hit(const Ray& ray, Origin_mode mode, Trace_statistics* stats) const
   {
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_->box());
     const internal::Entry<FT> exit = q.box_exit(scene_->box());
     if (const std::optional<Hit> h = answer_without_walk(q, exit, mode)) return *h;
     const internal::Entry<FT> e = trace(q, structure(q.quadrant()), mode, stats);
@@ -175,7 +175,7 @@ class Staircase_tracer_2 {
   // contains the origin, or -1 when the origin is outside the closed box.
   Index locate_origin(const Ray& ray, Trace_statistics* stats = nullptr) const
   {
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_->box());
     if (!q.origin_in(scene_->box())) return -1;
     const Structure& st = structure(q.quadrant());
     if (options_.location == Point_location::anchor_grid) return locate(q, st, stats);
@@ -188,7 +188,7 @@ class Staircase_tracer_2 {
     if (!h.is_hit()) return false;
     if (h.feature() == Hit_feature::inside) return true;
     // Compare t exactly: recompute the crossing parameter's comparison from the line that was hit.
-    const internal::Canonical_query_2<Traits> q(traits_, ray);
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_->box());
     const internal::Entry<FT> e = q.entry(scene_->rectangle(h.rectangle()), h.rectangle());
     return e.valid() && internal::entry_not_after(q, traits_.compare_ray_parameter_2_object(), e, t_max);
   }
@@ -557,7 +557,7 @@ class Staircase_tracer_2 {
     const std::size_t r = r_lo;
     Index k = g.region[r * g.columns.size() + c];
     const Ray east = canonical_east(q.quadrant(), g.columns[c], g.rows[r]);
-    const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant());
+    const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant(), &scene_->box());
     Index lo = first_candidate(p, k), hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
       const Index pos = crossing_position(qe, p, lo, hi);
@@ -566,7 +566,7 @@ class Staircase_tracer_2 {
       if (stats) ++stats->location_regions;
     }
     const Ray south = canonical_south(q.quadrant(), ray.ox, g.rows[r]);
-    const internal::Canonical_query_2<Traits> qs(traits_, south, q.quadrant());
+    const internal::Canonical_query_2<Traits> qs(traits_, south, q.quadrant(), &scene_->box());
     lo = first_candidate(p, k);
     hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
@@ -692,7 +692,7 @@ class Staircase_tracer_2 {
       l.reset();
       while (next < end) {
         const std::size_t i = next++;
-        const internal::Canonical_query_2<Traits> q(traits_, rays[i]);
+        const internal::Canonical_query_2<Traits> q(traits_, rays[i], &scene_->box());
         const internal::Entry<FT> exit = q.box_exit(scene_->box());
         if (const std::optional<Hit> h = answer_without_walk(q, exit, mode)) {
           out[i] = *h;

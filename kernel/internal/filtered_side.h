@@ -11,6 +11,7 @@
 #include <CGAL/number_utils.h>
 #include <CGAL/enum.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -57,6 +58,38 @@ inline CGAL::Sign filtered_side_sign(double dx, double dy, double ox, double oy,
     if (left_zero && right_zero) return CGAL::ZERO;
   }
   return exact_side_sign(dx, dy, ox, oy, vx, vy);
+}
+
+// A static filter for one ray and every point of a box (Shewchuk's static variant of the bound above): the
+// bound on |left| + |right| is taken once from the box, so each test is the determinant and two
+// comparisons. Returns a negative bound when the static argument does not hold (overflow); then every test
+// takes the semi-static filter.
+//
+// Why it holds: for v in the box, |vy - oy| <= Y = max(|ymax - oy|, |ymin - oy|), and the computed
+// fl(vy - oy) <= Y (1 + eps) / (1 - eps) with Y rounded as computed; likewise for x. So the computed
+// |left| + |right| <= (|dx| Y + |dy| X)(1 + 3 eps) + 2 eta (eta: the absolute error of an underflowing
+// product), which (1 + 8 eps) on the rounded sum covers; the semi-static filter's error bound applied to
+// that, plus 4 eta for underflow in the three roundings of the determinant, bounds the error of det.
+inline double static_side_bound(double dx, double dy, double ox, double oy, double xmin, double xmax, double ymin, double ymax)
+{
+  constexpr double eps = std::numeric_limits<double>::epsilon() / 2;
+  constexpr double bound_factor = (3.0 + 16.0 * eps) * eps;
+  constexpr double eta = std::numeric_limits<double>::denorm_min();
+  const double x = std::max(std::fabs(xmax - ox), std::fabs(xmin - ox));
+  const double y = std::max(std::fabs(ymax - oy), std::fabs(ymin - oy));
+  const double sum = (std::fabs(dx) * y + std::fabs(dy) * x) * (1.0 + 8.0 * eps);
+  if (!(sum <= 1e280)) return -1.0;  // overflow possible, or NaN
+  return bound_factor * sum * (1.0 + 4.0 * eps) + 8.0 * eta;
+}
+
+// The side sign of a point of the box given to static_side_bound (bound >= 0).
+inline CGAL::Sign static_filtered_side_sign(double bound, double dx, double dy, double ox, double oy, double vx, double vy)
+{
+  const double det = dx * (vy - oy) - dy * (vx - ox);
+  // One predictable branch (the filter almost always succeeds), then the sign without a branch: the sign
+  // itself follows no pattern (binary searches), and the caller already branches on it once.
+  if (std::fabs(det) > bound) return static_cast<CGAL::Sign>((det > 0) - (det < 0));
+  return filtered_side_sign(dx, dy, ox, oy, vx, vy);
 }
 
 }  // namespace internal

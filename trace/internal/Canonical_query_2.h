@@ -39,14 +39,18 @@ class Canonical_query_2 {
   using Sides = Canonical_sides<FT>;
   using Hit = Ray_hit_2<FT>;
 
-  // The ray must outlive the query (it is kept by reference).
-  Canonical_query_2(const Traits& traits, const Ray& ray) : Canonical_query_2(traits, ray, Quadrant_2::of(ray)) {}
+  // The ray must outlive the query (it is kept by reference). With `box`, every point the query tests must
+  // lie in it (a tracer's scene box: every coordinate tested is a rectangle's or the box's): the side tests
+  // then take the traits' static filter (Prepared_ray::static_bound).
+  Canonical_query_2(const Traits& traits, const Ray& ray, const Rect* box = nullptr) : Canonical_query_2(traits, ray, Quadrant_2::of(ray), box) {}
 
   // With an explicit quadrant, for axis-parallel rays that belong to two quadrants (dx = 0 or dy = 0).
   // Precondition: the direction lies in the closed quadrant.
-  Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant)
-      : ray_(ray), quadrant_(quadrant), prepared_(traits.prepare_ray(ray)), side_(traits.side_of_prepared_ray_2_object()),
-        construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)), moves_y_(!CGAL::is_zero(ray.dy))
+  Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant, const Rect* box = nullptr)
+      : ray_(ray), quadrant_(quadrant),
+        prepared_(box ? traits.prepare_ray(ray, box->xmin, box->xmax, box->ymin, box->ymax) : traits.prepare_ray(ray)),
+        side_(traits.side_of_prepared_ray_2_object()), construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)),
+        moves_y_(!CGAL::is_zero(ray.dy))
   {
   }
 
