@@ -1,8 +1,9 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Ray tracing time on the paper's workload: ns per ray for TR1, TR2, TR3 per kernel for n = 10^2 .. 10^6,
-// the 45 x 45 rays of the paper (canonical quadrant) and a larger random batch (all quadrants). TR1's
-// regions crossed per ray, its ratio to sqrt(n), and the time split into point location and traversal.
+// the 45 x 45 rays of the paper (canonical quadrant) and a larger random batch (all quadrants). TR1 with
+// both narrowings (edge spans, the default; the paper's Mf pieces), its regions crossed per ray, their ratio
+// to sqrt(n), and the time split into point location and traversal.
 // Structures are built before timing; median of repetitions after a warm-up; one thread.
 //
 //   bench_trace [--max-n N] [--reps R] [--kernels double,epick,epeck,exact]
@@ -67,10 +68,15 @@ void run(const char* name, std::size_t n, const Scene_2<double>& scene0, const s
   const auto big = conv(batch, slow_kernel ? 2000 : batch.size());
   const Staircase_tracer_2<Traits> tr1(scene);
   tr1.build_all();
+  Tracer_options paper_steps;  // the paper's step 5: the Mf piece holding the crossing, then its range
+  paper_steps.narrowing = Narrowing::mf_pieces;
+  const Staircase_tracer_2<Traits> tr1_mf(scene, paper_steps);
+  tr1_mf.build_all();
   Trace_statistics stats;
   for (const auto& r : rays) tr1.first_hit(r, Origin_mode::closed, &stats);
   const double regions = double(stats.traversal_regions) / double(rays.size());
   const double t1 = time_tracer(tr1, rays, reps);
+  const double t1_mf = time_tracer(tr1_mf, rays, reps);
   const double loc = median_ns(reps, rays.size(), [&] {
     for (const auto& r : rays) sink += static_cast<std::size_t>(tr1.locate_origin(r));
   });
@@ -85,7 +91,8 @@ void run(const char* name, std::size_t n, const Scene_2<double>& scene0, const s
   const double t2 = time_tracer(Brute_force_tracer_2<Traits>(scene), few, std::max(1, reps / 2));
   const double t3 = time_tracer(Sorted_list_tracer_2<Traits>(scene), few, std::max(1, reps / 2));
   std::cout << std::left << std::setw(8) << name << std::right << std::setw(9) << n << std::fixed << std::setprecision(0)
-            << std::setw(11) << t1 << std::setw(11) << loc << std::setw(11) << (t1 - loc) << std::setw(12) << t1_big << std::setw(12) << t1_lanes
+            << std::setw(11) << t1 << std::setw(11) << t1_mf << std::setw(11) << loc << std::setw(11) << (t1 - loc) << std::setw(12) << t1_big
+            << std::setw(12) << t1_lanes
             << std::setw(13) << t2 << std::setw(12) << t3 << std::setprecision(1) << std::setw(9) << t2 / t1 << std::setw(9)
             << regions << std::setprecision(3) << std::setw(10) << regions / std::sqrt(double(n)) << std::setprecision(2)
             << std::setw(8) << double(stats.candidate_edges) / double(std::max<std::size_t>(1, stats.traversal_regions)) << '\n';
@@ -105,11 +112,13 @@ int main(int argc, char** argv)
   }
   std::cout << "TR1/TR2/TR3 on the paper workload (corners U(0,1)^2, sides U(0,2.5/n)); ns per ray, median of " << reps
             << " passes\n"
-            << "tr1: 45x45 paper rays (x+y-); loc/trav: point location / traversal split; tr1 batch: 20000 random rays, all quadrants, one\n"
-            << "first_hit after another; batch lanes: the same through trace_batch on one thread (interleaved walks from n = 6e4)\n"
+            << "tr1: 45x45 paper rays (x+y-), candidates from the crossed edge's span; tr1 mf: the same rays with the paper's\n"
+            << "step 5 (the Mf piece holding the crossing, then its range); loc/trav: point location / traversal split of tr1;\n"
+            << "tr1 batch: 20000 random rays, all quadrants, one first_hit after another; batch lanes: the same through\n"
+            << "trace_batch on one thread (interleaved walks from n = 6e4); range: mean candidates searched per region (tr1)\n"
             << "tr2, tr3: on a prefix of the paper rays (Theta(n) each); reg/ray: regions TR1 crosses from the origin\n\n";
-  std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(11) << "tr1" << std::setw(11)
-            << "tr1 loc" << std::setw(11) << "tr1 trav" << std::setw(12) << "tr1 batch" << std::setw(12) << "batch lanes" << std::setw(13) << "tr2" << std::setw(12)
+  std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(11) << "tr1" << std::setw(11) << "tr1 mf"
+            << std::setw(11) << "tr1 loc" << std::setw(11) << "tr1 trav" << std::setw(12) << "tr1 batch" << std::setw(12) << "batch lanes" << std::setw(13) << "tr2" << std::setw(12)
             << "tr3" << std::setw(9) << "tr2/tr1" << std::setw(9) << "reg/ray" << std::setw(10) << "/sqrt(n)" << std::setw(8)
             << "range" << '\n';
   for (std::size_t n = 100; n <= max_n; n *= 10) {

@@ -42,6 +42,7 @@ struct Partition_counters {
   std::size_t chains = 0;  // drops that reach the bottom side
   std::size_t m_p = 0, m_e = 0, m_b = 0;  // vertices, edges, bounded regions
   double mean_candidate_range = 0;        // mean of t - s + 1 over all Mf pieces
+  double mean_span_range = 0;             // mean of the span's t - s + 1 over the edges with pieces
 
   std::size_t formula_m_p() const { return 3 * n + n1 - n2 + 4; }
   std::size_t formula_m_e() const { return 4 * n + 2 * n1 - 2 * n2 + 4; }
@@ -60,6 +61,9 @@ struct Partition_timings {
 // build the partition and to validate it, not to trace rays; it is freed after the build unless kept.
 struct Partition_options {
   bool keep_graph = false;  // keep vertices, adjacency, Eu(k), B_e and the above/below records (validation)
+  // Keep the Mf pieces (the paper's step 5). A tracer that narrows by the edge spans alone (each edge's
+  // pieces merged into one candidate range, kept in its position record) does not read them.
+  bool keep_pieces = true;
 };
 
 template <class FT_>
@@ -97,6 +101,7 @@ class Staircase_partition_2 {
     timed(timings_.division, [&] { edge_division(); });
     decltype(upper_entries_)().swap(upper_entries_);
     if (!options.keep_graph) free_graph();
+    if (!options.keep_pieces) free_pieces();
     shrink();
     large_ = capacity_bytes(positions_, pieces_) > (std::size_t(8) << 20);
   }
@@ -145,19 +150,33 @@ class Staircase_partition_2 {
     if constexpr (std::is_floating_point<FT>::value) return position(pos).wall;
     else return position(pos).hwall;
   }
-  // Its Mf pieces (as an upper edge of the region below).
+  // Its span: the candidate positions El(B_e)[first..last] of all its Mf pieces together, i.e. from the
+  // s of its first piece to the t of its last (both bounds are monotone along the edge). A ray entering B_e
+  // through the edge leaves it through one of them (none: no region below). Always present.
+  Index lower_edge_span_first(Index pos) const { return position(pos).span_first; }
+  Index lower_edge_span_last(Index pos) const { return position(pos).span_last; }
+  // Its Mf pieces (as an upper edge of the region below); only with Partition_options::keep_pieces.
   Index lower_edge_piece_begin(Index pos) const { return position(pos).piece_begin; }
   Index lower_edge_piece_end(Index pos) const
   {
     const Index first = position(pos).piece_begin;
     return first + pieces_[static_cast<std::size_t>(first)].vertex;  // the first piece holds the count
   }
+  bool has_pieces() const { return !pieces_.empty(); }
   // Asks for the cache line of the pieces of the edge at pos, ahead of knowing whether that edge is crossed;
   // only in a structure too large for the caches (below, the request is measurably pure overhead: 5% at
   // n = 100).
   void prefetch_pieces(Index pos) const
   {
     if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]);
+  }
+  // Asks for the record that a binary search over the span of the edge at pos reads first, ahead of
+  // knowing whether that edge is crossed (in a structure too large for the caches only).
+  void prefetch_span_probe(Index pos) const
+  {
+    if (!large_) return;
+    const Lower_position& rec = position(pos);
+    if (rec.below != none) internal::prefetch(&position(rec.span_first + (rec.span_last + 1 - rec.span_first) / 2));
   }
   // The same for the records a binary search over the candidate positions lo..hi reads first: its first
   // probes (the whole range when it is short).
@@ -294,6 +313,7 @@ class Staircase_partition_2 {
     Stored_value wall;  // the edge's wall end (owner >= 0)
     Rank x_rank, y_rank, wall_rank;
     Index owner, below, piece_begin;
+    Index span_first, span_last;  // the edge's candidates in El(below)
   };
   struct Piece {
     Index vertex;  // breakpoint: the position of a vertex of El(below); the first piece: the count
@@ -716,6 +736,7 @@ class Staircase_partition_2 {
     rec.x_rank = rec.y_rank = rec.wall_rank = 0;
     rec.owner = rec.below = none;
     rec.piece_begin = 0;
+    rec.span_first = rec.span_last = none;
     return rec;
   }
   Lower_position& position(Index pos) { return positions_[static_cast<std::size_t>(pos)]; }
@@ -726,6 +747,12 @@ class Staircase_partition_2 {
     decltype(vertices_)().swap(vertices_);
     for (auto* v : {&p_vertex_, &upper_, &lower_, &upper_offset_}) std::remove_reference_t<decltype(*v)>().swap(*v);
     has_graph_ = false;
+  }
+
+  void free_pieces()
+  {
+    decltype(pieces_)().swap(pieces_);
+    for (Lower_position& rec : positions_) rec.piece_begin = none;
   }
 
   void shrink()
@@ -757,6 +784,7 @@ class Staircase_partition_2 {
     for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, range_sum);
     pieces_.assign(emitted.begin(), emitted.end());  // exactly sized
     if (pieces_.size() > 1) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size() - 1);
+    if (span_count_ > 0) counters_.mean_span_range = span_sum_ / static_cast<double>(span_count_);
   }
 
   void divide_region(Index k, internal::Large_vector<Piece>& emitted, double& range_sum)
@@ -824,7 +852,13 @@ class Staircase_partition_2 {
       }
       if (pos != none) {
         emitted[first].vertex = pieces;
-        position(pos).piece_begin = static_cast<Index>(first);
+        Lower_position& rec = position(pos);
+        rec.piece_begin = static_cast<Index>(first);
+        // s and t only move forward along the edge: its first piece's s, its last piece's t.
+        rec.span_first = emitted[first].s;
+        rec.span_last = emitted.back().t;
+        span_sum_ += rec.span_last - rec.span_first + 1;
+        ++span_count_;
       }
     }
   }
@@ -857,6 +891,8 @@ class Staircase_partition_2 {
   internal::Large_vector<Vertex_values> vertex_values_;
   internal::Large_vector<Index> region_end_, upper_length_, lower_length_;
   internal::Large_vector<Upper_entry> upper_entries_;
+  double span_sum_ = 0;
+  std::size_t span_count_ = 0;
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
   bool large_ = false;  // the traversal structure exceeds 8 MiB (prefetching pays)

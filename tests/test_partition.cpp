@@ -195,6 +195,11 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
           }
           REQUIRE(part.piece_end(e) > part.piece_begin(e));
           const auto base = part.lower_position_begin(k);  // pieces name positions; the chain's offsets here
+          // The edge's span: from its first piece's s (checked below against the definition) to its last
+          // piece's t, and it holds every piece's range.
+          const auto pos_e = part.position_of_edge(e);
+          REQUIRE(part.lower_edge_span_first(pos_e) == part.piece_s(part.piece_begin(e)));
+          REQUIRE(part.lower_edge_span_last(pos_e) == part.piece_t(part.piece_end(e) - 1));
           for (auto p = part.piece_begin(e); p < part.piece_end(e); ++p) {
             REQUIRE(0 <= part.piece_s(p) - base);
             REQUIRE(part.piece_s(p) <= part.piece_t(p));
@@ -216,6 +221,8 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
               if (part.vertex_y(w[j]) < qy) t = j;
             REQUIRE(part.piece_s(p) - base == s);
             REQUIRE(part.piece_t(p) - base == t);
+            REQUIRE(part.lower_edge_span_first(pos_e) <= part.piece_s(p));
+            REQUIRE(part.piece_t(p) <= part.lower_edge_span_last(pos_e));
           }
         }
       }

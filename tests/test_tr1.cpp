@@ -80,17 +80,20 @@ void compare_on_scene(const Scene_2<double>& scene0, const std::vector<Query_ray
   using Traits = Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
   const Scene_2<FT> scene = convert_scene<FT>(scene0);
-  const Staircase_tracer_2<Traits> tr1(scene);
+  Tracer_options paper_steps;
+  paper_steps.narrowing = Narrowing::mf_pieces;
+  const Staircase_tracer_2<Traits> by_span(scene), by_pieces(scene, paper_steps);
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < rays0.size(); ++i) {
     const Query_ray_2<FT> ray(FT(rays0[i].ox), FT(rays0[i].oy), FT(rays0[i].dx), FT(rays0[i].dy));
-    for (int m = 0; m < 2; ++m) {
-      const auto h = tr1.first_hit(ray, m ? Origin_mode::exclude_origin : Origin_mode::closed);
-      const auto& want = m ? oracle_excl[i] : oracle_closed[i];
+    for (int m = 0; m < 4; ++m) {
+      const auto& tr1 = m < 2 ? by_span : by_pieces;
+      const auto h = tr1.first_hit(ray, m % 2 ? Origin_mode::exclude_origin : Origin_mode::closed);
+      const auto& want = m % 2 ? oracle_excl[i] : oracle_closed[i];
       if (h.kind() != want.kind() || h.feature() != want.feature() || (h.is_hit() && h.rectangle() != want.rectangle())) {
         if (++mismatches <= 5)
           FAIL_CHECK(Kernel_name<K>::value << " ray " << i << " (" << rays0[i].ox << "," << rays0[i].oy << ") d (" << rays0[i].dx
-                                           << "," << rays0[i].dy << ") mode " << m << ": tr1 " << to_string(h.feature())
+                                           << "," << rays0[i].dy << ") mode " << m % 2 << (m < 2 ? " span" : " pieces") << ": tr1 " << to_string(h.feature())
                                            << " " << (h.is_hit() ? (long long)h.rectangle() : -1LL) << ", tr2 "
                                            << to_string(want.feature()) << " " << (want.is_hit() ? (long long)want.rectangle() : -1LL));
       }
@@ -158,33 +161,37 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks equal the exact orac
   using Oracle = Brute_force_tracer_2<Ray_shooting_traits_2<Kernel_epick>>;  // exact decisions on double input
   std::vector<Scene_2<double>> scenes = {generate_grid_scene(400, 30, 8), generate_grid_scene(150, 12, 9), generate_paper_scene(500, 3)};
   scenes.push_back(read_scene<double>((real_scene_dir_path() / "gcd_nangate45_routed_metal2.csv").string()));
-  Tracer_options interleaved;
-  interleaved.interleave_from = 0;
   std::size_t total = 0;
-  for (const Scene_2<double>& scene0 : scenes) {
-    const auto rays0 = stress_rays(scene0, 120, 23);
-    const Scene_2<FT> scene = convert_scene<FT>(scene0);
-    std::vector<Query_ray_2<FT>> rays;
-    for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
-    const Oracle tr2(scene0);
-    const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved);
-    for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
-      const auto batch = lanes.trace_batch(rays, mode, 2);
-      REQUIRE(batch.size() == rays.size());
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        const auto want = tr2.first_hit(rays0[i], mode);
-        const auto single = one.first_hit(rays[i], mode);
-        INFO("ray " << i << " mode " << (mode == Origin_mode::closed ? "closed" : "exclude-origin"));
-        REQUIRE(batch[i].kind() == want.kind());
-        REQUIRE(batch[i].feature() == want.feature());
-        if (batch[i].is_hit()) REQUIRE(batch[i].rectangle() == want.rectangle());
-        REQUIRE(batch[i].same_answer(single));
-        if (!batch[i].is_miss()) REQUIRE(batch[i].t() == single.t());
+  for (Narrowing narrowing : {Narrowing::edge_span, Narrowing::mf_pieces}) {
+    for (const Scene_2<double>& scene0 : scenes) {
+      Tracer_options interleaved;
+      interleaved.interleave_from = 0;
+      interleaved.narrowing = narrowing;
+      const auto rays0 = stress_rays(scene0, 120, 23);
+      const Scene_2<FT> scene = convert_scene<FT>(scene0);
+      std::vector<Query_ray_2<FT>> rays;
+      for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+      const Oracle tr2(scene0);
+      const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved);
+      for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+        const auto batch = lanes.trace_batch(rays, mode, 2);
+        REQUIRE(batch.size() == rays.size());
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+          const auto want = tr2.first_hit(rays0[i], mode);
+          const auto single = one.first_hit(rays[i], mode);
+          INFO("ray " << i << " mode " << (mode == Origin_mode::closed ? "closed" : "exclude-origin")
+                      << (narrowing == Narrowing::edge_span ? " span" : " pieces"));
+          REQUIRE(batch[i].kind() == want.kind());
+          REQUIRE(batch[i].feature() == want.feature());
+          if (batch[i].is_hit()) REQUIRE(batch[i].rectangle() == want.rectangle());
+          REQUIRE(batch[i].same_answer(single));
+          if (!batch[i].is_miss()) REQUIRE(batch[i].t() == single.t());
+        }
+        total += rays.size();
       }
-      total += rays.size();
     }
   }
-  CHECK(total > 2000);
+  CHECK(total > 4000);
 }
 
 // Coordinates that are not doubles (thirds) take the comparison sorts of the keys and of the stabbing grid

@@ -263,9 +263,15 @@ TEMPLATE_LIST_TEST_CASE("TR1 and TR3 equal TR2 on thousands of generated scenes"
     const Brute_force_tracer_2<Traits> tr2(scene);
     const Sorted_list_tracer_2<Traits> tr3(scene);
     const Staircase_tracer_2<Traits> tr1(scene);
+    Tracer_options paper_steps;
+    paper_steps.narrowing = Narrowing::mf_pieces;  // the paper's step 5 (Mf pieces) instead of the edge spans
+    const Staircase_tracer_2<Traits> tr1_pieces(scene, paper_steps);
     for (const auto& ray : convert_rays<FT>(r0))
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode), c = tr1.first_hit(ray, mode);
+        const auto d = tr1_pieces.first_hit(ray, mode);
+        if (!a.same_answer(d)) FAIL_CHECK("TR1 (Mf pieces) differs from TR2: " << to_string(a.feature()) << " vs " << to_string(d.feature()));
+        else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == d.t());
         ++compared;
         if (!a.same_answer(b)) FAIL_CHECK("TR3 differs from TR2: " << to_string(a.feature()) << " vs " << to_string(b.feature()));
         else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == b.t());

@@ -1,15 +1,17 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // TR1 (ALGORITHM.md sections 8, 12, 13): the paper's tracer on the staircase partition. Per region the ray
-// crosses, one binary search of the lower chain El(k) (restricted to the candidate range [s, t] found in the
-// Mf pieces of the edge it entered by), one wall test against the edge's owner, and on to the region below.
+// crosses, one binary search of the lower chain El(k), restricted to candidates [s, t] that the edge it
+// entered by gives (its span, the union of its Mf pieces' ranges, by default; or, as in the paper, the range
+// of the Mf piece holding the crossing), one wall test against the edge's owner, and on to the region below.
 // Decisions are signs of Side_of_ray_2 at partition vertices, extended by the symbolic rule of the keys;
 // t and the hit point are constructed once, from the real coordinates of the line crossed.
 //
-// Point location (docs/tr1.md): a grid of anchor points per quadrant, each with its region, precomputed by
-// one horizontal walk per row; a query walks from the anchor up-left of the origin horizontally, then
-// vertically, to the origin: axis-parallel walks, so exact in every kernel. Or, as the paper's prototype did,
-// along the ray's own line from where it enters the box. The t = 0 answer comes from a Stabbing_grid_2.
+// Point location (docs/tr1.md): a grid of anchor points per quadrant, each with the edge whose region below
+// holds it, precomputed from one pass over the lower chains; a query walks from the anchor up-left of the
+// origin horizontally, then vertically, to the origin: axis-parallel walks, so exact in every kernel. Or, as
+// the paper's prototype did, along the ray's own line from where it enters the box. The t = 0 answer comes
+// from a Stabbing_grid_2.
 // The four quadrant structures are built on first use (thread-safe), or all at once with build_all().
 #ifndef STAIRCAST_TRACE_STAIRCASE_TRACER_2_H
 #define STAIRCAST_TRACE_STAIRCASE_TRACER_2_H
@@ -47,6 +49,16 @@ enum class Point_location : std::uint8_t {
   line_walk     // walk the ray's line from the box boundary (no extra structure; O(sqrt n) regions)
 };
 
+// How a step finds the candidate edges of the next region (docs/tr1.md). The ray's line crosses a lower
+// chain once, so any run of the chain holding the crossing will do for the binary search; the two differ in
+// the memory they read.
+enum class Narrowing : std::uint8_t {
+  edge_span,  // default: the span of the edge crossed, El(B_e)[s..t] over all its Mf pieces together, read
+              // from the edge's own record (one search over about 8.6 candidates on the paper workload)
+  mf_pieces   // the paper's step 5: binary search of the edge's Mf pieces for the one holding the crossing,
+              // then El(B_e)[Ms..Mt] (about 6.6 candidates); one more dependent memory read per region
+};
+
 // Wall-clock seconds spent building (for benchmarks and reports); zero for what was not built.
 struct Build_statistics {
   double stabbing = 0;           // the stabbing grid for the t = 0 answers (first closed-mode query)
@@ -60,10 +72,11 @@ struct Tracer_options {
   // Anchors per axis and quadrant = anchor_density * sqrt(n) (at least 1).
   double anchor_density = 1.0;
   // trace_batch interleaves the walks of several rays (trace_lanes) from this many rectangles on: once a
-  // quadrant's structure (about 140 bytes per rectangle) outgrows the caches, each region costs a memory
+  // quadrant's structure (about 130 bytes per rectangle) outgrows the caches, each region costs a memory
   // round trip that other rays' walks can overlap; below, the interleaving is pure overhead. Measured on
   // the paper workload (docs/benchmarks.md): 0.7x at 10^3 and 10^4, 1.2x at 10^5, 1.8x at 10^6.
   std::size_t interleave_from = 60000;
+  Narrowing narrowing = Narrowing::edge_span;
 };
 
 template <class Traits_>
@@ -221,20 +234,23 @@ class Staircase_tracer_2 {
   }
 
  private:
-  // Anchors of one quadrant: canonical columns (ascending) and rows (ascending), the region of each.
+  // Anchors of one quadrant: canonical columns (ascending) and rows (ascending), and per anchor the El
+  // position of its west edge: the last vertical edge spanning its row west of it, whose B_e holds the
+  // anchor (none: the anchor lies in region 0, whose upper chain is the box's west side).
   struct Anchor_grid {
     std::vector<FT> columns, rows;
     std::vector<double> column_hints, row_hints;  // exact kernels: the anchors as doubles (Keys::hint_of)
-    std::vector<Index> region;  // rows.size() x columns.size(), row-major
+    std::vector<Index> west_edge;  // rows.size() x columns.size(), row-major
     std::size_t bytes() const
     {
       return (columns.capacity() + rows.capacity()) * sizeof(FT) + (column_hints.capacity() + row_hints.capacity()) * sizeof(double) +
-             region.capacity() * sizeof(Index);
+             west_edge.capacity() * sizeof(Index);
     }
   };
   struct Structure {
     Partition partition;
     Anchor_grid anchors;
+    Narrowing narrowing;
   };
   // Each slot: built once (std::call_once); `ready` publishes the result, so that a query after the build
   // pays one acquire load instead of a call into call_once.
@@ -286,7 +302,10 @@ class Staircase_tracer_2 {
     if (const Structure* built = slot.ready.load(std::memory_order_acquire)) return *built;
     std::call_once(slot.once, [&] {
       const auto& keys = base_keys();
-      auto st = timed(slot.partition_seconds, [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q), Anchor_grid()}); });
+      Partition_options build;
+      build.keep_pieces = options_.narrowing == Narrowing::mf_pieces;
+      auto st = timed(slot.partition_seconds,
+                      [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q, build), Anchor_grid(), options_.narrowing}); });
       if (options_.location == Point_location::anchor_grid)
         timed(slot.location_seconds, [&] { build_anchors(*st, q); return 0; });
       slot.partition = &st->partition;
@@ -336,10 +355,19 @@ class Staircase_tracer_2 {
 
   // The El(k) edge, among the candidate positions lo..hi, that the ray's line crosses: side < 0 at w_lo and
   // > 0 at w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
-  static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index lo, Index hi)
+  static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Structure& st, Index lo, Index hi)
   {
-    // The crossed edge's pieces are the next read; their address is in the records the search reads, so
-    // the pieces of every probe are requested on the way (the crossed edge is a probe or the first).
+    const Partition& p = st.partition;
+    // What the next step reads first (the first probe of the search over the crossed edge's span, or its
+    // pieces) has its address in the records this search reads, so it is requested for every probe on the
+    // way: the crossed edge is a probe or the first candidate. Measured at n = 10^6: 10% (span).
+    if (st.narrowing == Narrowing::edge_span) {
+      p.prefetch_span_probe(lo);
+      return last_below(lo, hi + 1, [&](Index mid) {
+        p.prefetch_span_probe(mid);
+        return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE;
+      });
+    }
     p.prefetch_pieces(lo);
     return last_below(lo, hi + 1, [&](Index mid) {
       p.prefetch_pieces(mid);
@@ -360,13 +388,19 @@ class Staircase_tracer_2 {
     return a;
   }
 
-  // Through the El edge at pos into the region below it; the candidate range there from the Mf piece that
-  // holds the crossing (the last piece whose breakpoint lies before the crossing).
-  static void enter_below(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index& k, Index& lo,
-                          Index& hi)
+  // Through the El edge at pos into the region below it; the candidate range there: the edge's span, or
+  // (mf_pieces) the range of the Mf piece that holds the crossing (the last piece whose breakpoint lies
+  // before the crossing).
+  static void enter_below(const internal::Canonical_query_2<Traits>& q, const Structure& st, Index pos, Index& k, Index& lo, Index& hi)
   {
-    const bool vertical = p.lower_edge_is_vertical(pos);
+    const Partition& p = st.partition;
     k = p.lower_edge_below(pos);
+    if (st.narrowing == Narrowing::edge_span) {
+      lo = p.lower_edge_span_first(pos);
+      hi = p.lower_edge_span_last(pos);
+      return;
+    }
+    const bool vertical = p.lower_edge_is_vertical(pos);
     const Index pa = last_below(p.lower_edge_piece_begin(pos), p.lower_edge_piece_end(pos), [&](Index mid) {
       const Index at = p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
       const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at),
@@ -436,8 +470,7 @@ class Staircase_tracer_2 {
   // ---- point location by anchors ----
 
   // Columns at evenly spaced x ranks (the first is the box's near side), rows at evenly spaced y ranks (the
-  // last is the box's near side, the top); every anchor's region from one eastward walk per row. O(G^2 +
-  // G * regions crossed by a row).
+  // last is the box's near side, the top); every anchor's west edge from one pass over the lower chains.
   void build_anchors(Structure& st, Quadrant_2 quadrant) const
   {
     const Partition& p = st.partition;
@@ -462,12 +495,12 @@ class Staircase_tracer_2 {
     // The eastward line through a row crosses exactly the vertical edges that span it (symbolically it
     // meets no vertex), each from the region west of it into the one east of it (B_e); every vertical edge
     // but the box's left side is in one lower chain. So the anchor (c, r) lies in B_e of the last vertical
-    // edge spanning row r west of column c, or in region 0 (its upper chain is the box's west side) when
-    // there is none. One pass over the lower chains notes, per row and per first column east of each
-    // spanning edge, the easternmost such edge; one pass per row carries it eastwards. Memory is read in
+    // edge spanning row r west of column c (its west edge), or in region 0 (its upper chain is the box's
+    // west side) when there is none. One pass over the lower chains notes, per row and per first column
+    // east of each spanning edge, the easternmost such edge; one pass per row carries it eastwards. Memory is read in
     // order, where walking each row region by region waits for memory at every region (measured: 2.1x
     // slower at n = 10^6). O(m_e log G + G * regions crossed by a row + G^2).
-    g.region.assign(rows * columns, 0);
+    g.west_edge.assign(rows * columns, Partition::none);
     std::vector<Rank> west_x(rows * columns, -1);  // per anchor: x rank of the easternmost edge noted there
     for (Index k = 0; k < static_cast<Index>(p.region_count()); ++k) {
       const Index end = p.lower_position_end(k) - 1;  // the chain's end vertex has no edge
@@ -480,22 +513,21 @@ class Staircase_tracer_2 {
         if (r0 == rows || row_cut[r0] > y1) continue;
         const std::size_t c0 = count_at_most(column_cut, x);
         if (c0 == columns) continue;  // east of every column
-        const Index below = p.lower_edge_below(pos);
         for (std::size_t r = r0; r < rows && row_cut[r] <= y1; ++r) {
           const std::size_t cell = r * columns + c0;
           if (x > west_x[cell]) {
             west_x[cell] = x;
-            g.region[cell] = below;
+            g.west_edge[cell] = pos;
           }
         }
       }
     }
     for (std::size_t r = 0; r < rows; ++r) {
-      Index current = 0;
+      Index current = Partition::none;
       for (std::size_t c = 0; c < columns; ++c) {
         const std::size_t cell = r * columns + c;
-        if (west_x[cell] >= 0) current = g.region[cell];
-        g.region[cell] = current;
+        if (west_x[cell] >= 0) current = g.west_edge[cell];
+        g.west_edge[cell] = current;
       }
     }
   }
@@ -533,6 +565,13 @@ class Staircase_tracer_2 {
 
   // The region containing the origin (inside the closed box): from the anchor up-left of it, east along the
   // anchor's row to the origin's x, then south to the origin.
+  // Neither walk searches a whole chain. The anchor lies east of its west edge e, at a height e spans: the
+  // eastward ray from it leaves B_e at a point X with X.x > e.x and X.y = the height of the crossing Q of
+  // e with the row, so X lies in El(B_e)[s(Q)..t(Q)] (ALGORITHM.md section 7), which is within e's span
+  // and is the range enter_below gives for the row's line in either narrowing. Each later region of the
+  // east walk is entered through such an edge the same way. The southward ray from (o.x, row), o.x after
+  // the last edge the east walk passed, leaves the final region at X with X.x = o.x > Q.x and X.y <= Q.y:
+  // in the same range again, so the south walk starts with the east walk's last candidates.
   Index locate(const internal::Canonical_query_2<Traits>& q, const Structure& st, Trace_statistics* stats) const
   {
     const Partition& p = st.partition;
@@ -555,24 +594,22 @@ class Staircase_tracer_2 {
       else r_hi = mid;
     }
     const std::size_t r = r_lo;
-    Index k = g.region[r * g.columns.size() + c];
     const Ray east = canonical_east(q.quadrant(), g.columns[c], g.rows[r]);
     const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant(), &scene_->box());
-    Index lo = first_candidate(p, k), hi = last_candidate(p, k);
+    Index k = 0, lo = first_candidate(p, 0), hi = last_candidate(p, 0);  // region 0: no west edge
+    if (const Index west = g.west_edge[r * g.columns.size() + c]; west != Partition::none) enter_below(qe, st, west, k, lo, hi);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
-      const Index pos = crossing_position(qe, p, lo, hi);
+      const Index pos = crossing_position(qe, st, lo, hi);
       if (origin_before_x_rank(q, p.keys(), p.lower_x(pos)) || p.lower_edge_owner(pos) < 0) break;
-      enter_below(qe, p, pos, k, lo, hi);
+      enter_below(qe, st, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
     const Ray south = canonical_south(q.quadrant(), ray.ox, g.rows[r]);
     const internal::Canonical_query_2<Traits> qs(traits_, south, q.quadrant(), &scene_->box());
-    lo = first_candidate(p, k);
-    hi = last_candidate(p, k);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
-      const Index pos = crossing_position(qs, p, lo, hi);
+      const Index pos = crossing_position(qs, st, lo, hi);
       if (!origin_before_y_rank(q, p.keys(), p.lower_y(pos)) || p.lower_edge_owner(pos) < 0) break;
-      enter_below(qs, p, pos, k, lo, hi);
+      enter_below(qs, st, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
     return k;
@@ -633,7 +670,7 @@ class Staircase_tracer_2 {
       e = internal::Entry<FT>();
       return true;
     }
-    const Index pos = crossing_position(q, p, w.lo, w.hi);
+    const Index pos = crossing_position(q, st, w.lo, w.hi);
     if (stats) {
       (w.started ? stats->traversal_regions : stats->location_regions) += 1;
       if (w.started) stats->candidate_edges += static_cast<std::size_t>(w.hi - w.lo + 1);
@@ -654,7 +691,7 @@ class Staircase_tracer_2 {
   }
   void walk_enter(const internal::Canonical_query_2<Traits>& q, const Structure& st, Walk& w) const
   {
-    enter_below(q, st.partition, w.pos, w.k, w.lo, w.hi);
+    enter_below(q, st, w.pos, w.k, w.lo, w.hi);
   }
   internal::Entry<FT> trace(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode,
                             Trace_statistics* stats) const
@@ -665,10 +702,10 @@ class Staircase_tracer_2 {
     return e;
   }
 
-  // first_hit for rays[begin, end) into out, the walks of `lanes` rays interleaved half-step by half-step:
-  // each half-step reads memory at a random place (the candidates' records, the crossed edge's pieces),
-  // which the half-step before it, `lanes` half-steps earlier, has asked for; walks of different rays are
-  // independent. The answers are those of first_hit: the same steps in another order.
+  // first_hit for rays[begin, end) into out, the walks of `lanes` rays interleaved step by step: each step
+  // reads memory at a random place (the candidates' records; with mf_pieces, in a half-step of its own, the
+  // crossed edge's pieces), which the same lane's step before, `lanes` steps earlier, has asked for; walks
+  // of different rays are independent. The answers are those of first_hit: the same steps in another order.
   void trace_lanes(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
   {
     struct Lane {
@@ -718,8 +755,13 @@ class Staircase_tracer_2 {
         }
         internal::Entry<FT> e;
         if (!walk_cross(l->q, *l->st, mode, nullptr, l->w, e)) {
-          p.prefetch_pieces(l->w.pos);
-          l->entering = true;
+          if (l->st->narrowing == Narrowing::edge_span) {  // the crossed record holds the next range: on at once
+            walk_enter(l->q, *l->st, l->w);
+            p.prefetch_positions(l->w.lo, l->w.hi);
+          } else {
+            p.prefetch_pieces(l->w.pos);
+            l->entering = true;
+          }
           continue;
         }
         out[l->i] = l->q.make_hit(e.valid() ? e : l->exit);

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Differential fuzz target (libFuzzer): bytes -> a small scene and a ray, built from a table of numbers full
-// of ties (0, 1, 0.1, 0.3, 1/3 rounded, subnormals, huge values); aborts when TR1 under epick or epeck gives
+// of ties (0, 1, 0.1, 0.3, 1/3 rounded, subnormals, huge values); aborts when TR1 under epick or epeck (epick also with the paper's Mf-piece steps) gives
 // another answer (kind, rectangle, feature) than TR2 under the exact kernel, in either mode, or when TR1
 // under double returns a point outside the box, a NaN or a negative t.
 //   clang++-14 -fsanitize=fuzzer,address,undefined ... ; ./fuzz_tr1 -max_total_time=60 tests/fuzz/corpus
@@ -64,18 +64,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using Exact = Ray_shooting_traits_2<Kernel_exact>;
   const Brute_force_tracer_2<Exact> oracle(convert_scene<Kernel_exact::FT>(scene));
   const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_epick>> epick(scene);
+  Tracer_options paper_steps;
+  paper_steps.narrowing = Narrowing::mf_pieces;
+  const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_epick>> epick_pieces(scene, paper_steps);
   const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_epeck>> epeck(convert_scene<Kernel_epeck::FT>(scene));
   const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_double>> plain(scene);
   for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
     const auto want = oracle.first_hit(convert<Kernel_exact>(ray), mode);
     const auto a = epick.first_hit(ray, mode);
     const auto b = epeck.first_hit(convert<Kernel_epeck>(ray), mode);
+    const auto c = epick_pieces.first_hit(ray, mode);
     const auto same = [&](const auto& h) {
       return h.kind() == want.kind() && h.feature() == want.feature() && (!h.is_hit() || h.rectangle() == want.rectangle());
     };
-    if (!same(a) || !same(b)) {
-      std::fprintf(stderr, "TR1 differs from the exact TR2 (mode %d): epick %s, epeck %s, oracle %s\n", int(mode),
-                   to_string(a.feature()), to_string(b.feature()), to_string(want.feature()));
+    if (!same(a) || !same(b) || !same(c)) {
+      std::fprintf(stderr, "TR1 differs from the exact TR2 (mode %d): epick %s, epeck %s, epick by Mf pieces %s, oracle %s\n", int(mode),
+                   to_string(a.feature()), to_string(b.feature()), to_string(c.feature()), to_string(want.feature()));
       print_input(rects, ray);
       std::abort();
     }
