@@ -170,14 +170,6 @@ class Staircase_partition_2 {
   {
     if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]);
   }
-  // Asks for the record that a binary search over the span of the edge at pos reads first, ahead of
-  // knowing whether that edge is crossed (in a structure too large for the caches only).
-  void prefetch_span_probe(Index pos) const
-  {
-    if (!large_) return;
-    const Lower_position& rec = position(pos);
-    if (rec.below != none) internal::prefetch(&position(rec.span_first + (rec.span_last + 1 - rec.span_first) / 2));
-  }
   // The same for the records a binary search over the candidate positions lo..hi reads first: its first
   // probes (the whole range when it is short).
   void prefetch_positions(Index lo, Index hi) const

@@ -358,20 +358,17 @@ class Staircase_tracer_2 {
   static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Structure& st, Index lo, Index hi)
   {
     const Partition& p = st.partition;
-    // What the next step reads first (the first probe of the search over the crossed edge's span, or its
-    // pieces) has its address in the records this search reads, so it is requested for every probe on the
-    // way: the crossed edge is a probe or the first candidate. Measured at n = 10^6: 10% (span).
-    if (st.narrowing == Narrowing::edge_span) {
-      p.prefetch_span_probe(lo);
-      return last_below(lo, hi + 1, [&](Index mid) {
-        p.prefetch_span_probe(mid);
-        return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE;
-      });
-    }
+    const auto below = [&](Index mid) { return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE; };
+    // Asking, for every probe, for the record the next search probes first gained nothing (same-process
+    // A/B at n = 10^5 and 10^6, 0.96-1.05): with spans the search goes straight on.
+    if (st.narrowing == Narrowing::edge_span) return last_below(lo, hi + 1, below);
+    // With pieces, the crossed edge's pieces are the next read; their address is in the records the
+    // search reads, so the pieces of every probe are requested on the way (the crossed edge is a probe or
+    // the first).
     p.prefetch_pieces(lo);
     return last_below(lo, hi + 1, [&](Index mid) {
       p.prefetch_pieces(mid);
-      return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE;
+      return below(mid);
     });
   }
   // The last i in [first, end) with below(i), given below(first) and a monotone below: the binary search

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Same-process A/B of TR1's time per ray between two revisions (or a revision and the working tree):
+# both versions' headers compiled into one binary under two namespace names, their passes alternated.
+#   bench/ab/ab_trace.sh REV_A REV_B [PASSES] [N...]     (REV: a git revision, or "." for the working tree)
+#   bench/ab/ab_trace.sh 284038c . 15 1000 100000 1000000
+# Run each order once (A/B, then B/A): the first of the pair can gain or lose a few percent.
+set -euo pipefail
+repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
+rev_a=$1 rev_b=$2
+passes=${3:-15}
+shift $(( $# < 3 ? $# : 3 ))
+sizes=("$@")
+[ ${#sizes[@]} -gt 0 ] || sizes=(100 1000 10000 100000 1000000)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+headers() {  # $1 revision, $2 destination: the header tree staircast/... of that revision
+  mkdir -p "$2/staircast"
+  if [ "$1" = "." ]; then
+    for d in kernel partition trace validate; do cp -r "$repo/$d" "$2/staircast/"; done
+  else
+    git -C "$repo" archive "$1" kernel partition trace validate | tar -x -C "$2/staircast"
+  fi
+}
+headers "$rev_a" "$work/a"
+headers "$rev_b" "$work/b"
+flags=(-O3 -DNDEBUG -std=c++17)
+g++ "${flags[@]}" -I "$work/a" -Dstaircast=staircast_ab_a -DAB_VARIANT=ab_variant_a -c "$repo/bench/ab/ab_variant.cpp" -o "$work/a.o" &
+g++ "${flags[@]}" -I "$work/b" -Dstaircast=staircast_ab_b -DAB_VARIANT=ab_variant_b -c "$repo/bench/ab/ab_variant.cpp" -o "$work/b.o" &
+wait
+g++ "${flags[@]}" "$repo/bench/ab/ab_main.cpp" "$work/a.o" "$work/b.o" -o "$work/ab_trace" -lgmp -lmpfr -pthread
+echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, 45 x 45 paper rays)"
+"$work/ab_trace" "$passes" "${sizes[@]}"

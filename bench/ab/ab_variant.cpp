@@ -1,0 +1,50 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One side of a same-process A/B of TR1 (bench/ab/ab_trace.sh): compiled twice, against the headers of two
+// revisions, with -Dstaircast=<a namespace of its own> and -DAB_VARIANT=<the entry point's name>, so that
+// both versions live in one process and their passes can alternate (the machine's speed drifts by 15-25%
+// within minutes: only ratios from one process mean anything).
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/validate/generators.h>
+
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace {
+
+using Tracer = staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<staircast::Kernel_epick>>;
+
+struct State {
+  std::size_t n = 0;
+  std::unique_ptr<Tracer> tracer;
+  std::vector<staircast::Query_ray_2<double>> rays;
+  std::size_t hits = 0;
+};
+State state;
+
+}  // namespace
+
+// One pass of the paper's 45 x 45 rays on the paper scene of n rectangles (built on the first call for n,
+// with a warm-up pass): ns per ray. `hits` counts the rays that hit, so that both sides can be compared.
+double AB_VARIANT(std::size_t n, std::size_t* hits)
+{
+  if (state.n != n) {
+    state.tracer.reset();
+    const auto scene = staircast::generate_paper_scene(n, 1);
+    state.rays = staircast::generate_paper_rays(scene.box(), 45, 2, staircast::Ray_quadrants::canonical);
+    state.tracer = std::make_unique<Tracer>(scene);
+    state.tracer->build_all(true);
+    state.n = n;
+    for (const auto& r : state.rays) state.tracer->first_hit(r);
+  }
+  std::size_t count = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& r : state.rays) count += state.tracer->first_hit(r).is_hit();
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  *hits = count;
+  return ns / static_cast<double>(state.rays.size());
+}
