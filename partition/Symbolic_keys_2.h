@@ -9,6 +9,7 @@
 #define STAIRCAST_PARTITION_SYMBOLIC_KEYS_2_H
 
 #include <staircast/kernel/Quadrant_2.h>
+#include <staircast/partition/internal/Both_axes.h>
 #include <staircast/partition/internal/Large_array.h>
 #include <staircast/partition/internal/Radix_sort.h>
 #include <staircast/trace/Scene_2.h>
@@ -16,9 +17,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <future>
 #include <limits>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 namespace staircast {
@@ -45,14 +46,8 @@ class Symbolic_keys_2 {
   Symbolic_keys_2(const Scene_2<FT>& scene, Quadrant_2 quadrant, bool parallel = false)
       : quadrant_(quadrant), last_(static_cast<Rank>(2 * scene.size() + 1))
   {
-    if (parallel) {
-      std::future<std::shared_ptr<const Axis_table>> y = std::async(std::launch::async, [&] { return sorted_axis(scene, true); });
-      x_ = sorted_axis(scene, false);
-      y_ = y.get();
-      return;
-    }
-    x_ = sorted_axis(scene, false);
-    y_ = sorted_axis(scene, true);
+    std::tie(x_, y_) = internal::both_axes(
+        parallel, [&] { return sorted_axis(scene, false); }, [&] { return sorted_axis(scene, true); });
   }
 
   // The keys of another quadrant of the same scene, derived from `reference` in O(1): a reflection reverses

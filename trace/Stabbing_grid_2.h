@@ -8,14 +8,15 @@
 #define STAIRCAST_TRACE_STABBING_GRID_2_H
 
 #include <staircast/partition/Symbolic_keys_2.h>
+#include <staircast/partition/internal/Both_axes.h>
 #include <staircast/partition/internal/Large_array.h>
 #include <staircast/partition/internal/Radix_sort.h>
 #include <staircast/trace/Scene_2.h>
 
 #include <algorithm>
-#include <future>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -34,14 +35,8 @@ class Stabbing_grid_2 {
     const std::size_t side = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(rects.size()))));
     // The cells of every rectangle's sides (2i: min side, 2i + 1: max side), per axis.
     internal::Large_vector<std::uint32_t> column_of(2 * rects.size()), row_of(2 * rects.size());
-    if (parallel) {
-      std::future<std::vector<FT>> rows = std::async(std::launch::async, [&] { return axis(rects, side, true, row_of); });
-      columns_ = axis(rects, side, false, column_of);
-      rows_ = rows.get();
-    } else {
-      columns_ = axis(rects, side, false, column_of);
-      rows_ = axis(rects, side, true, row_of);
-    }
+    std::tie(columns_, rows_) = internal::both_axes(
+        parallel, [&] { return axis(rects, side, false, column_of); }, [&] { return axis(rects, side, true, row_of); });
     const std::size_t nx = columns_.size() + 1, ny = rows_.size() + 1;
     // Count per cell, then fill in index order.
     internal::Large_vector<std::uint32_t> count(nx * ny + 1, 0);

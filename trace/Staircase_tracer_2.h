@@ -54,9 +54,9 @@ enum class Point_location : std::uint8_t {
 // the memory they read.
 enum class Narrowing : std::uint8_t {
   edge_span,  // default: the span of the edge crossed, El(B_e)[s..t] over all its Mf pieces together, read
-              // from the edge's own record (one search over about 8.6 candidates on the paper workload)
+              // from the edge's own record (one search over about 6.0 candidates on the paper workload)
   mf_pieces   // the paper's step 5: binary search of the edge's Mf pieces for the one holding the crossing,
-              // then El(B_e)[Ms..Mt] (about 6.6 candidates); one more dependent memory read per region
+              // then El(B_e)[Ms..Mt] (about 2.5 pieces, 4.0 candidates); one more dependent memory read per region
 };
 
 // Wall-clock seconds spent building (for benchmarks and reports); zero for what was not built.
@@ -191,7 +191,7 @@ class Staircase_tracer_2 {
     const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_->box());
     if (!q.origin_in(scene_->box())) return -1;
     const Structure& st = structure(q.quadrant());
-    if (options_.location == Point_location::anchor_grid) return locate(q, st, stats);
+    if (options_.location == Point_location::anchor_grid) return locate(q, st, stats).k;
     return -1;
   }
 
@@ -568,8 +568,13 @@ class Staircase_tracer_2 {
   // and is the range enter_below gives for the row's line in either narrowing. Each later region of the
   // east walk is entered through such an edge the same way. The southward ray from (o.x, row), o.x after
   // the last edge the east walk passed, leaves the final region at X with X.x = o.x > Q.x and X.y <= Q.y:
-  // in the same range again, so the south walk starts with the east walk's last candidates.
-  Index locate(const internal::Canonical_query_2<Traits>& q, const Structure& st, Trace_statistics* stats) const
+  // in the same range again, so the south walk starts with the east walk's last candidates. And the ray
+  // itself leaves the origin's region at X with X.x >= o.x >= Q.x and X.y <= o.y <= Q.y for the crossing Q
+  // of the last edge passed: its walk starts with the south walk's last candidates.
+  struct Location {
+    Index k, lo, hi;  // the region and the candidates in El(k) that hold the ray's exit
+  };
+  Location locate(const internal::Canonical_query_2<Traits>& q, const Structure& st, Trace_statistics* stats) const
   {
     const Partition& p = st.partition;
     const Anchor_grid& g = st.anchors;
@@ -609,7 +614,7 @@ class Staircase_tracer_2 {
       enter_below(qs, st, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
-    return k;
+    return Location{k, lo, hi};
   }
 
   // Is the origin before the crossing of the El edge at pos (line_walk: has the walk passed the origin)?
@@ -649,8 +654,12 @@ class Staircase_tracer_2 {
     Walk w;
     w.started = !q.origin_in(scene_->box());  // outside: the ray enters the box in region 0
     if (!w.started && options_.location == Point_location::anchor_grid) {
-      w.k = locate(q, st, stats);
+      const Location at = locate(q, st, stats);
+      w.k = at.k;
+      w.lo = at.lo;
+      w.hi = at.hi;
       w.started = true;
+      return w;
     }
     w.lo = first_candidate(p, w.k);
     w.hi = last_candidate(p, w.k);

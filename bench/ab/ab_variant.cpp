@@ -28,6 +28,24 @@ State state;
 
 }  // namespace
 
+// One build of TR1's four quadrant structures (build_quadrants(true): 2 threads) on the paper scene of n
+// rectangles: ms. The scene is made once per n.
+double AB_BUILD(std::size_t n)
+{
+  static std::unique_ptr<staircast::Scene_2<double>> scene;
+  if (!scene || scene->size() != n) {
+    state.tracer.reset();
+    state.n = 0;
+    scene = std::make_unique<staircast::Scene_2<double>>(staircast::generate_paper_scene(n, 1));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  {
+    const Tracer tracer(*scene);
+    tracer.build_quadrants(true);
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 // One pass of the paper's 45 x 45 rays on the paper scene of n rectangles (built on the first call for n,
 // with a warm-up pass): ns per ray. `hits` counts the rays that hit, so that both sides can be compared.
 double AB_VARIANT(std::size_t n, std::size_t* hits)
