@@ -510,7 +510,9 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
   double range_max = 0;
   for (const auto& p : f6) range_max = std::max(range_max, median(p.range));
   claims.push_back({"the Mf/Ms/Mt division narrows the next binary search below log(edges) (section 3)",
-                    "mean candidate range t - s + 1 at most " + num(range_max, 2) + " edges for every n measured", range_max < 8});
+                    "mean candidates per region crossed (the crossed edge's span: its Mf pieces' ranges together) at most " +
+                        num(range_max, 2) + " edges for every n measured",
+                    range_max < 8});
   claims.push_back({"AL1 takes O(n^2) time (section 2)",
                     "superseded: the sweep (ALGORITHM.md section 11) is O(n log n + n1); measured growth per decade in section 3", true});
 }
@@ -798,10 +800,11 @@ void section_peers(Context& c, const Paper_results& paper)
           "walk crosses about as many cells: both are Theta(sqrt n) per ray, while Embree's BVH visits O(log n) nodes. "
           "The comparison is then one of constants: the cost per region crossed (paper workload, epick, from section 2):\n\n"
        << where.str() << '\n'
-       << "A region step is a binary search of a few candidate edges (exact side tests), the wall test, and the search of "
-          "the Mf pieces; each reads records of another region, so once the structure outgrows the caches every step "
-          "waits for memory. A grid cell step touches one cell list and a rectangle or two. docs/benchmarks.md has the "
-          "profile.\n\n"
+       << "A region step is a binary search of a few candidate edges (exact side tests) and the wall test; the candidates "
+          "come from the crossed edge's own record (its span: the ranges of its Mf pieces together), so a step reads the "
+          "records of one region, and once the structure outgrows the caches each step waits for memory once. A grid "
+          "cell step touches one cell list and a rectangle or two. docs/benchmarks.md has the profile and the memory "
+          "latency.\n\n"
        << "### Batch throughput (TR1, epick, 40000 random rays, all cores)\n\n" << bt.str() << '\n';
 }
 
