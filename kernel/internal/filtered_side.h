@@ -82,6 +82,13 @@ inline double static_side_bound(double dx, double dy, double ox, double oy, doub
   return bound_factor * sum * (1.0 + 4.0 * eps) + 8.0 * eta;
 }
 
+// The semi-static filter and its exact fallback, out of line: where the static filter decides (almost
+// always), its callers stay small enough for the compiler to inline them into the tracers' searches.
+[[gnu::noinline]] inline CGAL::Sign filtered_side_sign_cold(double dx, double dy, double ox, double oy, double vx, double vy)
+{
+  return filtered_side_sign(dx, dy, ox, oy, vx, vy);
+}
+
 // The side sign of a point of the box given to static_side_bound (bound >= 0).
 inline CGAL::Sign static_filtered_side_sign(double bound, double dx, double dy, double ox, double oy, double vx, double vy)
 {
@@ -89,7 +96,7 @@ inline CGAL::Sign static_filtered_side_sign(double bound, double dx, double dy, 
   // One predictable branch (the filter almost always succeeds), then the sign without a branch: the sign
   // itself follows no pattern (binary searches), and the caller already branches on it once.
   if (std::fabs(det) > bound) return static_cast<CGAL::Sign>((det > 0) - (det < 0));
-  return filtered_side_sign(dx, dy, ox, oy, vx, vy);
+  return filtered_side_sign_cold(dx, dy, ox, oy, vx, vy);
 }
 
 }  // namespace internal
