@@ -251,16 +251,17 @@ class Staircase_partition_2 {
   // ---- Mf / Ms / Mt: pieces of an upper edge; piece p covers Q from breakpoint(p) (exclusive, p > 0) to
   //      breakpoint(p + 1); candidate edges El(B_e)[s..t], as positions (absolute, not offsets in the
   //      chain: the tracer goes from a piece to the candidates without looking up the region) ----
-  // An edge in no lower chain (the box's top and left sides) has none.
+  // An edge in no lower chain (the box's top and left sides) has none, and so has every edge of a
+  // partition built without Partition_options::keep_pieces.
   Index piece_begin(Index e) const
   {
     const Index pos = position_of_edge(e);
-    return pos == none ? 0 : lower_edge_piece_begin(pos);
+    return pos == none || !has_pieces() ? 0 : lower_edge_piece_begin(pos);
   }
   Index piece_end(Index e) const
   {
     const Index pos = position_of_edge(e);
-    return pos == none ? 0 : lower_edge_piece_end(pos);
+    return pos == none || !has_pieces() ? 0 : lower_edge_piece_end(pos);
   }
   // The breakpoint of piece p (p > first) is a vertex of El(B_e), here its position; its x (horizontal e)
   // or y (vertical e) is the breakpoint: no copy, and the tracer reads it from the chain it is about to

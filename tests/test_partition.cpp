@@ -230,6 +230,35 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
   }
 }
 
+TEST_CASE("a partition built without Mf pieces keeps the same spans and reports no pieces", "[partition][mf]")
+{
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const Scene_2<double> scene = generators()[seed % 4].second(seed);
+    for (Quadrant_2 q : Quadrant_2::all()) {
+      Partition_options spans_only = keep_graph;
+      spans_only.keep_pieces = false;
+      const Staircase_partition_2<double> with(scene, q, keep_graph), without(scene, q, spans_only);
+      REQUIRE(with.has_pieces());
+      REQUIRE_FALSE(without.has_pieces());
+      REQUIRE(without.bytes() < with.bytes());
+      REQUIRE(without.region_count() == with.region_count());
+      for (std::int32_t k = 0; k < static_cast<std::int32_t>(with.region_count()); ++k)
+        for (auto pos = with.lower_position_begin(k); pos + 1 < with.lower_position_end(k); ++pos) {
+          REQUIRE(without.lower_edge_below(pos) == with.lower_edge_below(pos));
+          REQUIRE(without.lower_edge_span_first(pos) == with.lower_edge_span_first(pos));
+          REQUIRE(without.lower_edge_span_last(pos) == with.lower_edge_span_last(pos));
+        }
+      for (std::size_t v = 0; v < without.vertex_count(); ++v)
+        for (Direction d : {Direction::east, Direction::north}) {
+          const auto e = Staircase_partition_2<double>::edge_id(static_cast<std::int32_t>(v), d);
+          if (!without.edge_exists(e)) continue;
+          REQUIRE(without.piece_begin(e) == 0);
+          REQUIRE(without.piece_end(e) == 0);
+        }
+    }
+  }
+}
+
 TEST_CASE("the real VLSI scenes give consistent partitions in all quadrants", "[partition][data]")
 {
   const std::filesystem::path dir = staircast_test::real_scene_dir();

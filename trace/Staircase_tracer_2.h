@@ -74,7 +74,8 @@ struct Tracer_options {
   // trace_batch interleaves the walks of several rays (trace_lanes) from this many rectangles on: once a
   // quadrant's structure (about 130 bytes per rectangle) outgrows the caches, each region costs a memory
   // round trip that other rays' walks can overlap; below, the interleaving is pure overhead. Measured on
-  // the paper workload (docs/benchmarks.md): 0.7x at 10^3 and 10^4, 1.2x at 10^5, 1.8x at 10^6.
+  // the paper workload (docs/benchmarks.md): 0.7x at 10^3 and 10^4, 1.2x at 10^5, 1.8x at 10^6 (session 4,
+  // Mf pieces); with spans 1.3x at 10^5 and 1.6x at 10^6 (session 5).
   std::size_t interleave_from = 60000;
   Narrowing narrowing = Narrowing::edge_span;
 };
