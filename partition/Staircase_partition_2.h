@@ -773,14 +773,19 @@ class Staircase_partition_2 {
     internal::Large_vector<Piece> emitted;
     emitted.reserve(1 + upper_entries_.size() + 2 * positions_.size());
     emitted.push_back(Piece{0, none, none});
-    double range_sum = 0;
-    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, range_sum);
+    Division_sums sums;
+    for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, sums);
     pieces_.assign(emitted.begin(), emitted.end());  // exactly sized
-    if (pieces_.size() > 1) counters_.mean_candidate_range = range_sum / static_cast<double>(pieces_.size() - 1);
-    if (span_count_ > 0) counters_.mean_span_range = span_sum_ / static_cast<double>(span_count_);
+    if (pieces_.size() > 1) counters_.mean_candidate_range = sums.range / static_cast<double>(pieces_.size() - 1);
+    if (sums.spans > 0) counters_.mean_span_range = sums.span / static_cast<double>(sums.spans);
   }
 
-  void divide_region(Index k, internal::Large_vector<Piece>& emitted, double& range_sum)
+  // The sums behind the counters' mean candidate range and mean span.
+  struct Division_sums {
+    double range = 0, span = 0;
+    std::size_t spans = 0;
+  };
+  void divide_region(Index k, internal::Large_vector<Piece>& emitted, Division_sums& sums)
   {
     const Upper_entry* u = upper_entries_.data() + upper_offset_[static_cast<std::size_t>(k)];
     const std::size_t upper_size = static_cast<std::size_t>(upper_offset_[static_cast<std::size_t>(k) + 1] - upper_offset_[static_cast<std::size_t>(k)]);
@@ -808,7 +813,7 @@ class Staircase_partition_2 {
         if (s > t) throw Partition_error("Mf: empty candidate range in region " + std::to_string(k));
         if (pos != none) {
           emitted.push_back(Piece{breakpoint_vertex == none ? none : base + breakpoint_vertex, base + s, base + t});
-          range_sum += t - s + 1;
+          sums.range += t - s + 1;
         }
         ++pieces;
       };
@@ -850,8 +855,8 @@ class Staircase_partition_2 {
         // s and t only move forward along the edge: its first piece's s, its last piece's t.
         rec.span_first = emitted[first].s;
         rec.span_last = emitted.back().t;
-        span_sum_ += rec.span_last - rec.span_first + 1;
-        ++span_count_;
+        sums.span += rec.span_last - rec.span_first + 1;
+        ++sums.spans;
       }
     }
   }
@@ -884,8 +889,6 @@ class Staircase_partition_2 {
   internal::Large_vector<Vertex_values> vertex_values_;
   internal::Large_vector<Index> region_end_, upper_length_, lower_length_;
   internal::Large_vector<Upper_entry> upper_entries_;
-  double span_sum_ = 0;
-  std::size_t span_count_ = 0;
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
   bool large_ = false;  // the traversal structure exceeds 8 MiB (prefetching pays)

@@ -495,9 +495,9 @@ class Staircase_tracer_2 {
     // but the box's left side is in one lower chain. So the anchor (c, r) lies in B_e of the last vertical
     // edge spanning row r west of column c (its west edge), or in region 0 (its upper chain is the box's
     // west side) when there is none. One pass over the lower chains notes, per row and per first column
-    // east of each spanning edge, the easternmost such edge; one pass per row carries it eastwards. Memory is read in
-    // order, where walking each row region by region waits for memory at every region (measured: 2.1x
-    // slower at n = 10^6). O(m_e log G + G * regions crossed by a row + G^2).
+    // east of each spanning edge, the easternmost such edge; one pass per row carries it eastwards. Memory
+    // is read in order, where walking each row region by region waits for memory at every region
+    // (measured: 2.1x slower at n = 10^6). O(m_e log G + G * regions crossed by a row + G^2).
     g.west_edge.assign(rows * columns, Partition::none);
     std::vector<Rank> west_x(rows * columns, -1);  // per anchor: x rank of the easternmost edge noted there
     for (Index k = 0; k < static_cast<Index>(p.region_count()); ++k) {
@@ -656,11 +656,7 @@ class Staircase_tracer_2 {
     w.started = !q.origin_in(scene_->box());  // outside: the ray enters the box in region 0
     if (!w.started && options_.location == Point_location::anchor_grid) {
       const Location at = locate(q, st, stats);
-      w.k = at.k;
-      w.lo = at.lo;
-      w.hi = at.hi;
-      w.started = true;
-      return w;
+      return Walk{at.k, at.lo, at.hi, true};
     }
     w.lo = first_candidate(p, w.k);
     w.hi = last_candidate(p, w.k);
