@@ -64,6 +64,10 @@ struct Partition_options {
   // Keep the Mf pieces (the paper's step 5). A tracer that narrows by the edge spans alone (each edge's
   // pieces merged into one candidate range, kept in its position record) does not read them.
   bool keep_pieces = true;
+  // From this size of the traversal structure on (its records and pieces), its readers ask for memory ahead
+  // of use (prefetch_pieces, prefetch_first_probe_below; is_large()): below it the structure stays in the
+  // caches and the requests are pure overhead. Tests set 0 to run those paths on small scenes.
+  std::size_t large_from_bytes = std::size_t(8) << 20;
 };
 
 template <class FT_>
@@ -103,7 +107,7 @@ class Staircase_partition_2 {
     if (!options.keep_graph) free_graph();
     if (!options.keep_pieces) free_pieces();
     shrink();
-    large_ = capacity_bytes(positions_, pieces_) > (std::size_t(8) << 20);
+    large_ = capacity_bytes(positions_, pieces_) >= options.large_from_bytes;
   }
 
  public:
@@ -170,18 +174,34 @@ class Staircase_partition_2 {
   {
     if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]);
   }
-  // The same for the records a binary search over the candidate positions lo..hi reads first: its first
-  // probes (the whole range when it is short).
+  // The same for the records a binary search over the candidate positions lo..hi reads: its first probes,
+  // or, when the range is short, every cache line of lo..hi + 1 (the crossed edge's record and the vertex
+  // that ends it are read after the search).
   void prefetch_positions(Index lo, Index hi) const
   {
     const Index count = hi - lo + 1;
     if (count <= 4) {
-      internal::prefetch(&position(lo));
-      internal::prefetch(&position(hi + 1));
+      const char* first = reinterpret_cast<const char*>(&position(lo));
+      const char* last = reinterpret_cast<const char*>(&position(hi + 1)) + sizeof(Lower_position) - 1;
+      for (const char* at = first; at < last; at += 64) internal::prefetch(at);
+      internal::prefetch(last);
       return;
     }
     for (Index at : {lo, lo + count / 4, lo + count / 2, lo + (3 * count) / 4, hi}) internal::prefetch(&position(at));
   }
+  // Asks for the record that the search of the region below the edge at pos probes first (the middle of the
+  // edge's span), before it is known whether that edge is crossed: a search's probes ask for it, so that
+  // whichever probe turns out to be the crossing, its successor's first record is on the way. Only in a
+  // structure too large for the caches (below, it is pure overhead: 4-10% at n <= 1000).
+  void prefetch_first_probe_below(Index pos) const
+  {
+    if (!large_) return;
+    const Lower_position& r = position(pos);
+    internal::prefetch(&position(r.span_first + (r.span_last + 1 - r.span_first) / 2));
+  }
+  // Whether the traversal structure is too large for the caches (Partition_options::large_from_bytes), so
+  // that asking for memory ahead pays.
+  bool is_large() const { return large_; }
 
   // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
   std::size_t bytes() const
@@ -891,7 +911,7 @@ class Staircase_partition_2 {
   internal::Large_vector<Upper_entry> upper_entries_;
   // The traversal structure.
   internal::Large_vector<Index> lower_offset_;
-  bool large_ = false;  // the traversal structure exceeds 8 MiB (prefetching pays)
+  bool large_ = false;  // the traversal structure has at least large_from_bytes (prefetching pays)
   internal::Large_vector<Lower_position> positions_;  // one per position, plus a sentinel
   internal::Large_vector<Piece> pieces_;
 };

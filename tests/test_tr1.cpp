@@ -154,7 +154,10 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches equal one-by-one tracing", "[tr1][batch]", 
 // trace_batch interleaves the walks of several rays only on large scenes (Tracer_options::interleave_from);
 // forced here on degenerate scenes, so that the lanes' bookkeeping (rays answered before any walk, walks
 // ending at different steps, both origin modes) is checked against the exact oracle and against first_hit.
-TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks equal the exact oracle", "[tr1][batch][lanes]", Exact_predicates_kernels)
+// Likewise the walks that ask for memory ahead (structures of Tracer_options::large_from_bytes and more):
+// forced for a third tracer's first_hit and for the lanes, whose prefetches then run under the sanitizers.
+TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking for memory ahead, equal the exact oracle", "[tr1][batch][lanes]",
+                        Exact_predicates_kernels)
 {
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename TestType::FT;
@@ -167,12 +170,16 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks equal the exact orac
       Tracer_options interleaved;
       interleaved.interleave_from = 0;
       interleaved.narrowing = narrowing;
+      interleaved.large_from_bytes = 0;
+      Tracer_options ahead_options;
+      ahead_options.narrowing = narrowing;
+      ahead_options.large_from_bytes = 0;
       const auto rays0 = stress_rays(scene0, 120, 23);
       const Scene_2<FT> scene = convert_scene<FT>(scene0);
       std::vector<Query_ray_2<FT>> rays;
       for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
       const Oracle tr2(scene0);
-      const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved);
+      const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved), ahead(scene, ahead_options);
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto batch = lanes.trace_batch(rays, mode, 2);
         REQUIRE(batch.size() == rays.size());
@@ -186,6 +193,9 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks equal the exact orac
           if (batch[i].is_hit()) REQUIRE(batch[i].rectangle() == want.rectangle());
           REQUIRE(batch[i].same_answer(single));
           if (!batch[i].is_miss()) REQUIRE(batch[i].t() == single.t());
+          const auto looking_ahead = ahead.first_hit(rays[i], mode);
+          REQUIRE(looking_ahead.same_answer(single));
+          if (!single.is_miss()) REQUIRE(looking_ahead.t() == single.t());
         }
         total += rays.size();
       }

@@ -76,8 +76,11 @@ struct Tracer_options {
   // round trip that other rays' walks can overlap; below, the interleaving is pure overhead. Measured on
   // the paper workload (docs/benchmarks.md): 0.7x at 10^3 and 10^4, 1.2x at 10^5, 1.8x at 10^6 (session 4,
   // Mf pieces); with spans 1.3x at 10^5 and 1.6x at 10^6 (session 5).
-  std::size_t interleave_from = 60000;
+  std::size_t interleave_from = 20000;
   Narrowing narrowing = Narrowing::edge_span;
+  // A quadrant structure of at least this many bytes (its partition's records) is walked asking for memory
+  // ahead (Partition_options::large_from_bytes; docs/tr1.md). Tests set 0 to run that path on small scenes.
+  std::size_t large_from_bytes = std::size_t(8) << 20;
 };
 
 template <class Traits_>
@@ -305,6 +308,7 @@ class Staircase_tracer_2 {
       const auto& keys = base_keys();
       Partition_options build;
       build.keep_pieces = options_.narrowing == Narrowing::mf_pieces;
+      build.large_from_bytes = options_.large_from_bytes;
       auto st = timed(slot.partition_seconds,
                       [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q, build), Anchor_grid(), options_.narrowing}); });
       if (options_.location == Point_location::anchor_grid)
@@ -356,13 +360,24 @@ class Staircase_tracer_2 {
 
   // The El(k) edge, among the candidate positions lo..hi, that the ray's line crosses: side < 0 at w_lo and
   // > 0 at w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
+  // With `ahead` (a structure out of the caches), every probe asks for the record the next search will
+  // probe first if this probe is the crossing (docs/tr1.md, "What one region costs"). A template argument,
+  // not a test: the extra branch and code cost 7% per ray at n <= 10^4.
+  template <bool ahead = false>
   static Index crossing_position(const internal::Canonical_query_2<Traits>& q, const Structure& st, Index lo, Index hi)
   {
     const Partition& p = st.partition;
     const auto below = [&](Index mid) { return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE; };
-    // Asking, for every probe, for the record the next search probes first gained nothing (same-process
-    // A/B at n = 10^5 and 10^6, 0.96-1.05): with spans the search goes straight on.
-    if (st.narrowing == Narrowing::edge_span) return last_below(lo, hi + 1, below);
+    if (st.narrowing == Narrowing::edge_span) {
+      if constexpr (ahead) {
+        return last_below(lo, hi + 1, [&](Index mid) {
+          p.prefetch_first_probe_below(mid);
+          return below(mid);
+        });
+      } else {
+        return last_below(lo, hi + 1, below);
+      }
+    }
     // With pieces, the crossed edge's pieces are the next read; their address is in the records the
     // search reads, so the pieces of every probe are requested on the way (the crossed edge is a probe or
     // the first).
@@ -665,6 +680,7 @@ class Staircase_tracer_2 {
   // One region of the walk in two halves. cross: the crossed edge of El(k) and the wall test; true when the
   // walk has ended, with the wall entered in `e` (invalid: the ray leaves the box). enter: into the region
   // below that edge, with its candidate range from the Mf pieces.
+  template <bool ahead = false>
   bool walk_cross(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode, Trace_statistics* stats, Walk& w,
                   internal::Entry<FT>& e) const
   {
@@ -673,7 +689,7 @@ class Staircase_tracer_2 {
       e = internal::Entry<FT>();
       return true;
     }
-    const Index pos = crossing_position(q, st, w.lo, w.hi);
+    const Index pos = crossing_position<ahead>(q, st, w.lo, w.hi);
     if (stats) {
       (w.started ? stats->traversal_regions : stats->location_regions) += 1;
       if (w.started) stats->candidate_edges += static_cast<std::size_t>(w.hi - w.lo + 1);
@@ -701,7 +717,16 @@ class Staircase_tracer_2 {
   {
     Walk w = begin_walk(q, st, stats);
     internal::Entry<FT> e;
-    while (!walk_cross(q, st, mode, stats, w, e)) walk_enter(q, st, w);
+    if (!st.partition.is_large()) {
+      while (!walk_cross(q, st, mode, stats, w, e)) walk_enter(q, st, w);
+      return e;
+    }
+    // Out of the caches: the next search's first probe is asked for by this one's probes, its later probes
+    // as soon as its range is known.
+    while (!walk_cross<true>(q, st, mode, stats, w, e)) {
+      walk_enter(q, st, w);
+      st.partition.prefetch_positions(w.lo, w.hi);
+    }
     return e;
   }
 

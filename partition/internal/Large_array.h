@@ -139,10 +139,15 @@ using Large_vector = std::vector<T, Large_array_allocator<T>>;
 
 // Asks for the cache line at p ahead of its use, where the address is known several steps early (a list
 // of vertex ids to be visited) and a dependent load would otherwise wait for memory at each step.
+// The empty volatile asm is what keeps the request: GCC counts __builtin_prefetch as free of side effects,
+// so a function that only prefetches (and is not inlined early) is found pure and every call to it is
+// deleted as dead code. That is what happened to Staircase_partition_2::prefetch_positions until session 6:
+// the batches' prefetches of sessions 4 and 5 were never emitted (objdump shows no prefetch instruction).
 inline void prefetch(const void* p)
 {
 #if defined(__GNUC__)
   __builtin_prefetch(p, 0, 3);
+  asm volatile("" : : "r"(p));
 #else
   (void)p;
 #endif
