@@ -199,6 +199,17 @@ class Staircase_partition_2 {
     const Lower_position& r = position(pos);
     internal::prefetch(&position(r.span_first + (r.span_last + 1 - r.span_first) / 2));
   }
+  // Asks for the records of the positions around pos (pos - 1 .. pos + 3, within the array): where a walk
+  // is guessed to cross a chain near the edge at pos, before it knows (Staircase_tracer_2's looking ahead).
+  void prefetch_around(Index pos) const
+  {
+    const std::size_t last = positions_.size() - 1;
+    const std::size_t first = pos > 0 ? static_cast<std::size_t>(pos) - 1 : 0;
+    const char* from = reinterpret_cast<const char*>(&positions_[std::min(first, last)]);
+    const char* to = reinterpret_cast<const char*>(&positions_[std::min(first + 4, last)]) + sizeof(Lower_position) - 1;
+    for (const char* at = from; at < to; at += 64) internal::prefetch(at);
+    internal::prefetch(to);
+  }
   // Whether the traversal structure is too large for the caches (Partition_options::large_from_bytes), so
   // that asking for memory ahead pays.
   bool is_large() const { return large_; }

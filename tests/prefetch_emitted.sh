@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/include/staircast"
 for d in kernel partition trace validate; do cp -r "$src/$d" "$work/include/staircast/"; done
 status=0
-for call in "p.prefetch_positions(a, b)" "p.prefetch_positions(a, a + 20)" "p.prefetch_first_probe_below(a)" "p.prefetch_pieces(a)"; do
+for call in "p.prefetch_positions(a, b)" "p.prefetch_positions(a, a + 20)" "p.prefetch_first_probe_below(a)" "p.prefetch_pieces(a)" "p.prefetch_around(a)"; do
   cat > "$work/t.cpp" << CPP
 #include <staircast/partition/Staircase_partition_2.h>
 void request(const staircast::Staircase_partition_2<double>& p, int a, int b) { (void)b; $call; }

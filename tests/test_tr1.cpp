@@ -154,8 +154,9 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches equal one-by-one tracing", "[tr1][batch]", 
 // trace_batch interleaves the walks of several rays only on large scenes (Tracer_options::interleave_from);
 // forced here on degenerate scenes, so that the lanes' bookkeeping (rays answered before any walk, walks
 // ending at different steps, both origin modes) is checked against the exact oracle and against first_hit.
-// Likewise the walks that ask for memory ahead (structures of Tracer_options::large_from_bytes and more):
-// forced for a third tracer's first_hit and for the lanes, whose prefetches then run under the sanitizers.
+// Likewise the walks that ask for memory ahead (structures of Tracer_options::large_from_bytes and more)
+// and look ahead along the line (lookahead_from_bytes): forced for a third tracer's first_hit and for the
+// lanes, whose prefetches then run under the sanitizers.
 TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking for memory ahead, equal the exact oracle", "[tr1][batch][lanes]",
                         Exact_predicates_kernels)
 {
@@ -174,6 +175,7 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking fo
       Tracer_options ahead_options;
       ahead_options.narrowing = narrowing;
       ahead_options.large_from_bytes = 0;
+      ahead_options.lookahead_from_bytes = 0;
       const auto rays0 = stress_rays(scene0, 120, 23);
       const Scene_2<FT> scene = convert_scene<FT>(scene0);
       std::vector<Query_ray_2<FT>> rays;

@@ -81,6 +81,11 @@ struct Tracer_options {
   // A quadrant structure of at least this many bytes (its partition's records) is walked asking for memory
   // ahead (Partition_options::large_from_bytes; docs/tr1.md). Tests set 0 to run that path on small scenes.
   std::size_t large_from_bytes = std::size_t(8) << 20;
+  // From this size of a quadrant's partition on (well beyond the caches), a single ray's walk also looks
+  // ahead along its line over the anchor grid and asks for the records of the chains it will meet
+  // (docs/tr1.md, "Looking ahead along the line"); below, that costs more than it saves (1.17x at 10^5,
+  // 0.88x at 3 * 10^5, 0.70-0.78x at 10^6, paper workload, session 6). Needs the anchor grid.
+  std::size_t lookahead_from_bytes = std::size_t(32) << 20;
 };
 
 template <class Traits_>
@@ -245,9 +250,11 @@ class Staircase_tracer_2 {
     std::vector<FT> columns, rows;
     std::vector<double> column_hints, row_hints;  // exact kernels: the anchors as doubles (Keys::hint_of)
     std::vector<Index> west_edge;  // rows.size() x columns.size(), row-major
+    std::vector<double> column_at, row_at;  // the columns and rows in the canonical frame, rounded (for looking ahead)
     std::size_t bytes() const
     {
-      return (columns.capacity() + rows.capacity()) * sizeof(FT) + (column_hints.capacity() + row_hints.capacity()) * sizeof(double) +
+      return (columns.capacity() + rows.capacity()) * sizeof(FT) +
+             (column_hints.capacity() + row_hints.capacity() + column_at.capacity() + row_at.capacity()) * sizeof(double) +
              west_edge.capacity() * sizeof(Index);
     }
   };
@@ -255,6 +262,7 @@ class Staircase_tracer_2 {
     Partition partition;
     Anchor_grid anchors;
     Narrowing narrowing;
+    bool looks_ahead = false;  // walks look ahead along the line (Tracer_options::lookahead_from_bytes)
   };
   // Each slot: built once (std::call_once); `ready` publishes the result, so that a query after the build
   // pays one acquire load instead of a call into call_once.
@@ -311,8 +319,10 @@ class Staircase_tracer_2 {
       build.large_from_bytes = options_.large_from_bytes;
       auto st = timed(slot.partition_seconds,
                       [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q, build), Anchor_grid(), options_.narrowing}); });
-      if (options_.location == Point_location::anchor_grid)
+      if (options_.location == Point_location::anchor_grid) {
         timed(slot.location_seconds, [&] { build_anchors(*st, q); return 0; });
+        st->looks_ahead = st->partition.is_large() && st->partition.bytes() >= options_.lookahead_from_bytes;
+      }
       slot.partition = &st->partition;
       slot.structure = std::move(st);
       slot.ready.store(slot.structure.get(), std::memory_order_release);
@@ -498,6 +508,8 @@ class Staircase_tracer_2 {
       for (const FT& x : g.columns) g.column_hints.push_back(Partition::Keys::hint_of(x));
       for (const FT& y : g.rows) g.row_hints.push_back(Partition::Keys::hint_of(y));
     }
+    for (const FT& x : g.columns) g.column_at.push_back(canonical_double(x, quadrant.flip_x()));
+    for (const FT& y : g.rows) g.row_at.push_back(canonical_double(y, quadrant.flip_y()));
     // The anchors' coordinates are key values, so every decision compares ranks, never numbers: a vertex
     // lies below the eastward line at height Y iff its y rank is before the first key after Y, and the x
     // key at rank r lies after the column C iff r >= the first key after C.
@@ -723,12 +735,121 @@ class Staircase_tracer_2 {
     }
     // Out of the caches: the next search's first probe is asked for by this one's probes, its later probes
     // as soon as its range is known.
+    if (!st.looks_ahead) {
+      while (!walk_cross<true>(q, st, mode, stats, w, e)) {
+        walk_enter(q, st, w);
+        st.partition.prefetch_positions(w.lo, w.hi);
+      }
+      return e;
+    }
+    Line_lookahead ahead(q, st.anchors);
     while (!walk_cross<true>(q, st, mode, stats, w, e)) {
       walk_enter(q, st, w);
       st.partition.prefetch_positions(w.lo, w.hi);
+      ahead.advance(st, w.pos);
     }
     return e;
   }
+
+  // Looking ahead along the line (docs/tr1.md). Each step's address is in the record the step before read,
+  // so no request within the walk can be more than one region early. But the chains the ray will meet are
+  // known roughly from its line alone: near each anchor it passes lies the anchor's west edge, in the lower
+  // chain of the region up-left of the anchor. A cursor runs over the anchor grid's cells along the line, in
+  // rounded doubles (it only guesses), a dozen cells ahead of the walk, and asks for the records around each
+  // new west edge it sees. Nothing here changes an answer: it reads the grid and issues prefetches.
+  class Line_lookahead {
+   public:
+    Line_lookahead(const internal::Canonical_query_2<Traits>& q, const Anchor_grid& g)
+        : column_at_(g.column_at.data()), row_at_(g.row_at.data()), west_edge_(g.west_edge.data()), columns_(g.column_at.size())
+    {
+      const Ray& r = q.ray();
+      flip_x_ = q.quadrant().flip_x();
+      flip_y_ = q.quadrant().flip_y();
+      ox_ = canonical_double(r.ox, flip_x_);
+      oy_ = canonical_double(r.oy, flip_y_);
+      const double dx = std::abs(CGAL::to_double(r.dx)), dy = -std::abs(CGAL::to_double(r.dy));
+      const std::size_t columns = g.column_at.size(), rows = g.row_at.size();
+      if (columns == 0 || rows == 0 || !std::isfinite(ox_) || !std::isfinite(oy_) || !std::isfinite(dx) || !std::isfinite(dy)) return;
+      const double width = g.column_at.back() - g.column_at.front(), height = g.row_at.back() - g.row_at.front();
+      // The walk's progress is read off the crossed vertex's coordinate on the line's major axis.
+      by_x_ = dx >= -dy;
+      const double major = by_x_ ? dx : -dy;
+      // One cell along the line, in t: it crosses about G dx / width + G |dy| / height cell borders per unit t.
+      const double borders_per_t =
+          static_cast<double>(columns) * (width > 0 ? dx / width : 0) + static_cast<double>(rows) * (height > 0 ? -dy / height : 0);
+      if (!(major > 0) || !(borders_per_t > 0) || !std::isfinite(borders_per_t)) return;
+      per_major_ = 1 / major;
+      reach_ = cells_ahead / borders_per_t;
+      inverse_dx_ = dx > 0 ? 1 / dx : 0;
+      inverse_dy_ = dy < 0 ? 1 / dy : 0;
+      // The cell of the line's first point in the grid's box (the origin's, for an origin inside).
+      double t = 0;
+      if (dx > 0 && ox_ < g.column_at.front()) t = std::max(t, (g.column_at.front() - ox_) * inverse_dx_);
+      if (dy < 0 && oy_ > g.row_at.back()) t = std::max(t, (g.row_at.back() - oy_) * inverse_dy_);
+      if (!std::isfinite(t)) return;
+      const double x = ox_ + t * dx, y = oy_ + t * dy;
+      const std::size_t after = static_cast<std::size_t>(std::upper_bound(g.column_at.begin(), g.column_at.end(), x) - g.column_at.begin());
+      c_ = after == 0 ? 0 : after - 1;
+      r_ = std::min(rows - 1, static_cast<std::size_t>(std::lower_bound(g.row_at.begin(), g.row_at.end(), y) - g.row_at.begin()));
+      next_column_ = column_border();
+      next_row_ = row_border();
+      cursor_ = t;
+      live_ = true;
+    }
+    // The walk has crossed the El edge at pos: keep the cursor a dozen cells ahead of it.
+    void advance(const Structure& st, Index pos)
+    {
+      if (!live_) return;
+      const Partition& p = st.partition;
+      double v;  // exact kernels: the vertex's double hint (NaN when it is not a double: no progress known)
+      if constexpr (std::is_floating_point<FT>::value) v = by_x_ ? p.lower_x_value(pos) : p.lower_y_value(pos);
+      else v = by_x_ ? p.lower_x_hint(pos) : p.lower_y_hint(pos);
+      if (by_x_ ? flip_x_ : flip_y_) v = -v;
+      const double walked = (by_x_ ? v - ox_ : oy_ - v) * per_major_;
+      while (cursor_ < walked + reach_ && step()) {
+        const Index e = west_edge_[r_ * columns_ + c_];
+        if (e == Partition::none || e == last_edge_) continue;
+        last_edge_ = e;
+        p.prefetch_around(e);
+      }
+    }
+
+   private:
+    static constexpr double cells_ahead = 12;  // about three regions on the paper workload (8 and 24 measure the same)
+    static double infinity() { return std::numeric_limits<double>::infinity(); }
+    double column_border() const
+    {
+      return inverse_dx_ > 0 && c_ + 1 < columns_ ? (column_at_[c_ + 1] - ox_) * inverse_dx_ : infinity();
+    }
+    double row_border() const { return inverse_dy_ < 0 && r_ > 0 ? (row_at_[r_ - 1] - oy_) * inverse_dy_ : infinity(); }
+    // Into the next cell along the line; false past the grid.
+    bool step()
+    {
+      if (next_column_ <= next_row_) {
+        if (!(next_column_ < infinity())) return live_ = false;
+        cursor_ = next_column_;
+        ++c_;
+        next_column_ = column_border();
+      } else {
+        if (!(next_row_ < infinity())) return live_ = false;
+        cursor_ = next_row_;
+        --r_;
+        next_row_ = row_border();
+      }
+      return true;
+    }
+
+    const double* column_at_;  // the grid's arrays (read at every cell: no indirection through the vectors)
+    const double* row_at_;
+    const Index* west_edge_;
+    std::size_t columns_;
+    bool live_ = false, by_x_ = true, flip_x_ = false, flip_y_ = false;
+    double ox_ = 0, oy_ = 0, inverse_dx_ = 0, inverse_dy_ = 0, per_major_ = 0, reach_ = 0;
+    double cursor_ = 0, next_column_ = 0, next_row_ = 0;  // the cursor's t and where it leaves its cell
+    std::size_t c_ = 0, r_ = 0;
+    Index last_edge_ = Partition::none;
+  };
+  static double canonical_double(const FT& v, bool flip) { return flip ? -CGAL::to_double(v) : CGAL::to_double(v); }
 
   // first_hit for rays[begin, end) into out, the walks of `lanes` rays interleaved step by step: each step
   // reads memory at a random place (the candidates' records; with mf_pieces, in a half-step of its own, the

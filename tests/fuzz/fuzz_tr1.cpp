@@ -63,10 +63,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   using Exact = Ray_shooting_traits_2<Kernel_exact>;
   const Brute_force_tracer_2<Exact> oracle(convert_scene<Kernel_exact::FT>(scene));
-  // epick walks asking for memory ahead, as on structures beyond the caches (large_from_bytes = 0); epeck
-  // walks without (the default on scenes this small): both paths are checked against the oracle.
+  // epick walks asking for memory ahead and looking ahead along the line, as on structures beyond the
+  // caches (large_from_bytes = lookahead_from_bytes = 0); epeck walks without (the default on scenes this
+  // small): both paths are checked against the oracle.
   Tracer_options ahead;
   ahead.large_from_bytes = 0;
+  ahead.lookahead_from_bytes = 0;
   const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_epick>> epick(scene, ahead);
   Tracer_options paper_steps;
   paper_steps.narrowing = Narrowing::mf_pieces;
