@@ -115,7 +115,7 @@ int main(int argc, char** argv)
             << "tr1: 45x45 paper rays (x+y-), candidates from the crossed edge's span; tr1 mf: the same rays with the paper's\n"
             << "step 5 (the Mf piece holding the crossing, then its range); loc/trav: point location / traversal split of tr1;\n"
             << "tr1 batch: 20000 random rays, all quadrants, one first_hit after another; batch lanes: the same through\n"
-            << "trace_batch on one thread (interleaved walks from n = 6e4); range: mean candidates searched per region (tr1)\n"
+            << "trace_batch on one thread (interleaved walks from n = 2e4); range: mean candidates searched per region (tr1)\n"
             << "tr2, tr3: on a prefix of the paper rays (Theta(n) each); reg/ray: regions TR1 crosses from the origin\n\n";
   std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(11) << "tr1" << std::setw(11) << "tr1 mf"
             << std::setw(11) << "tr1 loc" << std::setw(11) << "tr1 trav" << std::setw(12) << "tr1 batch" << std::setw(12) << "batch lanes" << std::setw(13) << "tr2" << std::setw(12)

@@ -71,11 +71,12 @@ struct Tracer_options {
   Point_location location = Point_location::anchor_grid;
   // Anchors per axis and quadrant = anchor_density * sqrt(n) (at least 1).
   double anchor_density = 1.0;
-  // trace_batch interleaves the walks of several rays (trace_lanes) from this many rectangles on: once a
-  // quadrant's structure (about 130 bytes per rectangle) outgrows the caches, each region costs a memory
-  // round trip that other rays' walks can overlap; below, the interleaving is pure overhead. Measured on
-  // the paper workload (docs/benchmarks.md): 0.7x at 10^3 and 10^4, 1.2x at 10^5, 1.8x at 10^6 (session 4,
-  // Mf pieces); with spans 1.3x at 10^5 and 1.6x at 10^6 (session 5).
+  // trace_batch interleaves the walks of several rays (trace_lanes) from this many rectangles on: once the
+  // quadrant structures (about 130 bytes per rectangle each) outgrow the caches, each region costs a memory
+  // round trip that other rays' walks can overlap; below, the interleaving is pure overhead. Time against
+  // one ray after another, 20,000 random rays in all quadrants, one thread, one process (session 6, the
+  // first whose prefetches reach the machine code: docs/tr1.md): 1.12-1.17 at 10^3, 1.0 at 10^4, 0.87 at
+  // 2 * 10^4, 0.46 at 3 * 10^4, 0.6 at 10^5, 0.32 at 10^6.
   std::size_t interleave_from = 20000;
   Narrowing narrowing = Narrowing::edge_span;
   // A quadrant structure of at least this many bytes (its partition's records) is walked asking for memory
