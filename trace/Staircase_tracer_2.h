@@ -84,8 +84,9 @@ struct Tracer_options {
   std::size_t large_from_bytes = std::size_t(8) << 20;
   // From this size of a quadrant's partition on (well beyond the caches), a single ray's walk also looks
   // ahead along its line over the anchor grid and asks for the records of the chains it will meet
-  // (docs/tr1.md, "Looking ahead along the line"); below, that costs more than it saves (1.17x at 10^5,
-  // 0.88x at 3 * 10^5, 0.70-0.78x at 10^6, paper workload, session 6). Needs the anchor grid.
+  // (docs/tr1.md, "Looking ahead along the line"); below, that costs more than it saves (time against the
+  // same walk without it, paper workload, one process, session 6: 1.17 at 10^5, 0.95-1.0 at 3 * 10^5,
+  // 0.82-0.94 at 10^6). Needs the anchor grid. Tests set 0 to run it on small scenes.
   std::size_t lookahead_from_bytes = std::size_t(32) << 20;
 };
 
