@@ -181,10 +181,7 @@ class Staircase_partition_2 {
   {
     const Index count = hi - lo + 1;
     if (count <= 4) {
-      const char* first = reinterpret_cast<const char*>(&position(lo));
-      const char* last = reinterpret_cast<const char*>(&position(hi + 1)) + sizeof(Lower_position) - 1;
-      for (const char* at = first; at < last; at += 64) internal::prefetch(at);
-      internal::prefetch(last);
+      prefetch_records(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi) + 1);
       return;
     }
     for (Index at : {lo, lo + count / 4, lo + count / 2, lo + (3 * count) / 4, hi}) internal::prefetch(&position(at));
@@ -205,8 +202,13 @@ class Staircase_partition_2 {
   {
     const std::size_t last = positions_.size() - 1;
     const std::size_t first = pos > 0 ? static_cast<std::size_t>(pos) - 1 : 0;
-    const char* from = reinterpret_cast<const char*>(&positions_[std::min(first, last)]);
-    const char* to = reinterpret_cast<const char*>(&positions_[std::min(first + 4, last)]) + sizeof(Lower_position) - 1;
+    prefetch_records(std::min(first, last), std::min(first + 4, last));
+  }
+  // Every cache line of the records first..last.
+  void prefetch_records(std::size_t first, std::size_t last) const
+  {
+    const char* from = reinterpret_cast<const char*>(&positions_[first]);
+    const char* to = reinterpret_cast<const char*>(&positions_[last]) + sizeof(Lower_position) - 1;
     for (const char* at = from; at < to; at += 64) internal::prefetch(at);
     internal::prefetch(to);
   }

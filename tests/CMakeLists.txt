@@ -35,9 +35,10 @@ if(TARGET staircast_cli)
                                                 $<TARGET_FILE:staircast_cli>)
 endif()
 
-# Install the package into a scratch prefix and build a small outside project against it.
+# The partition's prefetch requests survive into the object code (tests/prefetch_emitted.sh).
 add_test(NAME build.prefetch_emitted COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/prefetch_emitted.sh" ${CMAKE_CXX_COMPILER}
                                               "${PROJECT_SOURCE_DIR}")
+# Install the package into a scratch prefix and build a small outside project against it.
 add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
