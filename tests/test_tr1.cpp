@@ -82,18 +82,22 @@ void compare_on_scene(const Scene_2<double>& scene0, const std::vector<Query_ray
   const Scene_2<FT> scene = convert_scene<FT>(scene0);
   Tracer_options paper_steps;
   paper_steps.narrowing = Narrowing::mf_pieces;
-  const Staircase_tracer_2<Traits> by_span(scene), by_pieces(scene, paper_steps);
+  Tracer_options line_in_pieces;  // single rays walked in pieces, one from every fourth anchor row (column)
+  line_in_pieces.large_from_bytes = 0;
+  line_in_pieces.pieces_from_bytes = 0;
+  line_in_pieces.piece_lines = 4;
+  const Staircase_tracer_2<Traits> by_span(scene), by_pieces(scene, paper_steps), in_pieces(scene, line_in_pieces);
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < rays0.size(); ++i) {
     const Query_ray_2<FT> ray(FT(rays0[i].ox), FT(rays0[i].oy), FT(rays0[i].dx), FT(rays0[i].dy));
-    for (int m = 0; m < 4; ++m) {
-      const auto& tr1 = m < 2 ? by_span : by_pieces;
+    for (int m = 0; m < 6; ++m) {
+      const auto& tr1 = m < 2 ? by_span : m < 4 ? by_pieces : in_pieces;
       const auto h = tr1.first_hit(ray, m % 2 ? Origin_mode::exclude_origin : Origin_mode::closed);
       const auto& want = m % 2 ? oracle_excl[i] : oracle_closed[i];
       if (h.kind() != want.kind() || h.feature() != want.feature() || (h.is_hit() && h.rectangle() != want.rectangle())) {
         if (++mismatches <= 5)
           FAIL_CHECK(Kernel_name<K>::value << " ray " << i << " (" << rays0[i].ox << "," << rays0[i].oy << ") d (" << rays0[i].dx
-                                           << "," << rays0[i].dy << ") mode " << m % 2 << (m < 2 ? " span" : " pieces") << ": tr1 " << to_string(h.feature())
+                                           << "," << rays0[i].dy << ") mode " << m % 2 << (m < 2 ? " span" : m < 4 ? " Mf pieces" : " line in pieces") << ": tr1 " << to_string(h.feature())
                                            << " " << (h.is_hit() ? (long long)h.rectangle() : -1LL) << ", tr2 "
                                            << to_string(want.feature()) << " " << (want.is_hit() ? (long long)want.rectangle() : -1LL));
       }
@@ -156,7 +160,8 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches equal one-by-one tracing", "[tr1][batch]", 
 // ending at different steps, both origin modes) is checked against the exact oracle and against first_hit.
 // Likewise the walks that ask for memory ahead (structures of Tracer_options::large_from_bytes and more)
 // and look ahead along the line (lookahead_from_bytes): forced for a third tracer's first_hit and for the
-// lanes, whose prefetches then run under the sanitizers.
+// lanes, whose prefetches then run under the sanitizers; and single rays walked in pieces from anchor rows
+// or columns (pieces_from_bytes), a piece every row (every third row), for a fourth tracer.
 TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking for memory ahead, equal the exact oracle", "[tr1][batch][lanes]",
                         Exact_predicates_kernels)
 {
@@ -176,12 +181,15 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking fo
       ahead_options.narrowing = narrowing;
       ahead_options.large_from_bytes = 0;
       ahead_options.lookahead_from_bytes = 0;
+      Tracer_options pieces_options = ahead_options;  // single rays walked in pieces, a piece every row or third row
+      pieces_options.pieces_from_bytes = 0;
+      pieces_options.piece_lines = narrowing == Narrowing::edge_span ? 1 : 3;
       const auto rays0 = stress_rays(scene0, 120, 23);
       const Scene_2<FT> scene = convert_scene<FT>(scene0);
       std::vector<Query_ray_2<FT>> rays;
       for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
       const Oracle tr2(scene0);
-      const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved), ahead(scene, ahead_options);
+      const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved), ahead(scene, ahead_options), pieces(scene, pieces_options);
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto batch = lanes.trace_batch(rays, mode, 2);
         REQUIRE(batch.size() == rays.size());
@@ -198,6 +206,9 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking fo
           const auto looking_ahead = ahead.first_hit(rays[i], mode);
           REQUIRE(looking_ahead.same_answer(single));
           if (!single.is_miss()) REQUIRE(looking_ahead.t() == single.t());
+          const auto in_pieces = pieces.first_hit(rays[i], mode);
+          REQUIRE(in_pieces.same_answer(single));
+          if (!single.is_miss()) REQUIRE(in_pieces.t() == single.t());
         }
         total += rays.size();
       }
@@ -286,7 +297,8 @@ TEST_CASE("both point-location schemes give TR2's answers", "[tr1][location]")
 // Point location starts from the anchor grid, whose anchors lie at key values (rectangle and box sides):
 // origins at every pair of a scene's side coordinates include every anchor, for any density, and the
 // points where the symbolic rules decide which region holds an anchor on an edge's line. TR1 must give
-// TR2's answer from each of them in each quadrant (epick: exact on doubles).
+// TR2's answer from each of them in each quadrant (epick: exact on doubles), also with the line walked in
+// pieces from every anchor row or column it crosses (its crossings there are anchors and side lines).
 TEST_CASE("TR1 from every pair of side coordinates equals TR2", "[tr1][location][anchors]")
 {
   using Traits = Ray_shooting_traits_2<Kernel_epick>;
@@ -303,14 +315,22 @@ TEST_CASE("TR1 from every pair of side coordinates equals TR2", "[tr1][location]
     const Brute_force_tracer_2<Traits> tr2(scene);
     for (double density : {0.5, 1.0, 3.0}) {
       const Staircase_tracer_2<Traits> tr1(scene, Tracer_options{Point_location::anchor_grid, density});
+      // Walked in pieces from every anchor row (column) the line crosses: its lines pass through anchors.
+      Tracer_options every_line{Point_location::anchor_grid, density};
+      every_line.pieces_from_bytes = 0;
+      every_line.piece_lines = 1;
+      const Staircase_tracer_2<Traits> in_pieces(scene, every_line);
       for (double x : xs)
         for (double y : ys) {
           ++origins;
-          for (const auto& [dx, dy] : {std::make_pair(1.0, -1.0), {1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {3.0, -1.0}, {-1.0, 5.0}}) {
+          for (const auto& [dx, dy] :
+               {std::make_pair(1.0, -1.0), {1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {3.0, -1.0}, {-1.0, 5.0}, {0.0, -1.0}, {1.0, 0.0}}) {
             const Query_ray_2<double> ray(x, y, dx, dy);
             for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
               INFO("seed " << seed << " density " << density << " origin " << x << ", " << y << " direction " << dx << ", " << dy);
-              REQUIRE(tr1.first_hit(ray, mode).same_answer(tr2.first_hit(ray, mode)));
+              const auto want = tr2.first_hit(ray, mode);
+              REQUIRE(tr1.first_hit(ray, mode).same_answer(want));
+              REQUIRE(in_pieces.first_hit(ray, mode).same_answer(want));
             }
           }
         }

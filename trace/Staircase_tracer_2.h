@@ -82,12 +82,23 @@ struct Tracer_options {
   // A quadrant structure of at least this many bytes (its partition's records) is walked asking for memory
   // ahead (Partition_options::large_from_bytes; docs/tr1.md). Tests set 0 to run that path on small scenes.
   std::size_t large_from_bytes = std::size_t(8) << 20;
-  // From this size of a quadrant's partition on (well beyond the caches), a single ray's walk also looks
-  // ahead along its line over the anchor grid and asks for the records of the chains it will meet
+  // From this size of a quadrant's partition on (well beyond the caches), a single ray's walk that is not
+  // walked in pieces (pieces_from_bytes) looks ahead along its line over the anchor grid and asks for the
+  // records of the chains it will meet
   // (docs/tr1.md, "Looking ahead along the line"); below, that costs more than it saves (time against the
   // same walk without it, paper workload, one process, session 6: 1.17 at 10^5, 0.95-1.0 at 3 * 10^5,
   // 0.82-0.94 at 10^6). Needs the anchor grid. Tests set 0 to run it on small scenes.
   std::size_t lookahead_from_bytes = std::size_t(32) << 20;
+  // From this size of a quadrant's partition on, a single ray's line is walked in pieces that start at the
+  // anchor rows (or columns) it crosses, up to eight walks interleaved (docs/tr1.md, "Walking one ray in
+  // pieces"), instead of one walk looking ahead (statistics, Trace_statistics, always count the one walk).
+  // Time against the walk looking ahead, paper workload, one process (session 7): 1.38 at 10^5 (13 MB: in
+  // this machine's caches), 0.92 at 3 * 10^5, 0.76-0.87 at 10^6. Needs the anchor grid. Tests set 0 to
+  // run it on small scenes.
+  std::size_t pieces_from_bytes = std::size_t(32) << 20;
+  // A piece starts at every piece_lines-th anchor row (column) after the origin's (of about sqrt(n)): at
+  // 10^6, 8, 16, 32, 48, 64, 96 measured 0.95, 0.87, 0.76-0.87, 0.81, 0.81-0.83, 0.87 of the time of one walk.
+  std::size_t piece_lines = 32;
 };
 
 template <class Traits_>
@@ -265,6 +276,7 @@ class Staircase_tracer_2 {
     Anchor_grid anchors;
     Narrowing narrowing;
     bool looks_ahead = false;  // walks look ahead along the line (Tracer_options::lookahead_from_bytes)
+    bool walks_in_pieces = false;  // single rays walk their line in pieces (Tracer_options::pieces_from_bytes)
   };
   // Each slot: built once (std::call_once); `ready` publishes the result, so that a query after the build
   // pays one acquire load instead of a call into call_once.
@@ -324,6 +336,7 @@ class Staircase_tracer_2 {
       if (options_.location == Point_location::anchor_grid) {
         timed(slot.location_seconds, [&] { build_anchors(*st, q); return 0; });
         st->looks_ahead = st->partition.is_large() && st->partition.bytes() >= options_.lookahead_from_bytes;
+        st->walks_in_pieces = st->partition.is_large() && st->partition.bytes() >= options_.pieces_from_bytes;
       }
       slot.partition = &st->partition;
       slot.structure = std::move(st);
@@ -604,28 +617,39 @@ class Staircase_tracer_2 {
   struct Location {
     Index k, lo, hi;  // the region and the candidates in El(k) that hold the ray's exit
   };
+  // The anchors' coordinates as doubles for the exact kernels' side tests (NaN: none kept).
+  static double column_hint(const Anchor_grid& g, std::size_t i)
+  {
+    return g.column_hints.empty() ? std::numeric_limits<double>::quiet_NaN() : g.column_hints[i];
+  }
+  static double row_hint(const Anchor_grid& g, std::size_t i)
+  {
+    return g.row_hints.empty() ? std::numeric_limits<double>::quiet_NaN() : g.row_hints[i];
+  }
+  // The anchor up-left of the origin: the last column with x <= o.x and the first row with y >= o.y
+  // (canonical), both of which exist for an origin in the box.
+  static std::pair<std::size_t, std::size_t> origin_anchor(const internal::Canonical_query_2<Traits>& q, const Anchor_grid& g)
+  {
+    std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
+    while (c_lo < c_hi) {
+      const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
+      if (compare_with_origin_x(q, g.columns[mid], column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
+      else c_hi = mid;
+    }
+    std::size_t r_lo = 0, r_hi = g.rows.size();  // first row with y >= o.y
+    while (r_lo < r_hi) {
+      const std::size_t mid = r_lo + (r_hi - r_lo) / 2;
+      if (compare_with_origin_y(q, g.rows[mid], row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
+      else r_hi = mid;
+    }
+    return {c_lo - 1, r_lo};
+  }
   Location locate(const internal::Canonical_query_2<Traits>& q, const Structure& st, Trace_statistics* stats) const
   {
     const Partition& p = st.partition;
     const Anchor_grid& g = st.anchors;
     const Ray& ray = q.ray();
-    // Last column with x <= o.x, first row with y >= o.y (canonical): both exist for an origin in the box.
-    const auto column_hint = [&](std::size_t i) { return g.column_hints.empty() ? std::numeric_limits<double>::quiet_NaN() : g.column_hints[i]; };
-    const auto row_hint = [&](std::size_t i) { return g.row_hints.empty() ? std::numeric_limits<double>::quiet_NaN() : g.row_hints[i]; };
-    std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
-    while (c_lo < c_hi) {
-      const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
-      if (compare_with_origin_x(q, g.columns[mid], column_hint(mid)) != CGAL::LARGER) c_lo = mid + 1;
-      else c_hi = mid;
-    }
-    const std::size_t c = c_lo - 1;
-    std::size_t r_lo = 0, r_hi = g.rows.size();  // first row with y >= o.y
-    while (r_lo < r_hi) {
-      const std::size_t mid = r_lo + (r_hi - r_lo) / 2;
-      if (compare_with_origin_y(q, g.rows[mid], row_hint(mid)) == CGAL::SMALLER) r_lo = mid + 1;
-      else r_hi = mid;
-    }
-    const std::size_t r = r_lo;
+    const auto [c, r] = origin_anchor(q, g);
     const Ray east = canonical_east(q.quadrant(), g.columns[c], g.rows[r]);
     const internal::Canonical_query_2<Traits> qe(traits_, east, q.quadrant(), &scene_->box());
     Index k = 0, lo = first_candidate(p, 0), hi = last_candidate(p, 0);  // region 0: no west edge
@@ -729,6 +753,7 @@ class Staircase_tracer_2 {
   internal::Entry<FT> trace(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode,
                             Trace_statistics* stats) const
   {
+    if (st.walks_in_pieces && !stats && q.origin_in(scene_->box())) return trace_in_pieces(q, st, mode);
     Walk w = begin_walk(q, st, stats);
     internal::Entry<FT> e;
     if (!st.partition.is_large()) {
@@ -852,6 +877,258 @@ class Staircase_tracer_2 {
     Index last_edge_ = Partition::none;
   };
   static double canonical_double(const FT& v, bool flip) { return flip ? -CGAL::to_double(v) : CGAL::to_double(v); }
+
+  // ---- one ray walked in pieces (docs/tr1.md, "Walking one ray in pieces") ----
+  //
+  // Out of the caches every region costs a wait for memory, and one walk cannot ask for its next region
+  // before it has read this one. But walks of the same line from several starts are independent: every
+  // anchor row the line crosses after the origin (or every anchor column, for a line that crosses more
+  // columns) is such a start. Its crossing S with the line is reached from the anchor next to it by the
+  // axis-parallel walk of point location, along the row (column) up to the first edge past S; from the
+  // region holding S, the walk of the line goes on as from an origin. Pieces of the line walk interleaved,
+  // a step each in turn, so their waits overlap. Piece i stops where it enters the region piece i + 1 started
+  // in: the line meets a region in one interval (it crosses each chain once, ALGORITHM.md section 7), so
+  // from there on both cross the same edges and piece i's answer is piece i + 1's. The answer is the first
+  // piece's. No answer depends on a piece meeting its successor: one that does not is a whole walk of the
+  // line from its own start, and simply walks on to its own end.
+  struct Piece {
+    enum Phase : std::uint8_t { anchor_cell, west_record, toward_s, walk, merged, ended };
+    Piece() = default;
+    Piece(const Piece&) = delete;  // `along` refers to `along_ray`
+    Piece& operator=(const Piece&) = delete;
+    Phase phase = walk;
+    std::size_t cell = 0;           // the anchor's cell in the grid
+    Index west = Partition::none;   // its west edge
+    Index start_k = 0;              // from phase walk on: the region holding S
+    Walk w;                         // the axis-parallel walk to S, then the walk of the line
+    std::size_t along_steps = 0;
+    internal::Entry<FT> e;          // phase ended: the wall entered (invalid: the box exit)
+    std::optional<Ray> along_ray;
+    std::optional<internal::Canonical_query_2<Traits>> along;
+  };
+  // Which lines start pieces: every `every`-th anchor row below the origin's, or column east of its.
+  struct Piece_lines {
+    bool by_row = true;
+    std::ptrdiff_t next = -1, step = 0, end = 0;
+    bool more() const { return step != 0 && next != end && (step > 0 ? next < end : next > end); }
+    std::size_t take()
+    {
+      const std::size_t line = static_cast<std::size_t>(next);
+      next += step;
+      return line;
+    }
+    void stop() { step = 0; }
+  };
+  Piece_lines piece_lines(const internal::Canonical_query_2<Traits>& q, const Anchor_grid& g) const
+  {
+    Piece_lines lines;
+    const std::size_t columns = g.columns.size(), rows = g.rows.size();
+    // The axis whose lines the ray crosses more often, from rounded numbers (a choice of speed only).
+    const double width = g.column_at.back() - g.column_at.front(), height = g.row_at.back() - g.row_at.front();
+    const double dx = std::abs(CGAL::to_double(q.ray().dx)), dy = std::abs(CGAL::to_double(q.ray().dy));
+    const double per_column = width > 0 ? dx * static_cast<double>(columns) / width : 0;
+    const double per_row = height > 0 ? dy * static_cast<double>(rows) / height : 0;
+    lines.by_row = q.moves_y() && (!q.moves_x() || !(per_column > per_row));
+    if (lines.by_row ? !q.moves_y() : !q.moves_x()) return lines;
+    const auto [c0, r0] = origin_anchor(q, g);
+    const std::ptrdiff_t every = static_cast<std::ptrdiff_t>(std::max<std::size_t>(1, options_.piece_lines));
+    // Rows before r0 lie strictly below the origin, columns after c0 strictly east of it: their crossings
+    // with the line come after the origin.
+    if (lines.by_row) {
+      lines.next = static_cast<std::ptrdiff_t>(r0) - every;
+      lines.step = -every;
+      lines.end = -1;
+    } else {
+      lines.next = static_cast<std::ptrdiff_t>(c0) + every;
+      lines.step = every;
+      lines.end = static_cast<std::ptrdiff_t>(columns);
+    }
+    return lines;
+  }
+  // Starts a piece at the crossing S of the line with anchor row (column) `line`: picks the anchor on that
+  // line before S (exact side tests, from a rounded guess) and asks for its cell. False when S lies outside
+  // the box.
+  bool start_piece(const internal::Canonical_query_2<Traits>& q, const Structure& st, bool by_row, std::size_t line, Piece& piece) const
+  {
+    const Anchor_grid& g = st.anchors;
+    const std::size_t columns = g.columns.size(), rows = g.rows.size();
+    const Ray& r = q.ray();
+    const bool fx = q.quadrant().flip_x(), fy = q.quadrant().flip_y();
+    const double ox = canonical_double(r.ox, fx), oy = canonical_double(r.oy, fy);
+    const double dx = std::abs(CGAL::to_double(r.dx)), dy = -std::abs(CGAL::to_double(r.dy));
+    std::size_t c = line, rr = line;
+    if (by_row) {
+      // The last column whose anchor lies on or before S (west: side not positive).
+      const auto after_s = [&](std::size_t i) { return q.side(g.columns[i], g.rows[line], column_hint(g, i), row_hint(g, line)) == CGAL::POSITIVE; };
+      const double x = ox + (g.row_at[line] - oy) * (dx / dy);
+      c = static_cast<std::size_t>(std::upper_bound(g.column_at.begin(), g.column_at.end(), x) - g.column_at.begin());
+      c = std::min(columns - 1, c == 0 ? 0 : c - 1);
+      while (c + 1 < columns && !after_s(c + 1)) ++c;
+      while (c > 0 && after_s(c)) --c;
+      if (after_s(c)) return false;
+    } else {
+      // The first row whose anchor lies on or above S (north: side not negative).
+      const auto below_s = [&](std::size_t i) { return q.side(g.columns[line], g.rows[i], column_hint(g, line), row_hint(g, i)) == CGAL::NEGATIVE; };
+      const double y = oy + (g.column_at[line] - ox) * (dy / dx);
+      rr = static_cast<std::size_t>(std::lower_bound(g.row_at.begin(), g.row_at.end(), y) - g.row_at.begin());
+      rr = std::min(rows - 1, rr);
+      while (rr > 0 && !below_s(rr - 1)) --rr;
+      while (rr + 1 < rows && below_s(rr)) ++rr;
+      if (below_s(rr)) return false;
+    }
+    piece.cell = rr * columns + c;
+    piece.along_ray.emplace(by_row ? canonical_east(q.quadrant(), g.columns[c], g.rows[rr]) : canonical_south(q.quadrant(), g.columns[c], g.rows[rr]));
+    piece.along.emplace(traits_, *piece.along_ray, q.quadrant(), &scene_->box());
+    piece.w.started = true;
+    piece.phase = Piece::anchor_cell;
+    internal::prefetch(&g.west_edge[piece.cell]);
+    return true;
+  }
+  // Is the edge the axis-parallel walk to S crossed at pos past S? Along a row: its vertical edge (x key,
+  // row) lies east of the line (the row is a plain value: a tie falls to the x key's sign, the ray moving
+  // in y); along a column: its horizontal edge (column, y key) lies south of it. On a tie the line passes
+  // through the edge at S, so both regions the edge separates meet the line there, and a piece may start in
+  // either: from the earlier one it crosses that edge first (tested: flipping the tie's rule changes no
+  // answer of the suite; starting one anchor too far does).
+  bool past_s(const internal::Canonical_query_2<Traits>& q, const Structure& st, bool by_row, const Piece& piece, Index pos) const
+  {
+    const Partition& p = st.partition;
+    const Anchor_grid& g = st.anchors;
+    const std::size_t columns = g.columns.size();
+    if (by_row) {
+      const std::size_t rr = piece.cell / columns;
+      const CGAL::Sign s = q.side(p.lower_x_value(pos), g.rows[rr], p.lower_x_hint(pos), row_hint(g, rr));
+      if (s != CGAL::ZERO) return s == CGAL::POSITIVE;
+      return p.keys().x_key(p.lower_x(pos)).sign > 0;
+    }
+    const std::size_t c = piece.cell % columns;
+    const CGAL::Sign s = q.side(g.columns[c], p.lower_y_value(pos), column_hint(g, c), p.lower_y_hint(pos));
+    if (s != CGAL::ZERO) return s == CGAL::NEGATIVE;
+    return p.keys().y_key(p.lower_y(pos)).sign < 0;
+  }
+  // One step of a piece still on its way to S; false when S turns out to lie outside the box.
+  bool locate_step(const internal::Canonical_query_2<Traits>& q, const Structure& st, bool by_row, Piece& piece) const
+  {
+    const Partition& p = st.partition;
+    Walk& w = piece.w;
+    switch (piece.phase) {
+      case Piece::anchor_cell:
+        piece.west = st.anchors.west_edge[piece.cell];
+        if (piece.west == Partition::none) {  // region 0
+          w.k = 0;
+          w.lo = first_candidate(p, 0);
+          w.hi = last_candidate(p, 0);
+          p.prefetch_positions(w.lo, w.hi);
+          piece.phase = Piece::toward_s;
+        } else {
+          p.prefetch_records(static_cast<std::size_t>(piece.west), static_cast<std::size_t>(piece.west));
+          piece.phase = Piece::west_record;
+        }
+        return true;
+      case Piece::west_record:
+        enter_west_edge(st, piece);
+        p.prefetch_positions(w.lo, w.hi);
+        piece.phase = Piece::toward_s;
+        return true;
+      default: {
+        if (piece.along_steps++ > p.region_count()) return false;  // only a rounded predicate gets here
+        const Index pos = crossing_position<true>(*piece.along, st, w.lo, w.hi);
+        if (past_s(q, st, by_row, piece, pos)) {
+          piece.start_k = w.k;
+          piece.phase = Piece::walk;
+          return true;
+        }
+        if (p.lower_edge_owner(pos) < 0) return false;  // the box side lies before S
+        enter_below(*piece.along, st, pos, w.k, w.lo, w.hi);
+        p.prefetch_positions(w.lo, w.hi);
+        return true;
+      }
+    }
+  }
+  // Into the anchor's region through its west edge, with the eastward ray's candidates (for mf_pieces, the
+  // piece that holds the eastward ray's crossing: found with that ray, as point location does).
+  void enter_west_edge(const Structure& st, Piece& piece) const
+  {
+    Walk& w = piece.w;
+    if (st.narrowing == Narrowing::edge_span || piece.along_ray->dy == units_.zero) {
+      enter_below(*piece.along, st, piece.west, w.k, w.lo, w.hi);
+      return;
+    }
+    const Ray east(piece.along_ray->ox, piece.along_ray->oy, piece.along->quadrant().flip_x() ? units_.minus_one : units_.one, units_.zero);
+    const internal::Canonical_query_2<Traits> qe(traits_, east, piece.along->quadrant(), &scene_->box());
+    enter_below(qe, st, piece.west, w.k, w.lo, w.hi);
+  }
+
+  // TR1 for one ray in a structure out of the caches, its line walked in pieces (above); the same answer
+  // as trace()'s single walk. The origin lies in the box (anchor point location).
+  internal::Entry<FT> trace_in_pieces(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode) const
+  {
+    const Partition& p = st.partition;
+    constexpr std::size_t slots = 8;
+    std::array<std::optional<Piece>, slots> ring;
+    std::size_t front = 0, count = 0;
+    const auto at = [&](std::size_t i) -> Piece& { return *ring[(front + i) % slots]; };
+    const auto drop_from = [&](std::size_t i) {
+      for (std::size_t j = i; j < count; ++j) ring[(front + j) % slots].reset();
+      count = i;
+    };
+    {
+      Piece& first = ring[0].emplace();
+      first.w = begin_walk(q, st, nullptr);
+      first.start_k = first.w.k;
+      count = 1;
+    }
+    Piece_lines lines = piece_lines(q, st.anchors);
+    const auto add_pieces = [&] {
+      while (count < slots && lines.more()) {
+        Piece& piece = ring[(front + count) % slots].emplace();
+        if (!start_piece(q, st, lines.by_row, lines.take(), piece)) {
+          ring[(front + count) % slots].reset();
+          lines.stop();
+          return;
+        }
+        ++count;
+      }
+    };
+    add_pieces();
+    for (;;) {
+      for (std::size_t i = 0; i < count; ++i) {
+        Piece& piece = at(i);
+        if (piece.phase == Piece::merged || piece.phase == Piece::ended) continue;
+        if (piece.phase != Piece::walk) {
+          if (!locate_step(q, st, lines.by_row, piece)) {
+            drop_from(i);  // S and every later start lie outside the box
+            lines.stop();
+          }
+          continue;
+        }
+        if (i + 1 < count) {
+          const Piece& next = at(i + 1);
+          if (next.phase >= Piece::walk && piece.w.k == next.start_k) {
+            piece.phase = Piece::merged;
+            continue;
+          }
+        } else if (lines.more()) {
+          continue;  // waits for a successor to stop at
+        }
+        if (walk_cross<true>(q, st, mode, nullptr, piece.w, piece.e)) {
+          piece.phase = Piece::ended;
+          drop_from(i + 1);  // the answer lies no further than this piece's end
+          lines.stop();
+          continue;
+        }
+        walk_enter(q, st, piece.w);
+        p.prefetch_positions(piece.w.lo, piece.w.hi);
+      }
+      while (at(0).phase == Piece::merged) {
+        ring[front].reset();
+        front = (front + 1) % slots;
+        --count;
+      }
+      if (at(0).phase == Piece::ended) return at(0).e;
+      add_pieces();
+    }
+  }
 
   // first_hit for rays[begin, end) into out, the walks of `lanes` rays interleaved step by step: each step
   // reads memory at a random place (the candidates' records; with mf_pieces, in a half-step of its own, the

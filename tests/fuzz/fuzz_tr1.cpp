@@ -69,6 +69,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Tracer_options ahead;
   ahead.large_from_bytes = 0;
   ahead.lookahead_from_bytes = 0;
+  ahead.pieces_from_bytes = 0;  // and walked in pieces, one from every anchor row (column) the line crosses
+  ahead.piece_lines = 1;
   const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_epick>> epick(scene, ahead);
   Tracer_options paper_steps;
   paper_steps.narrowing = Narrowing::mf_pieces;
