@@ -1032,7 +1032,7 @@ class Staircase_tracer_2 {
         return true;
       default: {
         if (piece.along_steps++ > p.region_count()) return false;  // only a rounded predicate gets here
-        const Index pos = crossing_position<true>(*piece.along, st, w.lo, w.hi);
+        const Index pos = crossing_position(*piece.along, st, w.lo, w.hi);
         if (past_s(q, st, by_row, piece, pos)) {
           piece.start_k = w.k;
           piece.phase = Piece::walk;
@@ -1111,14 +1111,14 @@ class Staircase_tracer_2 {
         } else if (lines.more()) {
           continue;  // waits for a successor to stop at
         }
-        if (walk_cross<true>(q, st, mode, nullptr, piece.w, piece.e)) {
+        if (walk_cross(q, st, mode, nullptr, piece.w, piece.e)) {
           piece.phase = Piece::ended;
           drop_from(i + 1);  // the answer lies no further than this piece's end
           lines.stop();
           continue;
         }
         walk_enter(q, st, piece.w);
-        p.prefetch_positions(piece.w.lo, piece.w.hi);
+        p.prefetch_positions(piece.w.lo, piece.w.hi);  // used a turn later (the probes' own requests add nothing then)
       }
       while (at(0).phase == Piece::merged) {
         ring[front].reset();
