@@ -803,8 +803,9 @@ void section_peers(Context& c, const Paper_results& paper)
        << "A region step is a binary search of a few candidate edges (exact side tests) and the wall test; the candidates "
           "come from the crossed edge's own record (its span: the ranges of its Mf pieces together), so a step reads the "
           "records of one region, and once the structure outgrows the caches each step waits for memory about once "
-          "(less since session 6: each probe asks for the next region's first probe, and beyond 32 MiB a cursor "
-          "looks ahead along the ray's line; docs/tr1.md). A grid cell step touches one cell list and a rectangle or "
+          "(less since session 6: each probe asks for the next region's first probe; since session 7, beyond 32 MiB "
+          "the ray's line is walked in pieces from the anchor rows it crosses, up to eight interleaved, so that their "
+          "waits overlap; docs/tr1.md). A grid cell step touches one cell list and a rectangle or "
           "two. docs/benchmarks.md has the profile and the memory latency.\n\n"
        << "### Batch throughput (TR1, epick, 40000 random rays, all cores)\n\n" << bt.str() << '\n';
 }
