@@ -616,6 +616,7 @@ class Staircase_tracer_2 {
   // of the last edge passed: its walk starts with the south walk's last candidates.
   struct Location {
     Index k, lo, hi;  // the region and the candidates in El(k) that hold the ray's exit
+    std::size_t column, row;  // the anchor the walk started from
   };
   // The anchors' coordinates as doubles for the exact kernels' side tests (NaN: none kept).
   static double column_hint(const Anchor_grid& g, std::size_t i)
@@ -668,7 +669,7 @@ class Staircase_tracer_2 {
       enter_below(qs, st, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
-    return Location{k, lo, hi};
+    return Location{k, lo, hi, c, r};
   }
 
   // Is the origin before the crossing of the El edge at pos (line_walk: has the walk passed the origin)?
@@ -919,7 +920,8 @@ class Staircase_tracer_2 {
     }
     void stop() { step = 0; }
   };
-  Piece_lines piece_lines(const internal::Canonical_query_2<Traits>& q, const Anchor_grid& g) const
+  // (c0, r0): the origin's anchor.
+  Piece_lines piece_lines(const internal::Canonical_query_2<Traits>& q, const Anchor_grid& g, std::size_t c0, std::size_t r0) const
   {
     Piece_lines lines;
     const std::size_t columns = g.columns.size(), rows = g.rows.size();
@@ -928,9 +930,7 @@ class Staircase_tracer_2 {
     const double dx = std::abs(CGAL::to_double(q.ray().dx)), dy = std::abs(CGAL::to_double(q.ray().dy));
     const double per_column = width > 0 ? dx * static_cast<double>(columns) / width : 0;
     const double per_row = height > 0 ? dy * static_cast<double>(rows) / height : 0;
-    lines.by_row = q.moves_y() && (!q.moves_x() || !(per_column > per_row));
-    if (lines.by_row ? !q.moves_y() : !q.moves_x()) return lines;
-    const auto [c0, r0] = origin_anchor(q, g);
+    lines.by_row = q.moves_y() && (!q.moves_x() || !(per_column > per_row));  // columns only for a ray moving in x
     const std::ptrdiff_t every = static_cast<std::ptrdiff_t>(std::max<std::size_t>(1, options_.piece_lines));
     // Rows before r0 lie strictly below the origin, columns after c0 strictly east of it: their crossings
     // with the line come after the origin.
@@ -1026,7 +1026,7 @@ class Staircase_tracer_2 {
         }
         return true;
       case Piece::west_record:
-        enter_west_edge(st, piece);
+        enter_west_edge(st, by_row, piece);
         p.prefetch_positions(w.lo, w.hi);
         piece.phase = Piece::toward_s;
         return true;
@@ -1047,15 +1047,16 @@ class Staircase_tracer_2 {
   }
   // Into the anchor's region through its west edge, with the eastward ray's candidates (for mf_pieces, the
   // piece that holds the eastward ray's crossing: found with that ray, as point location does).
-  void enter_west_edge(const Structure& st, Piece& piece) const
+  void enter_west_edge(const Structure& st, bool by_row, Piece& piece) const
   {
     Walk& w = piece.w;
-    if (st.narrowing == Narrowing::edge_span || piece.along_ray->dy == units_.zero) {
+    if (st.narrowing == Narrowing::edge_span || by_row) {  // the span needs no ray; along a row, `along` is the eastward ray
       enter_below(*piece.along, st, piece.west, w.k, w.lo, w.hi);
       return;
     }
-    const Ray east(piece.along_ray->ox, piece.along_ray->oy, piece.along->quadrant().flip_x() ? units_.minus_one : units_.one, units_.zero);
-    const internal::Canonical_query_2<Traits> qe(traits_, east, piece.along->quadrant(), &scene_->box());
+    const Quadrant_2 quadrant = piece.along->quadrant();
+    const Ray east = canonical_east(quadrant, piece.along_ray->ox, piece.along_ray->oy);
+    const internal::Canonical_query_2<Traits> qe(traits_, east, quadrant, &scene_->box());
     enter_below(qe, st, piece.west, w.k, w.lo, w.hi);
   }
 
@@ -1072,13 +1073,14 @@ class Staircase_tracer_2 {
       for (std::size_t j = i; j < count; ++j) ring[(front + j) % slots].reset();
       count = i;
     };
+    const Location origin = locate(q, st, nullptr);
     {
       Piece& first = ring[0].emplace();
-      first.w = begin_walk(q, st, nullptr);
+      first.w = Walk{origin.k, origin.lo, origin.hi, true};
       first.start_k = first.w.k;
       count = 1;
     }
-    Piece_lines lines = piece_lines(q, st.anchors);
+    Piece_lines lines = piece_lines(q, st.anchors, origin.column, origin.row);
     const auto add_pieces = [&] {
       while (count < slots && lines.more()) {
         Piece& piece = ring[(front + count) % slots].emplace();
