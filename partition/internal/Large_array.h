@@ -7,7 +7,10 @@
 // million page faults, which on the 2-core VM of docs/benchmarks.md cost more than the sweep itself (perf:
 // 14 % of the whole build, 24 % of the key sort, in the fault handler); and a ray crossing a few hundred
 // regions of a 200 MB structure misses the TLB at almost every region. 2 MiB pages divide both by 512.
-// The advice is only advice: where the kernel refuses it (THP "never") the memory is ordinary memory.
+// The advice is only advice: where the kernel refuses it (THP "never") the memory is ordinary memory. In a
+// virtual machine whose host maps the guest's memory in small pages, the host's half of each translation
+// remains: there a random load still costs 3-4x more at 2 GiB than within 32 KiB (bench/memory_latency,
+// docs/benchmarks.md, session 8).
 // Cost: at most 2 MiB of unused tail per large block (the block is rounded up to whole huge pages).
 // Define STAIRCAST_NO_HUGE_PAGES to use std::allocator throughout.
 #ifndef STAIRCAST_PARTITION_INTERNAL_LARGE_ARRAY_H
