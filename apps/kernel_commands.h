@@ -215,6 +215,8 @@ Sim_result simulate_scene(const Simulate_args& a)
       const staircast_app::Measure_options&);                                                                 \
   template std::pair<double, double> staircast_app::batch_throughput<K>(                                     \
       const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);          \
+  template std::vector<std::pair<double, double>> staircast_app::interleaved_tr1<K>(                          \
+      const std::vector<staircast_app::Tr1_workload>&, int);                                                 \
   template staircast_app::Sim_result staircast_app::simulate_scene<K>(const staircast_app::Simulate_args&);    \
   template std::pair<double, double> staircast_app::absorber_overhead<K>(                                    \
       const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);

@@ -46,6 +46,17 @@ template <class K>
 std::pair<double, double> batch_throughput(const staircast::Scene_2<double>& scene, const std::vector<staircast::Query_ray_2<double>>& rays,
                                            int reps);
 
+// TR1 (first_hit) and its point location alone on several workloads (a scene and its rays) at once: every
+// tracer is built first (the quadrants its rays need), then `reps` rounds trace each workload once in turn;
+// per workload the medians, ns per ray, of {first_hit, locate_origin}. The machine's speed drifts by 1.5x
+// within minutes, so a growth from one n to the next means something only when their passes interleave.
+struct Tr1_workload {
+  const staircast::Scene_2<double>* scene;
+  const std::vector<staircast::Query_ray_2<double>>* rays;
+};
+template <class K>
+std::vector<std::pair<double, double>> interleaved_tr1(const std::vector<Tr1_workload>& workloads, int reps);
+
 // The same rays traced with TR1's first_hit and simulated (Simulator_2) in an all-absorber scene: ns per ray
 // of each, structures built beforehand, median of passes. The simulator should add nothing but its loop.
 template <class K>

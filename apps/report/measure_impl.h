@@ -15,6 +15,7 @@
 #include <staircast/trace/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <set>
@@ -139,6 +140,47 @@ std::pair<double, double> batch_throughput(const staircast::Scene_2<double>& sce
   };
   const double one = ns(1);
   return {one, ns(2)};
+}
+
+template <class K>
+std::vector<std::pair<double, double>> interleaved_tr1(const std::vector<Tr1_workload>& workloads, int reps)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  using Tracer = staircast::Staircase_tracer_2<Traits>;
+  struct Prepared {
+    std::unique_ptr<Tracer> tracer;
+    std::vector<staircast::Query_ray_2<FT>> rays;
+    std::vector<double> trace_ns, locate_ns;
+  };
+  std::vector<Prepared> prepared(workloads.size());
+  volatile std::size_t sink = 0;
+  const auto trace_pass = [&](const Prepared& w) {
+    for (const auto& r : w.rays) sink = sink + w.tracer->first_hit(r).is_hit();
+  };
+  const auto locate_pass = [&](const Prepared& w) {
+    for (const auto& r : w.rays) sink = sink + static_cast<std::size_t>(w.tracer->locate_origin(r) + 1);
+  };
+  for (std::size_t i = 0; i < workloads.size(); ++i) {
+    Prepared& w = prepared[i];
+    for (const auto& r : *workloads[i].rays) w.rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+    w.tracer = std::make_unique<Tracer>(staircast::convert_scene<FT>(*workloads[i].scene));
+    trace_pass(w);  // builds what the rays need (stabbing grid, quadrants) and warms up
+    locate_pass(w);
+  }
+  for (int round = 0; round < std::max(1, reps); ++round)
+    for (Prepared& w : prepared) {
+      const double count = static_cast<double>(std::max<std::size_t>(1, w.rays.size()));
+      w.trace_ns.push_back(time_once([&] { trace_pass(w); }) * 1e9 / count);
+      w.locate_ns.push_back(time_once([&] { locate_pass(w); }) * 1e9 / count);
+    }
+  const auto median_of = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::vector<std::pair<double, double>> out;
+  for (const Prepared& w : prepared) out.emplace_back(median_of(w.trace_ns), median_of(w.locate_ns));
+  return out;
 }
 
 template <class K>

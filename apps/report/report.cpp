@@ -48,6 +48,7 @@ extern template std::pair<double, double> absorber_overhead<staircast::Kernel_ep
                                                                                      const std::vector<staircast::Query_ray_2<double>>&, int);
 extern template std::pair<double, double> batch_throughput<staircast::Kernel_epick>(const staircast::Scene_2<double>&,
                                                                                     const std::vector<staircast::Query_ray_2<double>>&, int);
+extern template std::vector<std::pair<double, double>> interleaved_tr1<staircast::Kernel_epick>(const std::vector<Tr1_workload>&, int);
 
 namespace {
 
@@ -133,6 +134,22 @@ struct Context {
 
 std::string decade_growth(double a, double b, double decades) { return num(std::pow(b / a, 1.0 / decades), 1); }
 
+// The exponent b of the least-squares fit y = a n^b over the points (n, y) (a line through log n, log y):
+// one number for "grows like n^b" that no single pair of ends decides.
+double fitted_exponent(const std::vector<std::pair<double, double>>& points)
+{
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [n, y] : points) {
+    const double lx = std::log(n), ly = std::log(y);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  const double k = static_cast<double>(points.size()), d = k * sxx - sx * sx;
+  return d > 0 ? (k * sxy - sx * sy) / d : 0;
+}
+
 // ------------------------------------------------------------------------------------------------------
 // Sections 1-3: the paper's experiments (Figs. 5, 6, 7).
 
@@ -143,6 +160,14 @@ struct Sweep_point {
   std::vector<double> keys_ms, partition_ms, location_ms, stabbing_ms, megabytes;
   std::size_t disagreements = 0, rays_checked = 0;
 };
+
+// The fitted exponent (fitted_exponent) of the medians of one measurement of a sweep against n.
+double fig6_exponent(const std::vector<Sweep_point>& sweep, std::vector<double> Sweep_point::*values)
+{
+  std::vector<std::pair<double, double>> points;
+  for (const auto& p : sweep) points.emplace_back(double(p.n), median(p.*values));
+  return fitted_exponent(points);
+}
 
 Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines)
 {
@@ -186,6 +211,38 @@ Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines)
   return p;
 }
 
+// Re-times TR1 and its point location on the sweep's scenes with the passes of all n interleaved
+// (interleaved_tr1), replacing the separate measurements of sweep_point: the growth from one n to the next
+// is then free of the machine's drift between them. The same scenes and rays (same seeds), one scene of
+// each n at a time: with every scene resident at once the largest n would be measured in several times
+// its own memory (on a VM every miss pays more translation in more memory; docs/benchmarks.md, session 8).
+void interleave_tr1_times(Context& c, std::vector<Sweep_point>& sweep, int scenes)
+{
+  for (Sweep_point& p : sweep) {
+    p.tr1_ns.assign(static_cast<std::size_t>(scenes), 0);
+    p.locate_ns.assign(static_cast<std::size_t>(scenes), 0);
+  }
+  for (int s = 0; s < scenes; ++s) {
+    std::vector<Scene_2<double>> scene_of;
+    std::vector<Rays> rays_of;
+    scene_of.reserve(sweep.size());
+    rays_of.reserve(sweep.size());
+    std::vector<Tr1_workload> workloads;
+    for (const Sweep_point& p : sweep) {
+      const auto seed = static_cast<std::uint64_t>(1000 * p.n + s);
+      scene_of.push_back(staircast::generate_paper_scene(p.n, seed));
+      rays_of.push_back(staircast::generate_paper_rays(scene_of.back().box(), 45, seed + 7, staircast::Ray_quadrants::canonical));
+      workloads.push_back(Tr1_workload{&scene_of.back(), &rays_of.back()});
+    }
+    c.progress("paper workload, scene " + std::to_string(s + 1) + "/" + std::to_string(scenes) + " of every n, passes interleaved");
+    const auto times = interleaved_tr1<staircast::Kernel_epick>(workloads, std::max(3, c.level.reps));
+    for (std::size_t i = 0; i < sweep.size(); ++i) {
+      sweep[i].tr1_ns[static_cast<std::size_t>(s)] = times[i].first;
+      sweep[i].locate_ns[static_cast<std::size_t>(s)] = times[i].second;
+    }
+  }
+}
+
 // The n where TR1's time crosses the baseline's, interpolated in log-log between the measured points.
 std::string crossover(const std::vector<Sweep_point>& pts, std::vector<double> Sweep_point::*baseline)
 {
@@ -210,6 +267,7 @@ Paper_results section_paper(Context& c)
   Paper_results r;
   for (std::size_t n : c.level.fig5_n) r.fig5.push_back(sweep_point(c, n, c.level.fig5_scenes, true));
   for (std::size_t n : c.level.fig6_n) r.fig6.push_back(sweep_point(c, n, c.level.fig6_scenes, false));
+  interleave_tr1_times(c, r.fig6, c.level.fig6_scenes);
 
   // ---- Fig. 5 ----
   {
@@ -243,12 +301,20 @@ Paper_results section_paper(Context& c)
   // ---- Fig. 6 ----
   {
     Csv_file csv(c.dir + "/fig6.csv", {"n", "sqrt_n", "tr1_ns", "locate_ns", "traversal_ns", "regions", "regions_per_sqrt_n"});
-    Markdown_table t({"n", "sqrt(n)", "TR1 ns/ray", "location ns", "traversal ns", "regions/ray", "regions/sqrt(n)",
-                      "location regions", "range t-s+1", "hit %"});
-    for (const auto& p : r.fig6) {
+    Markdown_table t({"n", "sqrt(n)", "TR1 ns/ray", "growth/decade", "location ns", "traversal ns", "regions/ray", "growth/decade",
+                      "regions/sqrt(n)", "location regions", "range t-s+1", "hit %"});
+    for (std::size_t i = 0; i < r.fig6.size(); ++i) {
+      const auto& p = r.fig6[i];
       const double sq = std::sqrt(double(p.n)), total = median(p.tr1_ns), loc = median(p.locate_ns), reg = median(p.regions);
+      std::string time_growth = "-", region_growth = "-";
+      if (i > 0) {
+        const auto& q = r.fig6[i - 1];
+        const double decades = std::log10(double(p.n) / double(q.n));
+        time_growth = decade_growth(median(q.tr1_ns), total, decades);
+        region_growth = decade_growth(median(q.regions), reg, decades);
+      }
       csv.row(p.n, sq, total, loc, total - loc, reg, reg / sq);
-      t.row({std::to_string(p.n), num(sq, 1), sig(total), sig(loc), sig(total - loc), num(reg, 1), num(reg / sq, 3),
+      t.row({std::to_string(p.n), num(sq, 1), sig(total), time_growth, sig(loc), sig(total - loc), num(reg, 1), region_growth, num(reg / sq, 3),
              num(median(p.location_regions), 2), num(median(p.range), 2), num(100 * median(p.hit_fraction), 1)});
     }
     run_gnuplot(c.dir, "fig6.gp",
@@ -261,14 +327,18 @@ Paper_results section_paper(Context& c)
     const auto& a = r.fig6.front();
     const auto& b = r.fig6.back();
     c.md << "## 2. Fig. 6: TR1 time versus sqrt(n), point location and traversal\n\n"
-         << "Same workload, " << c.level.fig6_scenes << " scenes per n. Point location: the anchor grid (docs/tr1.md); "
+         << "Same workload, " << c.level.fig6_scenes << " scenes per n; times: one scene of every n built at a time and "
+            "their timed passes interleaved (a round traces each once; median of " << std::max(3, c.level.reps) << " rounds), so that "
+            "the machine's drift does not enter the growth from one n to the next. Point location: the anchor grid (docs/tr1.md); "
             "its time measured alone, the traversal is the rest. Regions: crossed from the origin's region to the answer.\n\n"
          << t.str() << "\n![Fig. 6](fig6.svg)\n\n"
          << "- Regions per ray / sqrt(n): " << num(median(a.regions) / std::sqrt(double(a.n)), 3) << " at n = " << a.n << ", "
          << num(median(b.regions) / std::sqrt(double(b.n)), 3) << " at n = " << b.n << ".\n"
          << "- TR1 ns per ray / sqrt(n): " << num(median(a.tr1_ns) / std::sqrt(double(a.n)), 1) << " at n = " << a.n << ", "
          << num(median(b.tr1_ns) / std::sqrt(double(b.n)), 1) << " at n = " << b.n
-         << ": the time per region crossed grows once the structure leaves the caches (see section 6).\n\n";
+         << ": the time per region crossed grows once the structure leaves the caches (see section 6).\n"
+         << "- Least-squares fit over all n (growth/decade 3.16 is sqrt(n)): TR1 ns per ray ~ n^" << num(fig6_exponent(r.fig6, &Sweep_point::tr1_ns), 3)
+         << ", regions per ray ~ n^" << num(fig6_exponent(r.fig6, &Sweep_point::regions), 3) << ".\n\n";
   }
 
   // ---- Fig. 7 ----
@@ -479,7 +549,8 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
   claims.push_back({"TR1's tracing time is about proportional to sqrt(n) (Fig. 6)",
                     "ns/ray grew " + num(growth, 1) + "x from n = " + std::to_string(f6.front().n) + " to " + std::to_string(f6.back().n) +
                         " where sqrt(n) grew " + num(sqrt_growth, 1) + "x; within 1.25x of the sqrt(n) law up to n = " +
-                        std::to_string(sqrt_until),
+                        std::to_string(sqrt_until) + "; fitted n^" + num(fig6_exponent(f6, &Sweep_point::tr1_ns), 3) + " (regions n^" +
+                        num(fig6_exponent(f6, &Sweep_point::regions), 3) + ")",
                     growth <= 1.25 * sqrt_growth});
   const auto& f5 = paper.fig5;
   const double tr2_growth = std::pow(median(f5.back().tr2_ms) / median(f5.front().tr2_ms), 1.0 / std::log10(double(f5.back().n) / double(f5.front().n)));
