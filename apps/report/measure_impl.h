@@ -15,7 +15,6 @@
 #include <staircast/trace/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 
-#include <algorithm>
 #include <limits>
 #include <memory>
 #include <set>
@@ -174,10 +173,6 @@ std::vector<std::pair<double, double>> interleaved_tr1(const std::vector<Tr1_wor
       w.trace_ns.push_back(time_once([&] { trace_pass(w); }) * 1e9 / count);
       w.locate_ns.push_back(time_once([&] { locate_pass(w); }) * 1e9 / count);
     }
-  const auto median_of = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
   std::vector<std::pair<double, double>> out;
   for (const Prepared& w : prepared) out.emplace_back(median_of(w.trace_ns), median_of(w.locate_ns));
   return out;
@@ -213,9 +208,7 @@ std::pair<double, double> absorber_overhead(const staircast::Scene_2<double>& sc
     t.push_back(time_once(trace_pass) * 1e9 / count);
     s.push_back(time_once(simulate_pass) * 1e9 / count);
   }
-  std::sort(t.begin(), t.end());
-  std::sort(s.begin(), s.end());
-  return {t[t.size() / 2], s[s.size() / 2]};
+  return {median_of(t), median_of(s)};
 }
 
 }  // namespace staircast_app

@@ -169,12 +169,14 @@ double fig6_exponent(const std::vector<Sweep_point>& sweep, std::vector<double> 
   return fitted_exponent(points);
 }
 
-Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines)
+// retimed: TR1's times will be replaced by interleave_tr1_times, so its passes here are not repeated (the
+// one pass that records the answers and counts the regions is all that is kept).
+Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines, bool retimed = false)
 {
   Sweep_point p;
   p.n = n;
   Measure_options o;
-  o.reps = c.level.reps;
+  o.reps = retimed ? 0 : c.level.reps;
   o.tr1_details = true;
   for (int s = 0; s < scenes; ++s) {
     c.progress("paper workload n = " + std::to_string(n) + ", scene " + std::to_string(s + 1) + "/" + std::to_string(scenes));
@@ -266,7 +268,7 @@ Paper_results section_paper(Context& c)
 {
   Paper_results r;
   for (std::size_t n : c.level.fig5_n) r.fig5.push_back(sweep_point(c, n, c.level.fig5_scenes, true));
-  for (std::size_t n : c.level.fig6_n) r.fig6.push_back(sweep_point(c, n, c.level.fig6_scenes, false));
+  for (std::size_t n : c.level.fig6_n) r.fig6.push_back(sweep_point(c, n, c.level.fig6_scenes, false, true));
   interleave_tr1_times(c, r.fig6, c.level.fig6_scenes);
 
   // ---- Fig. 5 ----

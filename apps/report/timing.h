@@ -21,6 +21,13 @@ inline double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The median of timings (the upper middle one of an even count). Precondition: t is not empty.
+inline double median_of(std::vector<double> t)
+{
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
 // `first` runs once (the warm-up, which may also record answers); `pass` runs `reps` more times unless the
 // warm-up took longer than `budget` seconds, in which case the warm-up is the measurement.
 template <class First, class Pass>
@@ -36,8 +43,7 @@ Pass_timing time_passes(int reps, double budget, First first, Pass pass)
     pass();
     t.push_back(seconds_since(start));
   }
-  std::sort(t.begin(), t.end());
-  return {t[t.size() / 2], reps};
+  return {median_of(t), reps};
 }
 
 template <class F>
