@@ -18,6 +18,7 @@
 #include <CGAL/Lazy_exact_nt.h>
 #include <CGAL/number_utils.h>
 
+#include <cmath>
 #include <type_traits>
 
 namespace staircast {
@@ -193,6 +194,37 @@ class Ray_shooting_traits_2 : public K {
     }
   };
   Side_of_prepared_ray_2 side_of_prepared_ray_2_object() const { return Side_of_prepared_ray_2(); }
+
+  // Count_negative_sides_2: for `count` points given by their double hints (hx(i), hy(i), i in [0, count);
+  // NaN: not exactly a double), the number whose Side_of_prepared_ray_2 times `factor` (+1 or -1) is
+  // NEGATIVE, or -1 when the doubles alone do not decide every one of them (a point on or near the line, a
+  // NaN hint, a ray prepared without a box or with numbers that are not doubles): the caller then decides
+  // them one by one. Every test is independent of the others, so no branch depends on a sign (the callers
+  // count a monotone run of a chain, whose outcome follows no pattern).
+  struct Count_negative_sides_2 {
+    template <class Hint_x, class Hint_y>
+    int operator()(const Prepared_ray& p, int factor, int count, Hint_x hx, Hint_y hy) const
+    {
+      double bound;
+      if constexpr (side_evaluation == Side_evaluation::rounded) {
+        bound = 0;  // its side test is the sign of this very determinant; a zero is the caller's tie
+      } else {
+        if (!(p.static_bound >= 0)) return -1;  // also no box, or numbers that are not doubles
+        bound = p.static_bound;
+      }
+      const double f = factor;
+      bool decided = true;
+      int negative = 0;
+      for (int i = 0; i < count; ++i) {
+        // The expression of static_filtered_side_sign, so the same rounding and the same bound.
+        const double det = p.dx * (hy(i) - p.oy) - p.dy * (hx(i) - p.ox);
+        decided &= std::fabs(det) > bound;  // false for NaN
+        negative += det * f < 0;
+      }
+      return decided ? negative : -1;
+    }
+  };
+  Count_negative_sides_2 count_negative_sides_2_object() const { return Count_negative_sides_2(); }
 
   // Compare_ray_parameter_2: compares the parameter t = (c - o)/d at which a ray coordinate o + t*d reaches
   // c with the given t_max. Precondition: d != 0. Exact for exact-predicates kernels.

@@ -180,7 +180,7 @@ class Staircase_partition_2 {
   void prefetch_positions(Index lo, Index hi) const
   {
     const Index count = hi - lo + 1;
-    if (count <= 4) {
+    if (count <= 8) {
       prefetch_records(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi) + 1);
       return;
     }

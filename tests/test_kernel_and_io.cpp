@@ -13,10 +13,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 using namespace staircast;
 using Q = CGAL::Exact_rational;
@@ -94,6 +96,93 @@ TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kern
     }
   }
   CHECK(zeros > 1000);  // the ties really were exercised
+}
+
+// Count_negative_sides_2 counts a run of points by their doubles, without the side predicate: whenever it
+// answers, the count must be the exact one, and it must refuse (-1) whenever a point lies on the line (a tie
+// is the symbolic rule's to break, which the doubles cannot see) or is not a double (NaN hint).
+TEMPLATE_LIST_TEST_CASE("counting sides by doubles is exact or refuses", "[kernel]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  const Traits traits;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::size_t answered = 0, refused_with_tie = 0;
+  for (const auto& a : adversarial_side_inputs()) {
+    const double dx = a[0], dy = a[1], ox = a[2], oy = a[3];
+    // Runs of points around the ray: clearly beside its line on either side and ahead of the origin (the
+    // count is decided), then with the input's own point, on the line, 1 ulp off it or a tie.
+    std::vector<double> xs = {ox + dy, ox - dy, ox + 2 * dx + dy, ox + 3 * dx - dy};
+    std::vector<double> ys = {oy - dx, oy + dx, oy + 2 * dy - dx, oy + 3 * dy + dx};
+    for (bool with_own_point : {false, true}) {
+      if (with_own_point) {
+        xs.insert(xs.begin() + 2, a[4]);
+        ys.insert(ys.begin() + 2, a[5]);
+      }
+      const auto [xmin, xmax] = std::minmax_element(xs.begin(), xs.end());
+      const auto [ymin, ymax] = std::minmax_element(ys.begin(), ys.end());
+      if (!(std::isfinite(*xmin) && std::isfinite(*xmax) && std::isfinite(*ymin) && std::isfinite(*ymax))) continue;
+      const Query_ray_2<FT> ray{FT(ox), FT(oy), FT(dx), FT(dy)};
+      const auto prepared = traits.prepare_ray(ray, FT(*xmin), FT(*xmax), FT(*ymin), FT(*ymax));
+      const auto count = [&](int factor, const std::vector<double>& hx) {
+        return traits.count_negative_sides_2_object()(
+            prepared, factor, static_cast<int>(hx.size()), [&](int i) { return hx[static_cast<std::size_t>(i)]; },
+            [&](int i) { return ys[static_cast<std::size_t>(i)]; });
+      };
+      for (int factor : {1, -1}) {
+        int want = 0;
+        bool tie = false;
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          const CGAL::Sign s = reference_side(dx, dy, ox, oy, xs[i], ys[i]);
+          tie |= s == CGAL::ZERO;
+          want += factor * static_cast<int>(s) < 0;
+        }
+        INFO(dx << " " << dy << " " << ox << " " << oy << " own point " << with_own_point << " factor " << factor);
+        const int got = count(factor, xs);
+        if (tie) REQUIRE(got == -1);
+        if (got >= 0) REQUIRE(got == want);
+        answered += got >= 0;
+        refused_with_tie += got < 0 && tie;
+        std::vector<double> with_nan = xs;  // a coordinate that is not a double: refused
+        with_nan[1] = nan;
+        REQUIRE(count(factor, with_nan) == -1);
+      }
+    }
+    // Without a box (no static bound) every count is refused: the caller's side tests decide.
+    const Query_ray_2<FT> ray{FT(ox), FT(oy), FT(dx), FT(dy)};
+    REQUIRE(traits.count_negative_sides_2_object()(traits.prepare_ray(ray), 1, 1, [&](int) { return xs[0]; }, [&](int) { return ys[0]; }) ==
+            -1);
+  }
+  CHECK(answered > 20000);         // the fast path was taken
+  CHECK(refused_with_tie > 5000);  // and ties were met
+}
+
+TEST_CASE("counting sides in plain doubles counts the determinant's signs", "[kernel]")
+{
+  // The rounded kernel: its side test is this determinant's sign, so the count must be that of its own
+  // side tests (right or wrong), a zero refused.
+  using Traits = Ray_shooting_traits_2<Kernel_double>;
+  const Traits traits;
+  const auto side = traits.side_of_ray_2_object();
+  const auto inputs = adversarial_side_inputs();
+  std::size_t answered = 0;
+  for (std::size_t k = 0; k + 1 < inputs.size(); ++k) {
+    const auto& a = inputs[k];
+    const Query_ray_2<double> ray(a[2], a[3], a[0], a[1]);
+    const double xs[2] = {a[4], inputs[k + 1][4]}, ys[2] = {a[5], inputs[k + 1][5]};
+    const auto prepared = traits.prepare_ray(ray, -1, 1, -1, 1);
+    int want = 0;
+    bool zero = false;
+    for (int i = 0; i < 2; ++i) {
+      const CGAL::Sign s = side(ray, xs[i], ys[i]);
+      zero |= s == CGAL::ZERO;
+      want += s == CGAL::NEGATIVE;
+    }
+    const int got = traits.count_negative_sides_2_object()(prepared, 1, 2, [&](int i) { return xs[i]; }, [&](int i) { return ys[i]; });
+    REQUIRE(got == (zero ? -1 : want));
+    answered += got >= 0;
+  }
+  CHECK(answered > 10000);
 }
 
 TEST_CASE("the lazy side predicate is exact on numbers that are not doubles", "[kernel]")

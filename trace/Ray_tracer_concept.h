@@ -28,8 +28,9 @@ template <class T>
 struct is_ray_shooting_traits<
     T, std::void_t<typename T::FT, typename T::Side_of_ray_2, typename T::Compare_ray_parameter_2,
                    typename T::Construct_hit_2, typename T::Prepared_ray, typename T::Side_of_prepared_ray_2,
-                   decltype(std::declval<const T&>().side_of_ray_2_object()),
+                   typename T::Count_negative_sides_2, decltype(std::declval<const T&>().side_of_ray_2_object()),
                    decltype(std::declval<const T&>().side_of_prepared_ray_2_object()),
+                   decltype(std::declval<const T&>().count_negative_sides_2_object()),
                    decltype(std::declval<const T&>().compare_ray_parameter_2_object()),
                    decltype(std::declval<const T&>().construct_hit_2_object())>> : std::true_type {};
 

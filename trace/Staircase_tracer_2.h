@@ -384,7 +384,8 @@ class Staircase_tracer_2 {
   // ---- the steps every walk is made of ----
 
   // The El(k) edge, among the candidate positions lo..hi, that the ray's line crosses: side < 0 at w_lo and
-  // > 0 at w_{hi+1} (ALGORITHM.md section 7); binary search. Returns its position.
+  // > 0 at w_{hi+1} (ALGORITHM.md section 7); binary search, the last few candidates counted. Returns its
+  // position.
   // With `ahead` (a structure out of the caches), every probe asks for the record the next search will
   // probe first if this probe is the crossing (docs/tr1.md, "What one region costs"). A template argument,
   // not a test: the extra branch and code cost 7% per ray at n <= 10^4.
@@ -395,12 +396,12 @@ class Staircase_tracer_2 {
     const auto below = [&](Index mid) { return symbolic_side_at(q, p, mid) == CGAL::NEGATIVE; };
     if (st.narrowing == Narrowing::edge_span) {
       if constexpr (ahead) {
-        return last_below(lo, hi + 1, [&](Index mid) {
+        return count_or_search(q, p, lo, hi + 1, [&](Index mid) {
           p.prefetch_first_probe_below(mid);
           return below(mid);
         });
       } else {
-        return last_below(lo, hi + 1, below);
+        return count_or_search(q, p, lo, hi + 1, below);
       }
     }
     // With pieces, the crossed edge's pieces are the next read; their address is in the records the
@@ -411,6 +412,35 @@ class Staircase_tracer_2 {
       p.prefetch_pieces(mid);
       return below(mid);
     });
+  }
+  // Runs of at most this many candidates are counted, not searched (count_below; docs/tr1.md, "Counting":
+  // 16 measured the same).
+  static constexpr Index counted_run = 8;
+  // last_below(first, end, below) over lower-chain positions: binary search until at most counted_run
+  // candidates are left, then count them, or, when the count refuses, search on.
+  template <class Below>
+  static Index count_or_search(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index first, Index end, Below below)
+  {
+    while (end - first > counted_run) {
+      const Index mid = first + (end - first) / 2;
+      if (below(mid)) first = mid;
+      else end = mid;
+    }
+    const Index counted = count_below(q, p, first, end);
+    return counted != Partition::none ? counted : last_below(first, end, below);
+  }
+  // last_below(first, end, below) for the lower-chain vertices, by counting: the line crosses the chain
+  // once, so the vertices w_{first+1..end-1} below it are a prefix of them, and the crossing is first plus
+  // their number. The tests are independent, so their loads overlap and no branch waits on a sign (a binary
+  // search mispredicts about every other probe). none when the doubles do not decide every test (a vertex
+  // on or near the line, whose symbolic or exact sign the search then finds; an exact kernel's number that
+  // is not a double).
+  static Index count_below(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index first, Index end)
+  {
+    const Index from = first + 1;
+    const int negative = q.count_negative(
+        static_cast<int>(end - from), [&](int i) { return p.lower_x_hint(from + i); }, [&](int i) { return p.lower_y_hint(from + i); });
+    return negative < 0 ? Partition::none : first + negative;
   }
   // The last i in [first, end) with below(i), given below(first) and a monotone below: the binary search
   // every walk step is made of (over candidate positions, over Mf pieces).
@@ -1204,9 +1234,16 @@ class Staircase_tracer_2 {
   // i.e. H_i left of the ray; on v_i: X.y >= V_i.y, i.e. V_i right of the ray.
   static bool is_wall_crossing(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos, Index)
   {
+    const bool vertical = p.lower_edge_is_vertical(pos);
+    // The wall end as a point, decided by its doubles when they suffice: selects, not a branch on whether
+    // the edge is vertical, which follows no pattern along a walk (about half the crossings mispredicted).
+    const double wall = p.lower_edge_wall_hint(pos);
+    const double hx = vertical ? p.lower_x_hint(pos) : wall, hy = vertical ? wall : p.lower_y_hint(pos);
+    const int below = q.count_negative(1, [&](int) { return hx; }, [&](int) { return hy; });
+    if (below >= 0) return (below == 1) == vertical;  // v_i: side(V_i) < 0; h_i: side(H_i) > 0
     const auto& keys = p.keys();
     const Rank wall_end = p.lower_edge_wall_end(pos);  // V_i.y on v_i, H_i.x on h_i
-    if (p.lower_edge_is_vertical(pos))
+    if (vertical)
       return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), p.lower_edge_wall_value(pos), p.lower_x_hint(pos),
                            p.lower_edge_wall_hint(pos)) == CGAL::NEGATIVE;
     return symbolic_side(q, keys, wall_end, p.lower_y(pos), p.lower_edge_wall_value(pos), p.lower_y_value(pos), p.lower_edge_wall_hint(pos),

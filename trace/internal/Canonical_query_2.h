@@ -49,7 +49,7 @@ class Canonical_query_2 {
   Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant, const Rect* box = nullptr)
       : ray_(ray), quadrant_(quadrant),
         prepared_(box ? traits.prepare_ray(ray, box->xmin, box->xmax, box->ymin, box->ymax) : traits.prepare_ray(ray)),
-        side_(traits.side_of_prepared_ray_2_object()), construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)),
+        side_(traits.side_of_prepared_ray_2_object()), count_negative_(traits.count_negative_sides_2_object()), construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)),
         moves_y_(!CGAL::is_zero(ray.dy))
   {
   }
@@ -71,6 +71,13 @@ class Canonical_query_2 {
   {
     const CGAL::Sign s = side_(prepared_, vx, vy, hx, hy);
     return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
+  }
+  // How many of `count` points, given by their double hints (hx(i), hy(i)), have canonical side NEGATIVE,
+  // or -1 when the doubles do not decide them all (Count_negative_sides_2).
+  template <class Hint_x, class Hint_y>
+  int count_negative(int count, Hint_x hx, Hint_y hy) const
+  {
+    return count_negative_(prepared_, quadrant_.side_factor(), count, hx, hy);
   }
   CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return canonical_compare_x(a, b, quadrant_); }
   CGAL::Comparison_result compare_y(const FT& a, const FT& b) const { return canonical_compare_y(a, b, quadrant_); }
@@ -212,6 +219,7 @@ class Canonical_query_2 {
   Quadrant_2 quadrant_;
   typename Traits::Prepared_ray prepared_;
   typename Traits::Side_of_prepared_ray_2 side_;
+  typename Traits::Count_negative_sides_2 count_negative_;
   typename Traits::Construct_hit_2 construct_;
   bool moves_x_, moves_y_;
 };
