@@ -1238,7 +1238,9 @@ class Staircase_tracer_2 {
     // The wall end as a point, decided by its doubles when they suffice: selects, not a branch on whether
     // the edge is vertical, which follows no pattern along a walk (about half the crossings mispredicted).
     const double wall = p.lower_edge_wall_hint(pos);
-    const double hx = vertical ? p.lower_x_hint(pos) : wall, hy = vertical ? wall : p.lower_y_hint(pos);
+    // (Indexed: GCC turns the conditional operator on loaded values back into a branch.)
+    const double xs[2] = {wall, p.lower_x_hint(pos)}, ys[2] = {p.lower_y_hint(pos), wall};
+    const double hx = xs[vertical], hy = ys[vertical];
     const int below = q.count_negative(1, [&](int) { return hx; }, [&](int) { return hy; });
     if (below >= 0) return (below == 1) == vertical;  // v_i: side(V_i) < 0; h_i: side(H_i) > 0
     const auto& keys = p.keys();
