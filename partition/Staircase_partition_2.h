@@ -107,7 +107,7 @@ class Staircase_partition_2 {
     if (!options.keep_graph) free_graph();
     if (!options.keep_pieces) free_pieces();
     shrink();
-    large_ = capacity_bytes(positions_, pieces_) >= options.large_from_bytes;
+    large_ = capacity_bytes(positions_, pieces_, piece_begin_) >= options.large_from_bytes;
   }
 
  public:
@@ -119,13 +119,14 @@ class Staircase_partition_2 {
 
   // ================= the traversal structure (always present) =================
   // Region k's lower chain El(k) is the run of positions [lower_position_begin(k), lower_position_end(k));
-  // the edge from position j to j+1 carries its records at position j. All of a position is one record
-  // (the vertex's ranks and coordinates, the edge's links, owner, wall end and pieces): a tracer crossing a
-  // region reads it together, and each separate array would be one more cache miss per region.
+  // the edge from position j to j+1 carries its records at position j. What a walk reads of a position is
+  // one record (the vertex's coordinates, the edge's direction, links, owner and wall end): a tracer
+  // crossing a region reads it together, and each separate array would be one more cache miss per region.
+  // The ranks (ties of the symbolic rule) and the Mf pieces' first index are kept apart.
   Index lower_position_begin(Index k) const { return lower_offset_[static_cast<std::size_t>(k)]; }
   Index lower_position_end(Index k) const { return lower_offset_[static_cast<std::size_t>(k) + 1]; }
-  Rank lower_x(Index pos) const { return position(pos).x_rank; }
-  Rank lower_y(Index pos) const { return position(pos).y_rank; }
+  Rank lower_x(Index pos) const { return ranks_[static_cast<std::size_t>(pos)].x; }
+  Rank lower_y(Index pos) const { return ranks_[static_cast<std::size_t>(pos)].y; }
   // The coordinates of the vertex at pos (its keys' values).
   const FT& lower_x_value(Index pos) const { return value_of(position(pos).x); }
   const FT& lower_y_value(Index pos) const { return value_of(position(pos).y); }
@@ -140,14 +141,20 @@ class Staircase_partition_2 {
     if constexpr (std::is_floating_point<FT>::value) return position(pos).y;
     else return position(pos).hy;
   }
-  bool lower_edge_is_vertical(Index pos) const { return lower_x(pos) == lower_x(pos + 1); }
+  // Whether the El edge at pos is vertical (the ranks of its ends: lower_x(pos) == lower_x(pos + 1)), from
+  // the record itself.
+  bool lower_edge_is_vertical(Index pos) const { return (position(pos).owner_and_direction & 1) != 0; }
   // B_e of the El edge at pos: the region it leads into (none: the box boundary).
   Index lower_edge_below(Index pos) const { return position(pos).below; }
   // R_e: the rectangle whose line contains the edge, or a box side (< 0).
-  Index lower_edge_owner(Index pos) const { return position(pos).owner; }
+  Index lower_edge_owner(Index pos) const
+  {
+    const Index packed = position(pos).owner_and_direction;
+    return (packed - (packed & 1)) / 2;  // exact for the negative box sides too
+  }
   // The owner's wall end on the edge's line: H_i.x on a horizontal edge of h_i, V_i.y on a vertical edge of
   // v_i (the wall test compares the crossing with it): its rank, its value and the value's double hint.
-  Rank lower_edge_wall_end(Index pos) const { return position(pos).wall_rank; }
+  Rank lower_edge_wall_end(Index pos) const { return ranks_[static_cast<std::size_t>(pos)].wall; }
   const FT& lower_edge_wall_value(Index pos) const { return value_of(position(pos).wall); }
   double lower_edge_wall_hint(Index pos) const
   {
@@ -160,10 +167,10 @@ class Staircase_partition_2 {
   Index lower_edge_span_first(Index pos) const { return position(pos).span_first; }
   Index lower_edge_span_last(Index pos) const { return position(pos).span_last; }
   // Its Mf pieces (as an upper edge of the region below); only with Partition_options::keep_pieces.
-  Index lower_edge_piece_begin(Index pos) const { return position(pos).piece_begin; }
+  Index lower_edge_piece_begin(Index pos) const { return piece_begin_[static_cast<std::size_t>(pos)]; }
   Index lower_edge_piece_end(Index pos) const
   {
-    const Index first = position(pos).piece_begin;
+    const Index first = lower_edge_piece_begin(pos);
     return first + pieces_[static_cast<std::size_t>(first)].vertex;  // the first piece holds the count
   }
   bool has_pieces() const { return !pieces_.empty(); }
@@ -172,7 +179,7 @@ class Staircase_partition_2 {
   // n = 100).
   void prefetch_pieces(Index pos) const
   {
-    if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(position(pos).piece_begin)]);
+    if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(lower_edge_piece_begin(pos))]);
   }
   // The same for the records a binary search over the candidate positions lo..hi reads: its first probes,
   // or, when the range is short, every cache line of lo..hi + 1 (the crossed edge's record and the vertex
@@ -219,7 +226,7 @@ class Staircase_partition_2 {
   // Memory of the traversal structure (what a tracer keeps), and of the graph if kept.
   std::size_t bytes() const
   {
-    return keys_.bytes() + capacity_bytes(lower_offset_, positions_, pieces_);
+    return keys_.bytes() + capacity_bytes(lower_offset_, positions_, ranks_, pieces_, piece_begin_);
   }
   std::size_t graph_bytes() const { return capacity_bytes(vertices_, p_vertex_, upper_, lower_, upper_offset_); }
   bool has_graph() const { return has_graph_; }
@@ -330,6 +337,10 @@ class Staircase_partition_2 {
   }
   // Hot records of the traversal, each one read as a unit: a position (vertex and edge), a piece. Exact
   // kernels keep each coordinate's double hint beside it: the side test then reads no number object.
+  // A walk's step reads the records of its candidates (counting them: docs/tr1.md), so their size is cache
+  // lines per step out of the caches: 40 bytes for double (ranks and Mf pieces, which only ties and the
+  // paper's narrowing read, are kept apart; 56 bytes with them, and 96 measured 1.3x slower at 10^5 and
+  // 10^6).
   struct No_hints {};
   struct Position_hints {
     double hx, hy, hwall;
@@ -337,9 +348,13 @@ class Staircase_partition_2 {
   struct Lower_position : std::conditional_t<std::is_floating_point<FT>::value, No_hints, Position_hints> {
     Stored_value x, y;  // the vertex
     Stored_value wall;  // the edge's wall end (owner >= 0)
-    Rank x_rank, y_rank, wall_rank;
-    Index owner, below, piece_begin;
+    Index owner_and_direction;  // 2 * R_e + 1 when the edge is vertical, 2 * R_e when horizontal
+    Index below;
     Index span_first, span_last;  // the edge's candidates in El(below)
+  };
+  // The ranks of a position's vertex and of its edge's wall end: the symbolic rule's ties, the builds.
+  struct Position_ranks {
+    Rank x, y, wall;
   };
   struct Piece {
     Index vertex;  // breakpoint: the position of a vertex of El(below); the first piece: the count
@@ -689,6 +704,7 @@ class Staircase_partition_2 {
     // but its bottom and right sides (nothing starts below them) in one upper chain: the labels say which.
     if (lower_total + 2 != counters_.m_e + regions) throw Partition_error("AL2: the lower chains do not hold every edge once");
     positions_.resize(lower_total + 1);  // and a sentinel record after the last region
+    ranks_.resize(lower_total + 1);
     upper_entries_.resize(upper_total);
     if (keep_graph) {
       upper_.resize(upper_total);
@@ -707,12 +723,12 @@ class Staircase_partition_2 {
         Index pos = none;
         if (bv.above[d] != none) {
           pos = lower_offset_[static_cast<std::size_t>(bv.above[d])] + bv.lower_index[d];
+          set_vertex(pos, bv, values);
           Lower_position& rec = position(pos);
-          rec = vertex_position(bv, values);
           rec.below = below;
-          rec.owner = owner;
+          rec.owner_and_direction = 2 * owner + (go == Direction::north ? 1 : 0);
           if (owner >= 0) {
-            rec.wall_rank = values.wall_rank[d];
+            ranks_[static_cast<std::size_t>(pos)].wall = values.wall_rank[d];
             rec.wall = values.wall[d].value;
             if constexpr (!std::is_floating_point<FT>::value) rec.hwall = values.wall[d].hint;
           }
@@ -728,7 +744,7 @@ class Staircase_partition_2 {
       const Index end = region_end_[k];
       const Build_vertex& bv = vertex(end);
       const Index pos = lower_offset_[k + 1] - 1, at = upper_offset_[k + 1] - 1;
-      position(pos) = vertex_position(bv, vertex_values_[static_cast<std::size_t>(end)]);
+      set_vertex(pos, bv, vertex_values_[static_cast<std::size_t>(end)]);
       upper_entries_[static_cast<std::size_t>(at)] = Upper_entry{bv.x, bv.y, none};
       if (keep_graph) {
         lower_[static_cast<std::size_t>(pos)] = end;
@@ -736,22 +752,22 @@ class Staircase_partition_2 {
       }
     }
     positions_.back() = sentinel_position();
+    ranks_.back() = Position_ranks{0, 0, 0};
     for (auto* v : {&region_end_, &upper_length_, &lower_length_}) std::remove_reference_t<decltype(*v)>().swap(*v);
     decltype(vertex_values_)().swap(vertex_values_);
   }
-  // The record of a chain vertex with no edge yet (the vertex's ranks and coordinates).
-  Lower_position vertex_position(const Build_vertex& bv, const Vertex_values& values) const
+  // The records of a chain vertex with no edge yet (the vertex's ranks and coordinates).
+  void set_vertex(Index pos, const Build_vertex& bv, const Vertex_values& values)
   {
-    Lower_position rec = sentinel_position();
-    rec.x_rank = bv.x;
-    rec.y_rank = bv.y;
+    ranks_[static_cast<std::size_t>(pos)] = Position_ranks{bv.x, bv.y, 0};
+    Lower_position& rec = position(pos);
+    rec = sentinel_position();
     rec.x = values.x.value;
     rec.y = values.y.value;
     if constexpr (!std::is_floating_point<FT>::value) {
       rec.hx = values.x.hint;
       rec.hy = values.y.hint;
     }
-    return rec;
   }
 
   // A record with no vertex and no edge (no pieces: piece 0 is the empty list).
@@ -759,9 +775,8 @@ class Staircase_partition_2 {
   {
     Lower_position rec{};
     rec.x = rec.y = rec.wall = stored(keys_.x_value(0));
-    rec.x_rank = rec.y_rank = rec.wall_rank = 0;
-    rec.owner = rec.below = none;
-    rec.piece_begin = 0;
+    rec.owner_and_direction = 2 * none;
+    rec.below = none;
     rec.span_first = rec.span_last = none;
     return rec;
   }
@@ -778,7 +793,7 @@ class Staircase_partition_2 {
   void free_pieces()
   {
     decltype(pieces_)().swap(pieces_);
-    for (Lower_position& rec : positions_) rec.piece_begin = none;
+    decltype(piece_begin_)().swap(piece_begin_);
   }
 
   void shrink()
@@ -806,6 +821,7 @@ class Staircase_partition_2 {
     internal::Large_vector<Piece> emitted;
     emitted.reserve(1 + upper_entries_.size() + 2 * positions_.size());
     emitted.push_back(Piece{0, none, none});
+    piece_begin_.assign(positions_.size(), 0);  // piece 0: the empty list (chain ends, the sentinel)
     Division_sums sums;
     for (Index k = 0; k < static_cast<Index>(region_count()); ++k) divide_region(k, emitted, sums);
     pieces_.assign(emitted.begin(), emitted.end());  // exactly sized
@@ -824,9 +840,9 @@ class Staircase_partition_2 {
     const std::size_t upper_size = static_cast<std::size_t>(upper_offset_[static_cast<std::size_t>(k) + 1] - upper_offset_[static_cast<std::size_t>(k)]);
     const Index base = lower_position_begin(k);
     const Index m = lower_position_end(k) - base - 1;  // El has edges 0..m-1
-    const Lower_position* const w = positions_.data() + base;
-    const auto wx = [&](Index j) { return w[j].x_rank; };
-    const auto wy = [&](Index j) { return w[j].y_rank; };
+    const Position_ranks* const w = ranks_.data() + base;
+    const auto wx = [&](Index j) { return w[j].x; };
+    const auto wy = [&](Index j) { return w[j].y; };
     Index s = 0, t = 0;          // candidate bounds, monotone
     Index scan_x = 0, scan_y = 0;  // next El vertex to consider as a breakpoint
     // s = min{ j : w_{j+1}.x >= bound }, t = max{ j : w_j.y < bound }
@@ -884,7 +900,7 @@ class Staircase_partition_2 {
       if (pos != none) {
         emitted[first].vertex = pieces;
         Lower_position& rec = position(pos);
-        rec.piece_begin = static_cast<Index>(first);
+        piece_begin_[static_cast<std::size_t>(pos)] = static_cast<Index>(first);
         // s and t only move forward along the edge: its first piece's s, its last piece's t.
         rec.span_first = emitted[first].s;
         rec.span_last = emitted.back().t;
@@ -926,6 +942,8 @@ class Staircase_partition_2 {
   internal::Large_vector<Index> lower_offset_;
   bool large_ = false;  // the traversal structure has at least large_from_bytes (prefetching pays)
   internal::Large_vector<Lower_position> positions_;  // one per position, plus a sentinel
+  internal::Large_vector<Position_ranks> ranks_;       // the same
+  internal::Large_vector<Index> piece_begin_;          // the same, while the pieces are kept (first piece)
   internal::Large_vector<Piece> pieces_;
 };
 

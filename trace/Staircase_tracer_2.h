@@ -501,18 +501,17 @@ class Staircase_tracer_2 {
     }
     return q.compare_x(a, q.ray().ox);
   }
-  // Is the origin before the key of x rank r (before_key_x of the origin, by the hints when possible)?
-  static bool origin_before_x_rank(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys, Rank r)
+  // Is the origin before the x (y) key of the vertex at pos (before_key_x of the origin)? By the value and
+  // hint in the vertex's record; its rank (a separate array) and key only for a tie.
+  static bool origin_before_vertex_x(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
-    const auto key = keys.x_key(r);
-    const CGAL::Comparison_result c = compare_with_origin_x(q, *key.value, keys.x_hint(r));  // key against origin
-    return c == CGAL::LARGER || (c == CGAL::EQUAL && key.sign > 0);
+    const CGAL::Comparison_result c = compare_with_origin_x(q, p.lower_x_value(pos), p.lower_x_hint(pos));
+    return c == CGAL::LARGER || (c == CGAL::EQUAL && p.keys().x_key(p.lower_x(pos)).sign > 0);
   }
-  static bool origin_before_y_rank(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys, Rank r)
+  static bool origin_before_vertex_y(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
-    const auto key = keys.y_key(r);
-    const CGAL::Comparison_result c = compare_with_origin_y(q, *key.value, keys.y_hint(r));
-    return c == CGAL::LARGER || (c == CGAL::EQUAL && key.sign > 0);
+    const CGAL::Comparison_result c = compare_with_origin_y(q, p.lower_y_value(pos), p.lower_y_hint(pos));
+    return c == CGAL::LARGER || (c == CGAL::EQUAL && p.keys().y_key(p.lower_y(pos)).sign > 0);
   }
   static CGAL::Comparison_result compare_with_origin_y(const internal::Canonical_query_2<Traits>& q, const FT& a, double hint)
   {
@@ -687,7 +686,7 @@ class Staircase_tracer_2 {
     if (const Index west = g.west_edge[r * g.columns.size() + c]; west != Partition::none) enter_below(qe, st, west, k, lo, hi);
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
       const Index pos = crossing_position(qe, st, lo, hi);
-      if (origin_before_x_rank(q, p.keys(), p.lower_x(pos)) || p.lower_edge_owner(pos) < 0) break;
+      if (origin_before_vertex_x(q, p, pos) || p.lower_edge_owner(pos) < 0) break;
       enter_below(qe, st, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
@@ -695,7 +694,7 @@ class Staircase_tracer_2 {
     const internal::Canonical_query_2<Traits> qs(traits_, south, q.quadrant(), &scene_->box());
     for (std::size_t step = 0; step <= p.region_count(); ++step) {
       const Index pos = crossing_position(qs, st, lo, hi);
-      if (!origin_before_y_rank(q, p.keys(), p.lower_y(pos)) || p.lower_edge_owner(pos) < 0) break;
+      if (!origin_before_vertex_y(q, p, pos) || p.lower_edge_owner(pos) < 0) break;
       enter_below(qs, st, pos, k, lo, hi);
       if (stats) ++stats->location_regions;
     }
