@@ -107,7 +107,10 @@ class Staircase_partition_2 {
     if (!options.keep_graph) free_graph();
     if (!options.keep_pieces) free_pieces();
     shrink();
-    large_ = capacity_bytes(positions_, pieces_, piece_begin_) >= options.large_from_bytes;
+    // The ranks count although a walk rarely reads them: the threshold was measured on 56-byte records that
+    // held them, and the walk's records alone would now stay under it up to n = 10^5 (where asking ahead
+    // measured 0.92 of the time for one quadrant's rays and 0.85 for all quadrants': docs/tr1.md).
+    large_ = capacity_bytes(positions_, ranks_, pieces_, piece_begin_) >= options.large_from_bytes;
   }
 
  public:
