@@ -65,8 +65,8 @@ struct Partition_options {
   // pieces merged into one candidate range, kept in its position record) does not read them.
   bool keep_pieces = true;
   // From this size of the traversal structure on (its records and pieces), its readers ask for memory ahead
-  // of use (prefetch_pieces, prefetch_first_probe_below; is_large()): below it the structure stays in the
-  // caches and the requests are pure overhead. Tests set 0 to run those paths on small scenes.
+  // of use (prefetch_pieces; is_large()): below it the structure stays in the caches and the requests are
+  // pure overhead. Tests set 0 to run those paths on small scenes.
   std::size_t large_from_bytes = std::size_t(8) << 20;
 };
 
@@ -198,11 +198,10 @@ class Staircase_partition_2 {
   }
   // Asks for the record that the search of the region below the edge at pos probes first (the middle of the
   // edge's span), before it is known whether that edge is crossed: a search's probes ask for it, so that
-  // whichever probe turns out to be the crossing, its successor's first record is on the way. Only in a
-  // structure too large for the caches (below, it is pure overhead: 4-10% at n <= 1000).
+  // whichever probe turns out to be the crossing, its successor's first record is on the way. For walks
+  // out of the caches (the caller decides: below, it is pure overhead, 4-10% at n <= 1000).
   void prefetch_first_probe_below(Index pos) const
   {
-    if (!large_) return;
     const Lower_position& r = position(pos);
     internal::prefetch(&position(r.span_first + (r.span_last + 1 - r.span_first) / 2));
   }

@@ -79,8 +79,9 @@ struct Tracer_options {
   // 2 * 10^4, 0.46 at 3 * 10^4, 0.6 at 10^5, 0.32 at 10^6.
   std::size_t interleave_from = 20000;
   Narrowing narrowing = Narrowing::edge_span;
-  // A quadrant structure of at least this many bytes (its partition's records) is walked asking for memory
-  // ahead (Partition_options::large_from_bytes; docs/tr1.md). Tests set 0 to run that path on small scenes.
+  // Once the quadrant structures built so far hold at least this many bytes together, single walks ask for
+  // memory ahead (asks_ahead; docs/tr1.md); a quadrant's partition of this size asks for its Mf pieces
+  // ahead (Partition_options::large_from_bytes). Tests set 0 to run those paths on small scenes.
   std::size_t large_from_bytes = std::size_t(8) << 20;
   // From this size of a quadrant's partition on (well beyond the caches), a single ray's walk that is not
   // walked in pieces (pieces_from_bytes) looks ahead along its line over the anchor grid and asks for the
@@ -120,7 +121,7 @@ class Staircase_tracer_2 {
   explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits(), Tracer_options options = Tracer_options())
       : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options),
         stabbing_slot_(std::make_unique<Stabbing_slot>()), slots_(std::make_unique<std::array<Slot, 4>>()),
-        key_slot_(std::make_unique<Key_slot>())
+        key_slot_(std::make_unique<Key_slot>()), built_bytes_(std::make_unique<std::atomic<std::size_t>>(0))
   {
   }
   Staircase_tracer_2(Scene scene, Tracer_options options) : Staircase_tracer_2(std::move(scene), Traits(), options) {}
@@ -338,6 +339,7 @@ class Staircase_tracer_2 {
         st->looks_ahead = st->partition.is_large() && st->partition.bytes() >= options_.lookahead_from_bytes;
         st->walks_in_pieces = st->partition.is_large() && st->partition.bytes() >= options_.pieces_from_bytes;
       }
+      built_bytes_->fetch_add(st->partition.bytes() + st->anchors.bytes(), std::memory_order_relaxed);
       slot.partition = &st->partition;
       slot.structure = std::move(st);
       slot.ready.store(slot.structure.get(), std::memory_order_release);
@@ -780,13 +782,20 @@ class Staircase_tracer_2 {
   {
     enter_below(q, st, w.pos, w.k, w.lo, w.hi);
   }
+  // Whether single walks ask for memory ahead (docs/tr1.md): once the quadrant structures built so far,
+  // not just the walk's own, outgrow Tracer_options::large_from_bytes. Rays in all quadrants keep four
+  // structures in the caches at once: asking ahead measured 0.84 of the time at 3 * 10^4 and 0.85 at 10^5
+  // for them, where one quadrant's structure alone is under the size (one process, epick, 20,000 random
+  // rays); for one quadrant's rays it costs 4-12% below the size (1.04-1.12 at 10^4 - 3 * 10^4).
+  bool asks_ahead() const { return built_bytes_->load(std::memory_order_relaxed) >= options_.large_from_bytes; }
+
   internal::Entry<FT> trace(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode,
                             Trace_statistics* stats) const
   {
     if (st.walks_in_pieces && !stats && q.origin_in(scene_->box())) return trace_in_pieces(q, st, mode);
     Walk w = begin_walk(q, st, stats);
     internal::Entry<FT> e;
-    if (!st.partition.is_large()) {
+    if (!asks_ahead()) {
       while (!walk_cross(q, st, mode, stats, w, e)) walk_enter(q, st, w);
       return e;
     }
@@ -1271,6 +1280,8 @@ class Staircase_tracer_2 {
   std::unique_ptr<Stabbing_slot> stabbing_slot_;  // slots on the heap: once_flags do not move
   std::unique_ptr<std::array<Slot, 4>> slots_;
   std::unique_ptr<Key_slot> key_slot_;
+  // The quadrant structures built so far, in bytes: the memory their walks share the caches with.
+  std::unique_ptr<std::atomic<std::size_t>> built_bytes_;
 };
 
 }  // namespace staircast
