@@ -49,8 +49,8 @@ class Canonical_query_2 {
   Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant, const Rect* box = nullptr)
       : ray_(ray), quadrant_(quadrant),
         prepared_(box ? traits.prepare_ray(ray, box->xmin, box->xmax, box->ymin, box->ymax) : traits.prepare_ray(ray)),
-        side_(traits.side_of_prepared_ray_2_object()), count_negative_(traits.count_negative_sides_2_object()), construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)),
-        moves_y_(!CGAL::is_zero(ray.dy))
+        side_(traits.side_of_prepared_ray_2_object()), count_negative_(traits.count_negative_sides_2_object()),
+        construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)), moves_y_(!CGAL::is_zero(ray.dy))
   {
   }
 
