@@ -189,6 +189,10 @@ class Staircase_partition_2 {
   // that ends it are read after the search).
   void prefetch_positions(Index lo, Index hi) const
   {
+    if (!piece_begin_.empty()) {  // kept pieces: the paper's narrowing reads the crossed edge's first piece next
+      internal::prefetch(&piece_begin_[static_cast<std::size_t>(lo)]);
+      internal::prefetch(&piece_begin_[static_cast<std::size_t>(hi)]);
+    }
     const Index count = hi - lo + 1;
     if (count <= 8) {
       prefetch_records(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi) + 1);
