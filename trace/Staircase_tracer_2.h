@@ -423,11 +423,7 @@ class Staircase_tracer_2 {
   template <class Below>
   static Index count_or_search(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index first, Index end, Below below)
   {
-    while (end - first > counted_run) {
-      const Index mid = first + (end - first) / 2;
-      if (below(mid)) first = mid;
-      else end = mid;
-    }
+    bisect_to(first, end, counted_run, below);
     const Index counted = count_below(q, p, first, end);
     return counted != Partition::none ? counted : last_below(first, end, below);
   }
@@ -449,13 +445,18 @@ class Staircase_tracer_2 {
   template <class Below>
   static Index last_below(Index first, Index end, Below below)
   {
-    Index a = first, b = end;
-    while (b - a > 1) {
-      const Index mid = a + (b - a) / 2;
-      if (below(mid)) a = mid;
-      else b = mid;
+    bisect_to(first, end, 1, below);
+    return first;
+  }
+  // Binary search steps of last_below until [first, end) holds at most `run` candidates.
+  template <class Below>
+  static void bisect_to(Index& first, Index& end, Index run, Below below)
+  {
+    while (end - first > run) {
+      const Index mid = first + (end - first) / 2;
+      if (below(mid)) first = mid;
+      else end = mid;
     }
-    return a;
   }
 
   // Through the El edge at pos into the region below it; the candidate range there: the edge's span, or
