@@ -272,6 +272,37 @@ TEST_CASE("TR1 builds only the quadrants its rays need", "[tr1][lazy]")
   CHECK(tr1.is_built(Quadrant_2(true, true)));
 }
 
+// The size that decides how walks meet memory counts the structures rays walk, not those built for
+// quadrants no ray uses (Tracer_options::pieces_from_bytes).
+TEST_CASE("TR1 counts the memory of the quadrants its rays walk, each once", "[tr1][lazy]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  const Quadrant_2 x_plus_y_minus(false, false), x_minus_y_plus(true, true);
+  for (std::size_t interleave_from : {std::size_t(0), std::size_t(1) << 30}) {  // batches by lanes, or one by one
+    Tracer_options options;
+    options.interleave_from = interleave_from;
+    const Staircase_tracer_2<Traits> tr1(generate_paper_scene(300, 4), options);
+    tr1.build_all();
+    CHECK(tr1.traced_bytes() == 0);
+    tr1.first_hit({-5, 0.5, 1, 1});  // misses the box: no walk
+    CHECK(tr1.traced_bytes() == 0);
+    tr1.first_hit({0.5, 0.5, 1, -1});
+    const std::size_t one = tr1.bytes(x_plus_y_minus);
+    CHECK(tr1.traced_bytes() == one);
+    tr1.first_hit({0.25, 0.75, 0.5, -2});
+    CHECK(tr1.traced_bytes() == one);
+    tr1.trace_batch({{0.5, 0.5, -1, 1}, {0.25, 0.5, -1, 3}}, Origin_mode::closed, 2);
+    CHECK(tr1.traced_bytes() == one + tr1.bytes(x_minus_y_plus));
+    std::vector<Query_ray_2<double>> all;
+    for (int i = 0; i < 64; ++i) all.push_back({0.1 + 0.01 * i, 0.9 - 0.01 * i, i % 2 ? 1.0 : -1.0, i % 4 < 2 ? 1.0 : -1.0});
+    tr1.trace_batch(all, Origin_mode::closed, 2);
+    std::size_t four = 0;
+    for (bool fx : {false, true})
+      for (bool fy : {false, true}) four += tr1.bytes(Quadrant_2(fx, fy));
+    CHECK(tr1.traced_bytes() == four);
+  }
+}
+
 TEST_CASE("both point-location schemes give TR2's answers", "[tr1][location]")
 {
   using Traits = Ray_shooting_traits_2<Kernel_epeck>;

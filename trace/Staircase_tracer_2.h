@@ -79,24 +79,25 @@ struct Tracer_options {
   // 2 * 10^4, 0.46 at 3 * 10^4, 0.6 at 10^5, 0.32 at 10^6.
   std::size_t interleave_from = 20000;
   Narrowing narrowing = Narrowing::edge_span;
-  // Once the quadrant structures built so far hold at least this many bytes together, single walks ask for
+  // Once the quadrant structures rays have walked hold at least this many bytes together, single walks ask for
   // memory ahead (asks_ahead; docs/tr1.md); a quadrant's partition of this size asks for its Mf pieces
   // ahead (Partition_options::large_from_bytes). Tests set 0 to run those paths on small scenes.
   std::size_t large_from_bytes = std::size_t(8) << 20;
-  // From this size of a quadrant's partition on (well beyond the caches), a single ray's walk that is not
-  // walked in pieces (pieces_from_bytes) looks ahead along its line over the anchor grid and asks for the
-  // records of the chains it will meet
-  // (docs/tr1.md, "Looking ahead along the line"); below, that costs more than it saves (time against the
-  // same walk without it, paper workload, one process, session 6: 1.17 at 10^5, 0.95-1.0 at 3 * 10^5,
-  // 0.82-0.94 at 10^6). Needs the anchor grid. Tests set 0 to run it on small scenes.
+  // Once the quadrant structures rays have walked hold this many bytes together (well beyond the caches), a
+  // single ray's walk that is not walked in pieces (pieces_from_bytes) looks ahead along its line over the
+  // anchor grid and asks for the records of the chains it will meet (docs/tr1.md, "Looking ahead along the
+  // line"); below, that costs more than it saves (time against the same walk without it, paper workload,
+  // one process, session 6: 1.17 at 10^5, 0.95-1.0 at 3 * 10^5, 0.82-0.94 at 10^6). Needs the anchor grid.
+  // Tests set 0 to run it on small scenes.
   std::size_t lookahead_from_bytes = std::size_t(32) << 20;
-  // From this size of a quadrant's partition on, a single ray's line is walked in pieces that start at the
-  // anchor rows (or columns) it crosses, up to eight walks interleaved (docs/tr1.md, "Walking one ray in
-  // pieces"), instead of one walk looking ahead (statistics, Trace_statistics, always count the one walk).
-  // Time against the walk looking ahead, paper workload, one process (session 7): 1.38 at 10^5 (13 MB: in
-  // this machine's caches), 0.92 at 3 * 10^5, 0.76-0.87 at 10^6. Needs the anchor grid. Tests set 0 to
-  // run it on small scenes.
-  std::size_t pieces_from_bytes = std::size_t(32) << 20;
+  // Once the quadrant structures rays have walked hold this many bytes together, a single ray's line is walked
+  // in pieces that start at the anchor rows (or columns) it crosses, up to eight walks interleaved
+  // (docs/tr1.md, "Walking one ray in pieces"), instead of one walk (statistics, Trace_statistics, always
+  // count the one walk). Time against one walk, one process (session 10): the paper's rays in one quadrant
+  // 1.28 at 16.6 MB (1.3 * 10^5 rectangles), 1.09 at 21.7 MB, 0.90 at 25.4 MB, 0.60 at 10^6; in all four
+  // quadrants (four structures) 1.09 at 20.4 MB (4 * 10^4), 0.93 at 25.6 MB, 0.63 at 51 MB (10^5). Needs the
+  // anchor grid. Tests set 0 to run it on small scenes.
+  std::size_t pieces_from_bytes = std::size_t(24) << 20;
   // A piece starts at every piece_lines-th anchor row (column) after the origin's (of about sqrt(n)): at
   // 10^6, 8, 16, 32, 48, 64, 96 measured 0.95, 0.87, 0.76-0.87, 0.81, 0.81-0.83, 0.87 of the time of one walk.
   std::size_t piece_lines = 32;
@@ -121,7 +122,7 @@ class Staircase_tracer_2 {
   explicit Staircase_tracer_2(Scene scene, const Traits& traits = Traits(), Tracer_options options = Tracer_options())
       : scene_(std::make_unique<Scene>(std::move(scene))), traits_(traits), options_(options),
         stabbing_slot_(std::make_unique<Stabbing_slot>()), slots_(std::make_unique<std::array<Slot, 4>>()),
-        key_slot_(std::make_unique<Key_slot>()), built_bytes_(std::make_unique<std::atomic<std::size_t>>(0))
+        key_slot_(std::make_unique<Key_slot>()), traced_bytes_(std::make_unique<std::atomic<std::size_t>>(0))
   {
   }
   Staircase_tracer_2(Scene scene, Tracer_options options) : Staircase_tracer_2(std::move(scene), Traits(), options) {}
@@ -195,6 +196,9 @@ class Staircase_tracer_2 {
   }
   // Whether a quadrant's structure exists (informational: not synchronised with a build in progress).
   bool is_built(Quadrant_2 q) const { return (*slots_)[static_cast<std::size_t>(q.index())].partition != nullptr; }
+  // Memory of the quadrant structures that rays have walked (first_hit, any_hit, trace_batch), each counted
+  // once: what decides how single walks meet memory (Tracer_options::large_from_bytes and the two after it).
+  std::size_t traced_bytes() const { return traced_bytes_->load(std::memory_order_relaxed); }
 
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, nullptr); }
 
@@ -203,7 +207,7 @@ class Staircase_tracer_2 {
     const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_->box());
     const internal::Entry<FT> exit = q.box_exit(scene_->box());
     if (const std::optional<Hit> h = answer_without_walk(q, exit, mode)) return *h;
-    const internal::Entry<FT> e = trace(q, structure(q.quadrant()), mode, stats);
+    const internal::Entry<FT> e = trace(q, traced_structure(q.quadrant()), mode, stats);
     return q.make_hit(e.valid() ? e : exit);
   }
 
@@ -276,8 +280,7 @@ class Staircase_tracer_2 {
     Partition partition;
     Anchor_grid anchors;
     Narrowing narrowing;
-    bool looks_ahead = false;  // walks look ahead along the line (Tracer_options::lookahead_from_bytes)
-    bool walks_in_pieces = false;  // single rays walk their line in pieces (Tracer_options::pieces_from_bytes)
+    mutable std::atomic<bool> traced{false};  // a ray has walked it (traced_bytes_ counts it)
   };
   // Each slot: built once (std::call_once); `ready` publishes the result, so that a query after the build
   // pays one acquire load instead of a call into call_once.
@@ -336,10 +339,7 @@ class Staircase_tracer_2 {
                       [&] { return std::unique_ptr<Structure>(new Structure{Partition(*scene_, keys, q, build), Anchor_grid(), options_.narrowing}); });
       if (options_.location == Point_location::anchor_grid) {
         timed(slot.location_seconds, [&] { build_anchors(*st, q); return 0; });
-        st->looks_ahead = st->partition.is_large() && st->partition.bytes() >= options_.lookahead_from_bytes;
-        st->walks_in_pieces = st->partition.is_large() && st->partition.bytes() >= options_.pieces_from_bytes;
       }
-      built_bytes_->fetch_add(st->partition.bytes() + st->anchors.bytes(), std::memory_order_relaxed);
       slot.partition = &st->partition;
       slot.structure = std::move(st);
       slot.ready.store(slot.structure.get(), std::memory_order_release);
@@ -783,17 +783,30 @@ class Staircase_tracer_2 {
   {
     enter_below(q, st, w.pos, w.k, w.lo, w.hi);
   }
-  // Whether single walks ask for memory ahead (docs/tr1.md): once the quadrant structures built so far,
-  // not just the walk's own, outgrow Tracer_options::large_from_bytes. Rays in all quadrants keep four
-  // structures in the caches at once: asking ahead measured 0.84 of the time at 3 * 10^4 and 0.85 at 10^5
-  // for them, where one quadrant's structure alone is under the size (one process, epick, 20,000 random
-  // rays); for one quadrant's rays it costs 4-12% below the size (1.04-1.12 at 10^4 - 3 * 10^4).
-  bool asks_ahead() const { return built_bytes_->load(std::memory_order_relaxed) >= options_.large_from_bytes; }
+  // The structure of a ray's quadrant, counted in traced_bytes_ the first time a ray walks it.
+  const Structure& traced_structure(Quadrant_2 q) const
+  {
+    const Structure& st = structure(q);
+    if (!st.traced.load(std::memory_order_relaxed) && !st.traced.exchange(true, std::memory_order_relaxed))
+      traced_bytes_->fetch_add(st.partition.bytes() + st.anchors.bytes(), std::memory_order_relaxed);
+    return st;
+  }
+  // How a single walk meets the memory it waits for (docs/tr1.md) depends on the size of all the quadrant
+  // structures rays have walked so far, not on the walk's own: rays in all quadrants keep four structures
+  // in the caches at once. Structures built (build_all) but not walked do not count: one quadrant's rays
+  // would pay for pieces they do not need (1.28 at 1.3 * 10^5). Asking ahead (Tracer_options::
+  // large_from_bytes) measured 0.84 of the time at 3 * 10^4 and 0.85 at 10^5 for rays in all quadrants,
+  // where one structure alone is under the size, and costs one quadrant's rays 4-12% below it; pieces
+  // (pieces_from_bytes) 0.63 at 10^5 for rays in all quadrants (four 12.8 MB structures).
+  bool asks_ahead() const { return traced_bytes() >= options_.large_from_bytes; }
+  bool looks_ahead() const { return has_anchors() && traced_bytes() >= options_.lookahead_from_bytes; }
+  bool walks_in_pieces() const { return has_anchors() && traced_bytes() >= options_.pieces_from_bytes; }
+  bool has_anchors() const { return options_.location == Point_location::anchor_grid; }
 
   internal::Entry<FT> trace(const internal::Canonical_query_2<Traits>& q, const Structure& st, Origin_mode mode,
                             Trace_statistics* stats) const
   {
-    if (st.walks_in_pieces && !stats && q.origin_in(scene_->box())) return trace_in_pieces(q, st, mode);
+    if (!stats && walks_in_pieces() && q.origin_in(scene_->box())) return trace_in_pieces(q, st, mode);
     Walk w = begin_walk(q, st, stats);
     internal::Entry<FT> e;
     if (!asks_ahead()) {
@@ -802,7 +815,7 @@ class Staircase_tracer_2 {
     }
     // Out of the caches: the next search's first probe is asked for by this one's probes, its later probes
     // as soon as its range is known.
-    if (!st.looks_ahead) {
+    if (!looks_ahead()) {
       while (!walk_cross<true>(q, st, mode, stats, w, e)) {
         walk_enter(q, st, w);
         st.partition.prefetch_positions(w.lo, w.hi);
@@ -1204,7 +1217,7 @@ class Staircase_tracer_2 {
           out[i] = *h;
           continue;
         }
-        const Structure& st = structure(q.quadrant());
+        const Structure& st = traced_structure(q.quadrant());
         l.emplace(i, q, exit, st, begin_walk(q, st, nullptr));
         return;
       }
@@ -1281,8 +1294,8 @@ class Staircase_tracer_2 {
   std::unique_ptr<Stabbing_slot> stabbing_slot_;  // slots on the heap: once_flags do not move
   std::unique_ptr<std::array<Slot, 4>> slots_;
   std::unique_ptr<Key_slot> key_slot_;
-  // The quadrant structures built so far, in bytes: the memory their walks share the caches with.
-  std::unique_ptr<std::atomic<std::size_t>> built_bytes_;
+  // The quadrant structures rays have walked so far, in bytes: the memory their walks share the caches with.
+  std::unique_ptr<std::atomic<std::size_t>> traced_bytes_;
 };
 
 }  // namespace staircast

@@ -5,7 +5,8 @@
 #   bench/ab/ab_trace.sh [--build] REV_A REV_B [PASSES] [N...]   (REV: a git revision, "." the working tree)
 #   bench/ab/ab_trace.sh 284038c . 15 1000 100000 1000000
 #   bench/ab/ab_trace.sh --build 284038c . 7 1000000
-# Run each order once (A/B, then B/A): the first of the pair can gain or lose a few percent.
+# Run each order once (A/B, then B/A): the first of the pair can gain or lose a few percent. AB_RAYS=all:
+# the paper's origins with directions in all four quadrants (default: one quadrant).
 set -euo pipefail
 repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 mode=()
@@ -35,5 +36,5 @@ pid_b=$!
 wait $pid_a
 wait $pid_b
 g++ "${flags[@]}" "$repo/bench/ab/ab_main.cpp" "$work/a.o" "$work/b.o" -o "$work/ab_trace" -lgmp -lmpfr -pthread
-echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, paper workload${mode:+, build_quadrants(true)})"
+echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, paper workload${mode:+, build_quadrants(true)}${AB_RAYS:+, rays: $AB_RAYS})"
 "$work/ab_trace" "${mode[@]}" "$passes" "${sizes[@]}"

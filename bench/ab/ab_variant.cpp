@@ -11,6 +11,8 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -47,13 +49,15 @@ double AB_BUILD(std::size_t n)
 }
 
 // One pass of the paper's 45 x 45 rays on the paper scene of n rectangles (built on the first call for n,
-// with a warm-up pass): ns per ray. `hits` counts the rays that hit, so that both sides can be compared.
+// with a warm-up pass): ns per ray. The rays are in one quadrant, or in all four with AB_RAYS=all. `hits` counts the rays that hit, so that both sides can be compared.
 double AB_VARIANT(std::size_t n, std::size_t* hits)
 {
   if (state.n != n) {
     state.tracer.reset();
     const auto scene = staircast::generate_paper_scene(n, 1);
-    state.rays = staircast::generate_paper_rays(scene.box(), 45, 2, staircast::Ray_quadrants::canonical);
+    const char* which = std::getenv("AB_RAYS");
+    const bool all = which != nullptr && std::strcmp(which, "all") == 0;
+    state.rays = staircast::generate_paper_rays(scene.box(), 45, 2, all ? staircast::Ray_quadrants::all : staircast::Ray_quadrants::canonical);
     state.tracer = std::make_unique<Tracer>(scene);
     state.tracer->build_all(true);
     state.n = n;
