@@ -184,13 +184,20 @@ class Ray_shooting_traits_2 : public K {
     // filter without reading its numbers; the result is the same.
     CGAL::Sign operator()(const Prepared_ray& p, const FT& vx, const FT& vy, double hx, double hy) const
     {
+      return (*this)(p, [&]() -> const FT& { return vx; }, [&]() -> const FT& { return vy; }, hx, hy);
+    }
+    // The same with the numbers given by callables that return them (const FT&), called only when the
+    // doubles do not decide: a tracer's records can then hold the hints alone and find a number elsewhere.
+    template <class Number_x, class Number_y, std::enable_if_t<std::is_invocable_r<const FT&, Number_x>::value, int> = 0>
+    CGAL::Sign operator()(const Prepared_ray& p, Number_x vx, Number_y vy, double hx, double hy) const
+    {
       if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact) {
         if (p.doubles && hx == hx && hy == hy) {
           if (p.static_bound >= 0) return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, hx, hy);
           return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, hx, hy);
         }
       }
-      return (*this)(p, vx, vy);
+      return (*this)(p, vx(), vy());
     }
   };
   Side_of_prepared_ray_2 side_of_prepared_ray_2_object() const { return Side_of_prepared_ray_2(); }

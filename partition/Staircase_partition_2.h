@@ -130,20 +130,21 @@ class Staircase_partition_2 {
   Index lower_position_end(Index k) const { return lower_offset_[static_cast<std::size_t>(k) + 1]; }
   Rank lower_x(Index pos) const { return ranks_[static_cast<std::size_t>(pos)].x; }
   Rank lower_y(Index pos) const { return ranks_[static_cast<std::size_t>(pos)].y; }
-  // The coordinates of the vertex at pos (its keys' values).
-  const FT& lower_x_value(Index pos) const { return value_of(position(pos).x); }
-  const FT& lower_y_value(Index pos) const { return value_of(position(pos).y); }
-  // The same as doubles when they are exactly doubles, else NaN (exact kernels: Keys::hint_of).
-  double lower_x_hint(Index pos) const
+  // The coordinates of the vertex at pos (its keys' values): in the record for double, else found by rank
+  // in the key tables (two more reads: exact kernels read a number only when its hint does not decide).
+  const FT& lower_x_value(Index pos) const
   {
     if constexpr (std::is_floating_point<FT>::value) return position(pos).x;
-    else return position(pos).hx;
+    else return keys_.x_value(lower_x(pos));
   }
-  double lower_y_hint(Index pos) const
+  const FT& lower_y_value(Index pos) const
   {
     if constexpr (std::is_floating_point<FT>::value) return position(pos).y;
-    else return position(pos).hy;
+    else return keys_.y_value(lower_y(pos));
   }
+  // The same as doubles when they are exactly doubles, else NaN (exact kernels: Keys::hint_of).
+  double lower_x_hint(Index pos) const { return position(pos).x; }
+  double lower_y_hint(Index pos) const { return position(pos).y; }
   // Whether the El edge at pos is vertical (the ranks of its ends: lower_x(pos) == lower_x(pos + 1)), from
   // the record itself.
   bool lower_edge_is_vertical(Index pos) const { return (position(pos).owner_and_direction & 1) != 0; }
@@ -158,12 +159,16 @@ class Staircase_partition_2 {
   // The owner's wall end on the edge's line: H_i.x on a horizontal edge of h_i, V_i.y on a vertical edge of
   // v_i (the wall test compares the crossing with it): its rank, its value and the value's double hint.
   Rank lower_edge_wall_end(Index pos) const { return ranks_[static_cast<std::size_t>(pos)].wall; }
-  const FT& lower_edge_wall_value(Index pos) const { return value_of(position(pos).wall); }
-  double lower_edge_wall_hint(Index pos) const
+  const FT& lower_edge_wall_value(Index pos) const
   {
-    if constexpr (std::is_floating_point<FT>::value) return position(pos).wall;
-    else return position(pos).hwall;
+    if constexpr (std::is_floating_point<FT>::value) {
+      return position(pos).wall;
+    } else {
+      const Rank r = lower_edge_wall_end(pos);
+      return lower_edge_is_vertical(pos) ? keys_.y_value(r) : keys_.x_value(r);
+    }
   }
+  double lower_edge_wall_hint(Index pos) const { return position(pos).wall; }
   // Its span: the candidate positions El(B_e)[first..last] of all its Mf pieces together, i.e. from the
   // s of its first piece to the t of its last (both bounds are monotone along the edge). A ray entering B_e
   // through the edge leaves it through one of them (none: no region below). Always present.
@@ -325,35 +330,17 @@ class Staircase_partition_2 {
 
  private:
   // ================= the build =================
-  // Coordinate values as copies for double, else as pointers into the key tables, which never move their
-  // contents after the build: an mpq_class is 32 bytes, and copying a lazy-exact handle is an atomic
-  // reference count update on a counter that the other build thread updates too (measured: it made the
-  // two-thread build of four quadrants under epeck no faster than one thread). Exact kernels read the
-  // value only when the double hint beside it cannot decide.
-  using Stored_value = std::conditional_t<std::is_floating_point<FT>::value, FT, const FT*>;
-  static Stored_value stored(const FT& v)
-  {
-    if constexpr (std::is_pointer<Stored_value>::value) return &v;
-    else return v;
-  }
-  static const FT& value_of(const Stored_value& v)
-  {
-    if constexpr (std::is_pointer<Stored_value>::value) return *v;
-    else return v;
-  }
-  // Hot records of the traversal, each one read as a unit: a position (vertex and edge), a piece. Exact
-  // kernels keep each coordinate's double hint beside it: the side test then reads no number object.
-  // A walk's step reads the records of its candidates (counting them: docs/tr1.md), so their size is cache
-  // lines per step out of the caches: 40 bytes for double (ranks and Mf pieces, which only ties and the
-  // paper's narrowing read, are kept apart; 56 bytes with them, and 96 measured 1.3x slower at 10^5 and
-  // 10^6).
-  struct No_hints {};
-  struct Position_hints {
-    double hx, hy, hwall;
-  };
-  struct Lower_position : std::conditional_t<std::is_floating_point<FT>::value, No_hints, Position_hints> {
-    Stored_value x, y;  // the vertex
-    Stored_value wall;  // the edge's wall end (owner >= 0)
+  // Hot records of the traversal, each one read as a unit: a position (vertex and edge), a piece. A walk's
+  // step reads the records of its candidates (counting them: docs/tr1.md), so their size is cache lines per
+  // step out of the caches: 40 bytes (ranks and Mf pieces, which only ties and the paper's narrowing read,
+  // are kept apart; 56 bytes with them, and 96 measured 1.3x slower at 10^5 and 10^6; 64 bytes 1.2x at
+  // 10^5 and 1.24-1.32x at 10^6). Exact kernels keep each coordinate's double hint in the record and find
+  // the number by rank: the side test then reads no number object, and only a hint that does not decide
+  // (not a double, or a point near the line) costs the two reads.
+  using Record_number = std::conditional_t<std::is_floating_point<FT>::value, FT, double>;
+  struct Lower_position {
+    Record_number x, y;  // the vertex: its coordinates (double), else their hints
+    Record_number wall;  // the edge's wall end (owner >= 0)
     Index owner_and_direction;  // 2 * R_e + 1 when the edge is vertical, 2 * R_e when horizontal
     Index below;
     Index span_first, span_last;  // the edge's candidates in El(below)
@@ -383,30 +370,27 @@ class Staircase_partition_2 {
   Build_vertex& vertex(Index v) { return vertices_[static_cast<std::size_t>(v)]; }
   static std::size_t out_slot(Direction d) { return d == Direction::north ? 1 : 0; }
 
-  // A coordinate as the traversal records hold it: the stored value and (exact kernels) its double hint.
-  struct Plain_coordinate {
-    Stored_value value;
+  // A coordinate as the traversal records hold it (Lower_position): the number for double, else its
+  // double hint. The sweep carries it to the records (Vertex_values); an exact number is never copied (an
+  // mpq_class is 32 bytes, and copying a lazy-exact handle updates a reference count that the other build
+  // thread updates too: measured, it made the two-thread build of four quadrants under epeck no faster
+  // than one thread).
+  struct Coordinate {
+    Record_number value;
   };
-  struct Hinted_coordinate {
-    Stored_value value;
-    double hint;
-  };
-  using Coordinate = std::conditional_t<std::is_floating_point<FT>::value, Plain_coordinate, Hinted_coordinate>;
   Coordinate x_coordinate(Rank r) const { return coordinate(keys_.x_value(r), keys_.x_hint(r)); }
   Coordinate y_coordinate(Rank r) const { return coordinate(keys_.y_value(r), keys_.y_hint(r)); }
   static Coordinate coordinate(const FT& v, double hint)
   {
-    Coordinate c;
-    c.value = stored(v);
-    if constexpr (!std::is_floating_point<FT>::value) c.hint = hint;
-    else (void)hint;
-    return c;
+    if constexpr (std::is_floating_point<FT>::value) {
+      (void)hint;
+      return Coordinate{v};
+    } else {
+      (void)v;
+      return Coordinate{hint};
+    }
   }
-  static double hint(const Coordinate& c)
-  {
-    if constexpr (std::is_floating_point<FT>::value) return c.value;
-    else return c.hint;
-  }
+  static Record_number record_number(const Coordinate& c) { return c.value; }
   // A wall end (rank and coordinate) as the sweep knows it when it creates a vertex.
   struct Wall {
     Rank rank;
@@ -735,8 +719,7 @@ class Staircase_partition_2 {
           rec.owner_and_direction = 2 * owner + (go == Direction::north ? 1 : 0);
           if (owner >= 0) {
             ranks_[static_cast<std::size_t>(pos)].wall = values.wall_rank[d];
-            rec.wall = values.wall[d].value;
-            if constexpr (!std::is_floating_point<FT>::value) rec.hwall = values.wall[d].hint;
+            rec.wall = record_number(values.wall[d]);
           }
           if (keep_graph) lower_[static_cast<std::size_t>(pos)] = static_cast<Index>(v);
         }
@@ -768,19 +751,15 @@ class Staircase_partition_2 {
     ranks_[static_cast<std::size_t>(pos)] = Position_ranks{bv.x, bv.y, 0};
     Lower_position& rec = position(pos);
     rec = sentinel_position();
-    rec.x = values.x.value;
-    rec.y = values.y.value;
-    if constexpr (!std::is_floating_point<FT>::value) {
-      rec.hx = values.x.hint;
-      rec.hy = values.y.hint;
-    }
+    rec.x = record_number(values.x);
+    rec.y = record_number(values.y);
   }
 
   // A record with no vertex and no edge (no pieces: piece 0 is the empty list).
   Lower_position sentinel_position() const
   {
     Lower_position rec{};
-    rec.x = rec.y = rec.wall = stored(keys_.x_value(0));
+    rec.x = rec.y = rec.wall = record_number(x_coordinate(0));
     rec.owner_and_direction = 2 * none;
     rec.below = none;
     rec.span_first = rec.span_last = none;

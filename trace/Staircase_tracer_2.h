@@ -360,18 +360,33 @@ class Staircase_tracer_2 {
   // the real side is zero, the perturbation term of smaller index decides; in the canonical frame it is
   // |dx| s_y e_{r_y} + |dy| s_x e_{r_x}, so only the signs of the keys and which components of d are zero
   // matter. Never zero: x and y symbols have different parity.
-  // The values are passed in (read from the chain arrays: contiguous memory); the ranks serve ties only.
+  // The hints are passed in (read from the chain records: contiguous memory), the numbers as callables
+  // (exact kernels find them by rank: read only when the hints do not decide); the ranks serve ties only.
+  template <class Number_x, class Number_y>
   static CGAL::Sign symbolic_side(const internal::Canonical_query_2<Traits>& q, const typename Partition::Keys& keys,
-                                  Rank xr, Rank yr, const FT& xv, const FT& yv, double xh, double yh)
+                                  Rank xr, Rank yr, Number_x xv, Number_y yv, double xh, double yh)
   {
-    const CGAL::Sign s = q.side(xv, yv, xh, yh);
+    const CGAL::Sign s = q.side_of_numbers(xv, yv, xh, yh);
     if (s != CGAL::ZERO) return s;
     return symbolic_tie(q, keys, xr, yr);
+  }
+  // The coordinates of the chain vertex (wall end) at pos as callables, for side_of_numbers.
+  static auto x_number(const Partition& p, Index pos)
+  {
+    return [&p, pos]() -> const FT& { return p.lower_x_value(pos); };
+  }
+  static auto y_number(const Partition& p, Index pos)
+  {
+    return [&p, pos]() -> const FT& { return p.lower_y_value(pos); };
+  }
+  static auto wall_number(const Partition& p, Index pos)
+  {
+    return [&p, pos]() -> const FT& { return p.lower_edge_wall_value(pos); };
   }
   // The side of the lower-chain vertex at pos; its ranks are read only for a tie.
   static CGAL::Sign symbolic_side_at(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
-    const CGAL::Sign s = q.side(p.lower_x_value(pos), p.lower_y_value(pos), p.lower_x_hint(pos), p.lower_y_hint(pos));
+    const CGAL::Sign s = q.side_of_numbers(x_number(p, pos), y_number(p, pos), p.lower_x_hint(pos), p.lower_y_hint(pos));
     if (s != CGAL::ZERO) return s;
     return symbolic_tie(q, p.keys(), p.lower_x(pos), p.lower_y(pos));
   }
@@ -474,9 +489,9 @@ class Staircase_tracer_2 {
     const bool vertical = p.lower_edge_is_vertical(pos);
     const Index pa = last_below(p.lower_edge_piece_begin(pos), p.lower_edge_piece_end(pos), [&](Index mid) {
       const Index at = p.piece_vertex(mid);  // the breakpoint is a vertex of the chain below
-      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), p.lower_x_value(pos), p.lower_y_value(at),
+      const CGAL::Sign s = vertical ? symbolic_side(q, p.keys(), p.lower_x(pos), p.lower_y(at), x_number(p, pos), y_number(p, at),
                                                     p.lower_x_hint(pos), p.lower_y_hint(at))
-                                    : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), p.lower_x_value(at), p.lower_y_value(pos),
+                                    : symbolic_side(q, p.keys(), p.lower_x(at), p.lower_y(pos), x_number(p, at), y_number(p, pos),
                                                     p.lower_x_hint(at), p.lower_y_hint(pos));
       return s == CGAL::NEGATIVE;
     });
@@ -497,31 +512,33 @@ class Staircase_tracer_2 {
   // The canonical comparison of a coordinate (with its double hint) with the origin's x (or y): by the
   // doubles when the kernel is exact and both are exactly doubles, else by the numbers. Point location's
   // anchor searches are made of these.
-  static CGAL::Comparison_result compare_with_origin_x(const internal::Canonical_query_2<Traits>& q, const FT& a, double hint)
+  template <class Number>
+  static CGAL::Comparison_result compare_with_origin_x(const internal::Canonical_query_2<Traits>& q, Number a, double hint)
   {
     if constexpr (!std::is_floating_point<FT>::value) {
       if (q.prepared().doubles && hint == hint) return canonical_compare_x(hint, q.prepared().ox, q.quadrant());
     }
-    return q.compare_x(a, q.ray().ox);
+    return q.compare_x(a(), q.ray().ox);
   }
   // Is the origin before the x (y) key of the vertex at pos (before_key_x of the origin)? By the value and
   // hint in the vertex's record; its rank (a separate array) and key only for a tie.
   static bool origin_before_vertex_x(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
-    const CGAL::Comparison_result c = compare_with_origin_x(q, p.lower_x_value(pos), p.lower_x_hint(pos));
+    const CGAL::Comparison_result c = compare_with_origin_x(q, x_number(p, pos), p.lower_x_hint(pos));
     return c == CGAL::LARGER || (c == CGAL::EQUAL && p.keys().x_key(p.lower_x(pos)).sign > 0);
   }
   static bool origin_before_vertex_y(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
-    const CGAL::Comparison_result c = compare_with_origin_y(q, p.lower_y_value(pos), p.lower_y_hint(pos));
+    const CGAL::Comparison_result c = compare_with_origin_y(q, y_number(p, pos), p.lower_y_hint(pos));
     return c == CGAL::LARGER || (c == CGAL::EQUAL && p.keys().y_key(p.lower_y(pos)).sign > 0);
   }
-  static CGAL::Comparison_result compare_with_origin_y(const internal::Canonical_query_2<Traits>& q, const FT& a, double hint)
+  template <class Number>
+  static CGAL::Comparison_result compare_with_origin_y(const internal::Canonical_query_2<Traits>& q, Number a, double hint)
   {
     if constexpr (!std::is_floating_point<FT>::value) {
       if (q.prepared().doubles && hint == hint) return canonical_compare_y(hint, q.prepared().oy, q.quadrant());
     }
-    return q.compare_y(a, q.ray().oy);
+    return q.compare_y(a(), q.ray().oy);
   }
   static bool before_key_y(const internal::Canonical_query_2<Traits>& q, const FT& v, const typename Partition::Keys::Key& key)
   {
@@ -666,13 +683,13 @@ class Staircase_tracer_2 {
     std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
     while (c_lo < c_hi) {
       const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
-      if (compare_with_origin_x(q, g.columns[mid], column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
+      if (compare_with_origin_x(q, [&]() -> const FT& { return g.columns[mid]; }, column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
       else c_hi = mid;
     }
     std::size_t r_lo = 0, r_hi = g.rows.size();  // first row with y >= o.y
     while (r_lo < r_hi) {
       const std::size_t mid = r_lo + (r_hi - r_lo) / 2;
-      if (compare_with_origin_y(q, g.rows[mid], row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
+      if (compare_with_origin_y(q, [&]() -> const FT& { return g.rows[mid]; }, row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
       else r_hi = mid;
     }
     return {c_lo - 1, r_lo};
@@ -1049,12 +1066,12 @@ class Staircase_tracer_2 {
     const std::size_t columns = g.columns.size();
     if (by_row) {
       const std::size_t rr = piece.cell / columns;
-      const CGAL::Sign s = q.side(p.lower_x_value(pos), g.rows[rr], p.lower_x_hint(pos), row_hint(g, rr));
+      const CGAL::Sign s = q.side_of_numbers(x_number(p, pos), [&]() -> const FT& { return g.rows[rr]; }, p.lower_x_hint(pos), row_hint(g, rr));
       if (s != CGAL::ZERO) return s == CGAL::POSITIVE;
       return p.keys().x_key(p.lower_x(pos)).sign > 0;
     }
     const std::size_t c = piece.cell % columns;
-    const CGAL::Sign s = q.side(g.columns[c], p.lower_y_value(pos), column_hint(g, c), p.lower_y_hint(pos));
+    const CGAL::Sign s = q.side_of_numbers([&]() -> const FT& { return g.columns[c]; }, y_number(p, pos), column_hint(g, c), p.lower_y_hint(pos));
     if (s != CGAL::ZERO) return s == CGAL::NEGATIVE;
     return p.keys().y_key(p.lower_y(pos)).sign < 0;
   }
@@ -1268,9 +1285,9 @@ class Staircase_tracer_2 {
     const auto& keys = p.keys();
     const Rank wall_end = p.lower_edge_wall_end(pos);  // V_i.y on v_i, H_i.x on h_i
     if (vertical)
-      return symbolic_side(q, keys, p.lower_x(pos), wall_end, p.lower_x_value(pos), p.lower_edge_wall_value(pos), p.lower_x_hint(pos),
+      return symbolic_side(q, keys, p.lower_x(pos), wall_end, x_number(p, pos), wall_number(p, pos), p.lower_x_hint(pos),
                            p.lower_edge_wall_hint(pos)) == CGAL::NEGATIVE;
-    return symbolic_side(q, keys, wall_end, p.lower_y(pos), p.lower_edge_wall_value(pos), p.lower_y_value(pos), p.lower_edge_wall_hint(pos),
+    return symbolic_side(q, keys, wall_end, p.lower_y(pos), wall_number(p, pos), y_number(p, pos), p.lower_edge_wall_hint(pos),
                          p.lower_y_hint(pos)) == CGAL::POSITIVE;
   }
 

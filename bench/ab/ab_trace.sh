@@ -6,7 +6,8 @@
 #   bench/ab/ab_trace.sh 284038c . 15 1000 100000 1000000
 #   bench/ab/ab_trace.sh --build 284038c . 7 1000000
 # Run each order once (A/B, then B/A): the first of the pair can gain or lose a few percent. AB_RAYS=all:
-# the paper's origins with directions in all four quadrants (default: one quadrant).
+# the paper's origins with directions in all four quadrants (default: one quadrant). AB_KERNEL=epeck: TR1
+# under Epeck (default: Epick).
 set -euo pipefail
 repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 mode=()
@@ -28,7 +29,8 @@ headers() {  # $1 revision, $2 destination: the header tree staircast/... of tha
 }
 headers "$rev_a" "$work/a"
 headers "$rev_b" "$work/b"
-flags=(-O3 -DNDEBUG -std=c++17)
+flags=(-O3 -DNDEBUG -std=c++17 -frounding-math)
+[ "${AB_KERNEL:-epick}" = epeck ] && flags+=(-DAB_KERNEL_EPECK)
 g++ "${flags[@]}" -I "$work/a" -Dstaircast=staircast_ab_a -DAB_VARIANT=ab_variant_a -DAB_BUILD=ab_build_a -c "$repo/bench/ab/ab_variant.cpp" -o "$work/a.o" &
 pid_a=$!
 g++ "${flags[@]}" -I "$work/b" -Dstaircast=staircast_ab_b -DAB_VARIANT=ab_variant_b -DAB_BUILD=ab_build_b -c "$repo/bench/ab/ab_variant.cpp" -o "$work/b.o" &
@@ -36,5 +38,5 @@ pid_b=$!
 wait $pid_a
 wait $pid_b
 g++ "${flags[@]}" "$repo/bench/ab/ab_main.cpp" "$work/a.o" "$work/b.o" -o "$work/ab_trace" -lgmp -lmpfr -pthread
-echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, paper workload${mode:+, build_quadrants(true)}${AB_RAYS:+, rays: $AB_RAYS})"
+echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, paper workload${mode:+, build_quadrants(true)}${AB_RAYS:+, rays: $AB_RAYS}${AB_KERNEL:+, kernel: $AB_KERNEL})"
 "$work/ab_trace" "${mode[@]}" "$passes" "${sizes[@]}"

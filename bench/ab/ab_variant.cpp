@@ -18,12 +18,18 @@
 
 namespace {
 
-using Tracer = staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<staircast::Kernel_epick>>;
+#if defined(AB_KERNEL_EPECK)
+using Kernel = staircast::Kernel_epeck;  // AB_KERNEL=epeck bench/ab/ab_trace.sh ...
+#else
+using Kernel = staircast::Kernel_epick;
+#endif
+using Tracer = staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<Kernel>>;
+using FT = typename Tracer::FT;
 
 struct State {
   std::size_t n = 0;
   std::unique_ptr<Tracer> tracer;
-  std::vector<staircast::Query_ray_2<double>> rays;
+  std::vector<staircast::Query_ray_2<FT>> rays;
   std::size_t hits = 0;
 };
 State state;
@@ -42,7 +48,7 @@ double AB_BUILD(std::size_t n)
   }
   const auto start = std::chrono::steady_clock::now();
   {
-    const Tracer tracer(*scene);
+    const Tracer tracer(staircast::convert_scene<FT>(*scene));
     tracer.build_quadrants(true);
   }
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -57,8 +63,10 @@ double AB_VARIANT(std::size_t n, std::size_t* hits)
     const auto scene = staircast::generate_paper_scene(n, 1);
     const char* which = std::getenv("AB_RAYS");
     const bool all = which != nullptr && std::strcmp(which, "all") == 0;
-    state.rays = staircast::generate_paper_rays(scene.box(), 45, 2, all ? staircast::Ray_quadrants::all : staircast::Ray_quadrants::canonical);
-    state.tracer = std::make_unique<Tracer>(scene);
+    state.rays.clear();
+    for (const auto& r : staircast::generate_paper_rays(scene.box(), 45, 2, all ? staircast::Ray_quadrants::all : staircast::Ray_quadrants::canonical))
+      state.rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+    state.tracer = std::make_unique<Tracer>(staircast::convert_scene<FT>(scene));
     state.tracer->build_all(true);
     state.n = n;
     for (const auto& r : state.rays) state.tracer->first_hit(r);

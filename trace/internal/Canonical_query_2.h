@@ -72,6 +72,13 @@ class Canonical_query_2 {
     const CGAL::Sign s = side_(prepared_, vx, vy, hx, hy);
     return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
   }
+  // The same with the numbers given by callables (const FT&), read only when the hints do not decide.
+  template <class Number_x, class Number_y>
+  CGAL::Sign side_of_numbers(Number_x vx, Number_y vy, double hx, double hy) const
+  {
+    const CGAL::Sign s = side_(prepared_, vx, vy, hx, hy);
+    return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
+  }
   // How many of `count` points, given by their double hints (hx(i), hy(i)), have canonical side NEGATIVE,
   // or -1 when the doubles do not decide them all (Count_negative_sides_2).
   template <class Hint_x, class Hint_y>
