@@ -93,6 +93,18 @@ TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kern
       REQUIRE(epick.side_of_prepared_ray_2_object()(epick.prepare_ray(ray, xmin, xmax, ymin, ymax), a[4], a[5]) == want);
       REQUIRE(traits.side_of_prepared_ray_2_object()(traits.prepare_ray(lazy_ray, E(xmin), E(xmax), E(ymin), E(ymax)), E(a[4]), E(a[5]),
                                                      a[4], a[5]) == want);
+      // The numbers as callables (the tracer's records under exact kernels): never called when the
+      // hints are doubles, called when they are NaN; the same sign either way.
+      const E vx(a[4]), vy(a[5]);
+      int calls = 0;
+      const auto number_x = [&]() -> const E& { ++calls; return vx; };
+      const auto number_y = [&]() -> const E& { ++calls; return vy; };
+      const auto prepared = traits.prepare_ray(lazy_ray, E(xmin), E(xmax), E(ymin), E(ymax));
+      REQUIRE(traits.side_of_prepared_ray_2_object()(prepared, number_x, number_y, a[4], a[5]) == want);
+      CHECK(calls == 0);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      REQUIRE(traits.side_of_prepared_ray_2_object()(prepared, number_x, number_y, nan, a[5]) == want);
+      CHECK(calls == 2);
     }
   }
   CHECK(zeros > 1000);  // the ties really were exercised
