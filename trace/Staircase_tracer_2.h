@@ -509,8 +509,9 @@ class Staircase_tracer_2 {
     const CGAL::Comparison_result c = q.compare_x(v, *key.value);
     return c == CGAL::SMALLER || (c == CGAL::EQUAL && key.sign > 0);
   }
-  // The canonical comparison of a coordinate (with its double hint) with the origin's x (or y): by the
-  // doubles when the kernel is exact and both are exactly doubles, else by the numbers. Point location's
+  // The canonical comparison of a coordinate (a callable returning it, and its double hint) with the
+  // origin's x (or y): by the doubles when the kernel is exact and both are exactly doubles, else by the
+  // numbers. Point location's
   // anchor searches are made of these.
   template <class Number>
   static CGAL::Comparison_result compare_with_origin_x(const internal::Canonical_query_2<Traits>& q, Number a, double hint)
@@ -683,13 +684,15 @@ class Staircase_tracer_2 {
     std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
     while (c_lo < c_hi) {
       const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
-      if (compare_with_origin_x(q, [&]() -> const FT& { return g.columns[mid]; }, column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
+      const auto column = [&]() -> const FT& { return g.columns[mid]; };
+      if (compare_with_origin_x(q, column, column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
       else c_hi = mid;
     }
     std::size_t r_lo = 0, r_hi = g.rows.size();  // first row with y >= o.y
     while (r_lo < r_hi) {
       const std::size_t mid = r_lo + (r_hi - r_lo) / 2;
-      if (compare_with_origin_y(q, [&]() -> const FT& { return g.rows[mid]; }, row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
+      const auto row = [&]() -> const FT& { return g.rows[mid]; };
+      if (compare_with_origin_y(q, row, row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
       else r_hi = mid;
     }
     return {c_lo - 1, r_lo};
@@ -1066,12 +1069,14 @@ class Staircase_tracer_2 {
     const std::size_t columns = g.columns.size();
     if (by_row) {
       const std::size_t rr = piece.cell / columns;
-      const CGAL::Sign s = q.side_of_numbers(x_number(p, pos), [&]() -> const FT& { return g.rows[rr]; }, p.lower_x_hint(pos), row_hint(g, rr));
+      const auto row = [&]() -> const FT& { return g.rows[rr]; };
+      const CGAL::Sign s = q.side_of_numbers(x_number(p, pos), row, p.lower_x_hint(pos), row_hint(g, rr));
       if (s != CGAL::ZERO) return s == CGAL::POSITIVE;
       return p.keys().x_key(p.lower_x(pos)).sign > 0;
     }
     const std::size_t c = piece.cell % columns;
-    const CGAL::Sign s = q.side_of_numbers([&]() -> const FT& { return g.columns[c]; }, y_number(p, pos), column_hint(g, c), p.lower_y_hint(pos));
+    const auto column = [&]() -> const FT& { return g.columns[c]; };
+    const CGAL::Sign s = q.side_of_numbers(column, y_number(p, pos), column_hint(g, c), p.lower_y_hint(pos));
     if (s != CGAL::ZERO) return s == CGAL::NEGATIVE;
     return p.keys().y_key(p.lower_y(pos)).sign < 0;
   }

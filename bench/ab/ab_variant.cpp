@@ -55,7 +55,8 @@ double AB_BUILD(std::size_t n)
 }
 
 // One pass of the paper's 45 x 45 rays on the paper scene of n rectangles (built on the first call for n,
-// with a warm-up pass): ns per ray. The rays are in one quadrant, or in all four with AB_RAYS=all. `hits` counts the rays that hit, so that both sides can be compared.
+// with a warm-up pass): ns per ray. The rays are in one quadrant, or in all four with AB_RAYS=all. `hits`
+// counts the rays that hit, so that both sides can be compared.
 double AB_VARIANT(std::size_t n, std::size_t* hits)
 {
   if (state.n != n) {
@@ -64,7 +65,8 @@ double AB_VARIANT(std::size_t n, std::size_t* hits)
     const char* which = std::getenv("AB_RAYS");
     const bool all = which != nullptr && std::strcmp(which, "all") == 0;
     state.rays.clear();
-    for (const auto& r : staircast::generate_paper_rays(scene.box(), 45, 2, all ? staircast::Ray_quadrants::all : staircast::Ray_quadrants::canonical))
+    const auto quadrants = all ? staircast::Ray_quadrants::all : staircast::Ray_quadrants::canonical;
+    for (const auto& r : staircast::generate_paper_rays(scene.box(), 45, 2, quadrants))
       state.rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
     state.tracer = std::make_unique<Tracer>(staircast::convert_scene<FT>(scene));
     state.tracer->build_all(true);
