@@ -375,22 +375,10 @@ class Staircase_partition_2 {
   // mpq_class is 32 bytes, and copying a lazy-exact handle updates a reference count that the other build
   // thread updates too: measured, it made the two-thread build of four quadrants under epeck no faster
   // than one thread).
-  struct Coordinate {
-    Record_number value;
-  };
-  Coordinate x_coordinate(Rank r) const { return coordinate(keys_.x_value(r), keys_.x_hint(r)); }
-  Coordinate y_coordinate(Rank r) const { return coordinate(keys_.y_value(r), keys_.y_hint(r)); }
-  static Coordinate coordinate(const FT& v, double hint)
-  {
-    if constexpr (std::is_floating_point<FT>::value) {
-      (void)hint;
-      return Coordinate{v};
-    } else {
-      (void)v;
-      return Coordinate{hint};
-    }
-  }
-  static Record_number record_number(const Coordinate& c) { return c.value; }
+  using Coordinate = Record_number;
+  // (Keys' hints are the values themselves for double.)
+  Coordinate x_coordinate(Rank r) const { return static_cast<Coordinate>(keys_.x_hint(r)); }
+  Coordinate y_coordinate(Rank r) const { return static_cast<Coordinate>(keys_.y_hint(r)); }
   // A wall end (rank and coordinate) as the sweep knows it when it creates a vertex.
   struct Wall {
     Rank rank;
@@ -719,7 +707,7 @@ class Staircase_partition_2 {
           rec.owner_and_direction = 2 * owner + (go == Direction::north ? 1 : 0);
           if (owner >= 0) {
             ranks_[static_cast<std::size_t>(pos)].wall = values.wall_rank[d];
-            rec.wall = record_number(values.wall[d]);
+            rec.wall = values.wall[d];
           }
           if (keep_graph) lower_[static_cast<std::size_t>(pos)] = static_cast<Index>(v);
         }
@@ -751,15 +739,15 @@ class Staircase_partition_2 {
     ranks_[static_cast<std::size_t>(pos)] = Position_ranks{bv.x, bv.y, 0};
     Lower_position& rec = position(pos);
     rec = sentinel_position();
-    rec.x = record_number(values.x);
-    rec.y = record_number(values.y);
+    rec.x = values.x;
+    rec.y = values.y;
   }
 
   // A record with no vertex and no edge (no pieces: piece 0 is the empty list).
   Lower_position sentinel_position() const
   {
     Lower_position rec{};
-    rec.x = rec.y = rec.wall = record_number(x_coordinate(0));
+    rec.x = rec.y = rec.wall = x_coordinate(0);
     rec.owner_and_direction = 2 * none;
     rec.below = none;
     rec.span_first = rec.span_last = none;

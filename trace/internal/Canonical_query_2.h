@@ -61,23 +61,14 @@ class Canonical_query_2 {
   bool moves_y() const { return moves_y_; }  // canonical dy < 0
 
   // Canonical side of the point (vx, vy) given in original coordinates.
-  CGAL::Sign side(const FT& vx, const FT& vy) const
-  {
-    const CGAL::Sign s = side_(prepared_, vx, vy);
-    return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
-  }
+  CGAL::Sign side(const FT& vx, const FT& vy) const { return canonical(side_(prepared_, vx, vy)); }
   // The same with the coordinates' double hints (NaN: none), read from the tracer's arrays.
-  CGAL::Sign side(const FT& vx, const FT& vy, double hx, double hy) const
-  {
-    const CGAL::Sign s = side_(prepared_, vx, vy, hx, hy);
-    return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
-  }
+  CGAL::Sign side(const FT& vx, const FT& vy, double hx, double hy) const { return canonical(side_(prepared_, vx, vy, hx, hy)); }
   // The same with the numbers given by callables (const FT&), read only when the hints do not decide.
   template <class Number_x, class Number_y>
   CGAL::Sign side_of_numbers(Number_x vx, Number_y vy, double hx, double hy) const
   {
-    const CGAL::Sign s = side_(prepared_, vx, vy, hx, hy);
-    return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s);
+    return canonical(side_(prepared_, vx, vy, hx, hy));
   }
   // How many of `count` points, given by their double hints (hx(i), hy(i)), have canonical side NEGATIVE,
   // or -1 when the doubles do not decide them all (Count_negative_sides_2).
@@ -88,6 +79,9 @@ class Canonical_query_2 {
   }
   CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return canonical_compare_x(a, b, quadrant_); }
   CGAL::Comparison_result compare_y(const FT& a, const FT& b) const { return canonical_compare_y(a, b, quadrant_); }
+
+  // A side in original coordinates as a canonical one (the reflection flips it for some quadrants).
+  CGAL::Sign canonical(CGAL::Sign s) const { return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s); }
 
   bool origin_in(const Rect& r) const { return r.contains(ray_.ox, ray_.oy); }
 
