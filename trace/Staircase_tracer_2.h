@@ -383,6 +383,11 @@ class Staircase_tracer_2 {
   {
     return [&p, pos]() -> const FT& { return p.lower_edge_wall_value(pos); };
   }
+  // An anchor column's or row's coordinate as a callable, likewise.
+  static auto anchor_number(const std::vector<FT>& lines, std::size_t i)
+  {
+    return [&lines, i]() -> const FT& { return lines[i]; };
+  }
   // The side of the lower-chain vertex at pos; its ranks are read only for a tie.
   static CGAL::Sign symbolic_side_at(const internal::Canonical_query_2<Traits>& q, const Partition& p, Index pos)
   {
@@ -511,8 +516,7 @@ class Staircase_tracer_2 {
   }
   // The canonical comparison of a coordinate (a callable returning it, and its double hint) with the
   // origin's x (or y): by the doubles when the kernel is exact and both are exactly doubles, else by the
-  // numbers. Point location's
-  // anchor searches are made of these.
+  // numbers. Point location's anchor searches are made of these.
   template <class Number>
   static CGAL::Comparison_result compare_with_origin_x(const internal::Canonical_query_2<Traits>& q, Number a, double hint)
   {
@@ -684,15 +688,13 @@ class Staircase_tracer_2 {
     std::size_t c_lo = 0, c_hi = g.columns.size();  // first column with x > o.x
     while (c_lo < c_hi) {
       const std::size_t mid = c_lo + (c_hi - c_lo) / 2;
-      const auto column = [&]() -> const FT& { return g.columns[mid]; };
-      if (compare_with_origin_x(q, column, column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
+      if (compare_with_origin_x(q, anchor_number(g.columns, mid), column_hint(g, mid)) != CGAL::LARGER) c_lo = mid + 1;
       else c_hi = mid;
     }
     std::size_t r_lo = 0, r_hi = g.rows.size();  // first row with y >= o.y
     while (r_lo < r_hi) {
       const std::size_t mid = r_lo + (r_hi - r_lo) / 2;
-      const auto row = [&]() -> const FT& { return g.rows[mid]; };
-      if (compare_with_origin_y(q, row, row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
+      if (compare_with_origin_y(q, anchor_number(g.rows, mid), row_hint(g, mid)) == CGAL::SMALLER) r_lo = mid + 1;
       else r_hi = mid;
     }
     return {c_lo - 1, r_lo};
@@ -1069,14 +1071,12 @@ class Staircase_tracer_2 {
     const std::size_t columns = g.columns.size();
     if (by_row) {
       const std::size_t rr = piece.cell / columns;
-      const auto row = [&]() -> const FT& { return g.rows[rr]; };
-      const CGAL::Sign s = q.side_of_numbers(x_number(p, pos), row, p.lower_x_hint(pos), row_hint(g, rr));
+      const CGAL::Sign s = q.side_of_numbers(x_number(p, pos), anchor_number(g.rows, rr), p.lower_x_hint(pos), row_hint(g, rr));
       if (s != CGAL::ZERO) return s == CGAL::POSITIVE;
       return p.keys().x_key(p.lower_x(pos)).sign > 0;
     }
     const std::size_t c = piece.cell % columns;
-    const auto column = [&]() -> const FT& { return g.columns[c]; };
-    const CGAL::Sign s = q.side_of_numbers(column, y_number(p, pos), column_hint(g, c), p.lower_y_hint(pos));
+    const CGAL::Sign s = q.side_of_numbers(anchor_number(g.columns, c), y_number(p, pos), column_hint(g, c), p.lower_y_hint(pos));
     if (s != CGAL::ZERO) return s == CGAL::NEGATIVE;
     return p.keys().y_key(p.lower_y(pos)).sign < 0;
   }
