@@ -23,8 +23,11 @@ find_package(CGAL 5.5 REQUIRED)
 if(STAIRCAST_SANITIZE)
   # -fno-sanitize=vptr: CGAL 5.5's Arrangement_2 iterators downcast list nodes to the DCEL face type before
   # the object is complete (Arrangement_2_iterators.h:293), which the vptr check reports inside CGAL's own code.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # pointer-overflow is named although -fsanitize=undefined implies it: an index formed outside an array, even
+  # one only handed to a prefetch, must stop the suite. _GLIBCXX_ASSERTIONS bounds-checks std::vector's [].
+  add_compile_options(-fsanitize=address,undefined,pointer-overflow -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined,pointer-overflow)
 endif()
 
 # Headers live in the top-level folders (kernel/, partition/, trace/, validate/) and are included as

@@ -107,6 +107,7 @@ struct Sim_result {
   std::vector<Sim_path> paths;
   std::vector<Sim_side_piece> sides;  // scenes with lights: every side in pieces
   std::size_t queries = 0, shadow_queries = 0, refractions = 0;
+  std::size_t picture_shadow_queries = 0;  // the SVG's lit sides (only with --svg)
   double seconds = 0;  // simulation only, the structures built on the way included
   bool exact_kernel = false;
   std::string kernel;  // the kernel used: epeck-sqrt replaces epeck and exact in scenes with glass

@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <iomanip>
 #include <sstream>
 #include <ostream>
@@ -38,8 +40,43 @@ Answer answer_of(const staircast::Ray_hit_2<FT>& h)
   return Answer{h.kind(), h.feature(), h.is_hit() ? h.rectangle() : staircast::Ray_hit_2<FT>::no_rectangle};
 }
 
+// The exact parameter of a hit or exit of `ray` (docs/file-formats.md: a t beyond the double range), from
+// the input numbers alone: entering the closed rectangle, the latest of its near sides' parameters; leaving
+// the box, the earliest of its far sides'. Only the ray's components that are not zero count.
 template <class FT>
-void write_hits(std::ostream& out, const std::vector<staircast::Ray_hit_2<FT>>& hits, bool exact_column)
+CGAL::Exact_rational exact_parameter(const staircast::Query_ray_2<FT>& ray, const staircast::Rectangle_2<FT>& r, bool leaving)
+{
+  using Q = CGAL::Exact_rational;
+  const auto exact = [](const FT& v) { return Q(staircast::internal::exact_value(v)); };
+  std::optional<Q> t;
+  const auto take = [&](const FT& o, const FT& d, const FT& lo, const FT& hi) {
+    if (CGAL::is_zero(d)) return;
+    const bool ahead_is_hi = CGAL::is_positive(d) != leaving;  // the near side is lo when d > 0
+    const Q candidate = (exact(ahead_is_hi ? lo : hi) - exact(o)) / exact(d);
+    if (!t || (leaving ? candidate < *t : candidate > *t)) t = candidate;
+  };
+  take(ray.ox, ray.dx, r.xmin, r.xmax);
+  take(ray.oy, ray.dy, r.ymin, r.ymax);
+  return t ? *t : Q(0);
+}
+
+// The t column: the shortest decimal of the double nearest t, or, where that double would be infinite (t
+// beyond the double range, |d| tiny), 17 significant digits of the exact t.
+template <class FT>
+std::string t_text(const staircast::Ray_hit_2<FT>& h, const staircast::Query_ray_2<FT>& ray, const staircast::Scene_2<FT>& scene)
+{
+  const double t = staircast::nearest_double(h.t());
+  if (std::isfinite(t)) return staircast::shortest_decimal(t);
+  if constexpr (!std::is_floating_point<FT>::value) {
+    return staircast::decimal_digits(CGAL::Exact_rational(staircast::internal::exact_value(h.t())), 17);
+  } else {
+    return staircast::decimal_digits(h.is_exit() ? exact_parameter(ray, scene.box(), true) : exact_parameter(ray, scene.rectangle(h.rectangle()), false), 17);
+  }
+}
+
+template <class FT>
+void write_hits(std::ostream& out, const std::vector<staircast::Ray_hit_2<FT>>& hits, const std::vector<staircast::Query_ray_2<FT>>& rays,
+                const staircast::Scene_2<FT>& scene, bool exact_column)
 {
   using staircast::nearest_double;
   using staircast::shortest_decimal;
@@ -51,7 +88,7 @@ void write_hits(std::ostream& out, const std::vector<staircast::Ray_hit_2<FT>>& 
       out << ",,," << (exact_column ? "," : "") << '\n';
       continue;
     }
-    out << ',' << shortest_decimal(nearest_double(h.t())) << ',' << shortest_decimal(nearest_double(h.x())) << ','
+    out << ',' << t_text(h, rays[i], scene) << ',' << shortest_decimal(nearest_double(h.x())) << ','
         << shortest_decimal(nearest_double(h.y()));
     if (exact_column) out << ',' << staircast::exact_fraction(h.t());
     out << '\n';
@@ -77,15 +114,25 @@ int run_trace(const Trace_args& a)
   const auto mode = a.mode == "exclude-origin" ? staircast::Origin_mode::exclude_origin : staircast::Origin_mode::closed;
   staircast::Scene_2<FT> scene = staircast::read_scene<FT>(a.scene, reading);
   const std::vector<staircast::Query_ray_2<FT>> rays = staircast::read_rays<FT>(a.rays, reading);
-  std::vector<staircast::Ray_hit_2<FT>> hits;
-  if (a.method == "tr1") hits = staircast::Staircase_tracer_2<Traits>(std::move(scene)).trace_batch(rays, mode, a.threads);
-  else if (a.method == "tr2") hits = trace_all(staircast::Brute_force_tracer_2<Traits>(std::move(scene)), rays, mode);
-  else if (a.method == "tr3") hits = trace_all(staircast::Sorted_list_tracer_2<Traits>(std::move(scene)), rays, mode);
-  else throw std::invalid_argument("unknown method '" + a.method + "'");
-  Output_file out(a.out);
-  write_hits(out.stream(), hits, Traits::has_exact_constructions);
-  out.commit();
-  return 0;
+  const auto write = [&](const auto& tracer, const std::vector<staircast::Ray_hit_2<FT>>& hits) {
+    Output_file out(a.out);
+    write_hits(out.stream(), hits, rays, tracer.scene(), Traits::has_exact_constructions);
+    out.commit();
+    return 0;
+  };
+  if (a.method == "tr1") {
+    const staircast::Staircase_tracer_2<Traits> tracer(std::move(scene));
+    return write(tracer, tracer.trace_batch(rays, mode, a.threads));
+  }
+  if (a.method == "tr2") {
+    const staircast::Brute_force_tracer_2<Traits> tracer(std::move(scene));
+    return write(tracer, trace_all(tracer, rays, mode));
+  }
+  if (a.method == "tr3") {
+    const staircast::Sorted_list_tracer_2<Traits> tracer(std::move(scene));
+    return write(tracer, trace_all(tracer, rays, mode));
+  }
+  throw std::invalid_argument("unknown method '" + a.method + "'");
 }
 
 // Times whole passes over the rays: the median of three, or a single pass when one takes over a second
@@ -140,16 +187,16 @@ template <class FT>
 std::string exact_text(const FT& v)
 {
   if constexpr (staircast::internal::has_exact_sqrt<FT>()) {
-    std::ostringstream o;
-    o << '~' << std::setprecision(40) << staircast::internal::exact_value(v);
-    return o.str();
+    return '~' + decimal_digits(v, 40);  // found by argument-dependent lookup (kernel/Kernel_with_sqrt.h)
   } else {
     return staircast::exact_fraction(v);
   }
 }
 
+// With `picture`, also every rectangle side of a scene with lights in pieces, lit or not (for the SVG);
+// their shadow queries are counted apart (picture_shadow_queries).
 template <class Simulator, class Scene>
-Sim_result simulate_with(const Scene& scene)
+Sim_result simulate_with(const Scene& scene, bool picture)
 {
   Sim_result out;
   out.kernel = staircast::Kernel_name<typename Simulator::Traits::Kernel>::value;
@@ -171,7 +218,8 @@ Sim_result simulate_with(const Scene& scene)
                                     exact_text(e.x), exact_text(e.y), e.exact, e.lit});
     out.paths.push_back(std::move(sp));
   }
-  if (!scene.lights.empty()) {
+  if (picture && !scene.lights.empty()) {
+    staircast::Simulation_statistics picture_stats;
     // Each side in 16 pieces, lit when some light sees the piece's midpoint (exactly, in the kernel).
     using FT = typename Simulator::FT;
     constexpr int pieces = 16;
@@ -185,9 +233,10 @@ Sim_result simulate_with(const Scene& scene)
           const auto at = [&](const FT& f, const FT (&v)[2]) { return FT(v[0] + f * (v[1] - v[0])); };
           out.sides.push_back({staircast::nearest_double(at(a, xs[side])), staircast::nearest_double(at(a, ys[side])),
                                staircast::nearest_double(at(b, xs[side])), staircast::nearest_double(at(b, ys[side])),
-                               sim.lights_visible_from(i, at(m, xs[side]), at(m, ys[side])) > 0});
+                               sim.lights_visible_from(i, at(m, xs[side]), at(m, ys[side]), &picture_stats) > 0});
         }
     }
+    out.picture_shadow_queries = picture_stats.shadow_queries;
   }
   return out;
 }
@@ -198,9 +247,10 @@ Sim_result simulate_scene(const Simulate_args& a)
   using Traits = staircast::Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
   const staircast::Optical_scene_2<FT> scene = staircast::read_optical_scene<FT>(a.scene, number_reading(a.exact_input));
-  if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene);
+  const bool picture = !a.svg.empty();
+  if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene, picture);
   if (a.method != "tr1") throw std::invalid_argument("simulate: method must be tr1 or tr2");
-  return simulate_with<staircast::Simulator_2<Traits>>(scene);
+  return simulate_with<staircast::Simulator_2<Traits>>(scene, picture);
 }
 
 }  // namespace staircast_app

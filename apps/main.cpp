@@ -148,7 +148,8 @@ int main(int argc, char** argv)
   trace->add_option("--method", targs.method, "tr1 (staircase partition) | tr2 (brute force) | tr3 (sorted lists)")
       ->check(CLI::IsMember({"tr1", "tr2", "tr3"}))
       ->capture_default_str();
-  trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores); answers do not depend on it")
+  trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores, at most 1024); answers do not depend on it")
+      ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
   trace->add_option("--mode", targs.mode, "closed | exclude-origin")
       ->check(CLI::IsMember({"closed", "exclude-origin"}))

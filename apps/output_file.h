@@ -1,15 +1,24 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// An output file that appears only when complete: written to a temporary file beside the target and renamed
-// over it at commit(); removed if the command fails before that. With an empty path it writes to stdout.
+// An output file that appears only when complete (docs/file-formats.md, "Output files"). The path is
+// resolved through symbolic links first, so that a link keeps pointing where it did:
+//   - a regular file, or nothing yet: written to a temporary beside the resolved target and renamed over it
+//     at commit(); removed if the command fails before that;
+//   - anything else (a FIFO, a character device, a socket): written directly, never renamed over, since
+//     replacing it would replace the device; such a stream cannot be taken back, so a failure after the
+//     first byte leaves what was written;
+//   - a directory: an error.
+// With an empty path it writes to stdout.
 #ifndef STAIRCAST_APPS_OUTPUT_FILE_H
 #define STAIRCAST_APPS_OUTPUT_FILE_H
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <unistd.h>
 
 namespace staircast_app {
@@ -19,7 +28,17 @@ class Output_file {
   explicit Output_file(std::string path) : path_(std::move(path))
   {
     if (path_.empty()) return;
-    temp_ = path_ + ".tmp." + std::to_string(::getpid());
+    const std::filesystem::path target = resolved(path_);
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(target, ec);
+    if (std::filesystem::is_directory(status)) throw std::runtime_error(path_ + ": is a directory");
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+      file_.open(target, std::ios::binary);  // a FIFO or device: written in place
+      if (!file_) throw std::runtime_error(path_ + ": cannot open for writing");
+      return;
+    }
+    target_ = target.string();
+    temp_ = target_ + ".tmp." + std::to_string(::getpid());
     file_.open(temp_, std::ios::binary | std::ios::trunc);
     if (!file_) throw std::runtime_error(path_ + ": cannot open for writing");
   }
@@ -43,12 +62,27 @@ class Output_file {
     }
     file_.close();
     if (!file_) throw std::runtime_error(path_ + ": write error");
-    if (std::rename(temp_.c_str(), path_.c_str()) != 0) throw std::runtime_error(path_ + ": cannot rename temporary file");
+    if (!temp_.empty() && std::rename(temp_.c_str(), target_.c_str()) != 0)
+      throw std::runtime_error(path_ + ": cannot rename temporary file");
     committed_ = true;
   }
 
  private:
-  std::string path_, temp_;
+  // The path with every symbolic link followed (a dangling link gives its missing target).
+  static std::filesystem::path resolved(const std::filesystem::path& path)
+  {
+    std::filesystem::path p = path;
+    for (int depth = 0; depth < 40; ++depth) {
+      std::error_code ec;
+      if (!std::filesystem::is_symlink(std::filesystem::symlink_status(p, ec))) return p;
+      const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
+      if (ec) return p;
+      p = link.is_absolute() ? link : p.parent_path() / link;
+    }
+    throw std::runtime_error(path.string() + ": too many levels of symbolic links");
+  }
+
+  std::string path_, target_, temp_;
   std::ofstream file_;
   bool committed_ = false;
 };

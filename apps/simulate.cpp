@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace staircast_app {
@@ -110,8 +111,10 @@ int run_simulate(const Simulate_args& a)
   Sim_result reference;
   if (a.compare) reference = simulate_by_kernel("exact", a);
 
-  // Everything is computed before the first file is written: a failure leaves no partial output.
+  // Everything is computed, and both files are opened, before either is written: a failure leaves neither.
   const std::string svg = a.svg.empty() ? std::string() : svg_picture(staircast::read_optical_scene<double>(a.scene), r);
+  std::optional<Output_file> picture;
+  if (!a.svg.empty()) picture.emplace(a.svg);
   Output_file out(a.out);
   std::ostream& csv = out.stream();
   csv << "ray,bounce,rect,feature,x,y" << (r.exact_kernel ? ",x_exact,y_exact" : "") << '\n';
@@ -123,16 +126,14 @@ int run_simulate(const Simulate_args& a)
       if (r.exact_kernel) csv << ',' << e.x_exact << ',' << e.y_exact;
       csv << '\n';
     }
+  if (picture) picture->stream() << svg;
+  if (picture) picture->commit();
   if (!a.out.empty()) out.commit();
-  if (!a.svg.empty()) {
-    Output_file picture(a.svg);
-    picture.stream() << svg;
-    picture.commit();
-  }
 
   std::ostream& summary = a.out.empty() ? std::cerr : std::cout;
   summary << "staircast simulate: " << r.paths.size() << " emitted rays, kernel " << r.kernel << ", method " << a.method << "; "
-          << r.queries << " first-hit queries, " << r.shadow_queries << " shadow queries, " << r.refractions << " refractions, "
+          << r.queries << " first-hit queries, " << r.shadow_queries << " shadow queries (" << r.picture_shadow_queries
+          << " more for the picture), " << r.refractions << " refractions, "
           << std::fixed << std::setprecision(3) << r.seconds * 1e3 << " ms\n";
   summary << std::left << std::setw(6) << "ray" << std::right << std::setw(9) << "events" << std::setw(11) << "end" << std::setw(6) << "lit";
   if (a.compare) summary << std::setw(15) << "first_inexact" << std::setw(17) << "first_divergent";

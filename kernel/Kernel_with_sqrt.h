@@ -16,6 +16,12 @@
 namespace CORE {
 // CORE's expressions are not made from CGAL::Exact_rational: through the fraction's text (exact).
 inline Expr rational_to(const CGAL::Exact_rational& q, Expr*) { return Expr(BigRat(staircast::exact_fraction(q))); }
+// `digits` correct significant decimal digits of an expression (approximated to 4 bits a digit and more; the
+// stream output of Expr prints only what its current approximation holds).
+inline std::string decimal_digits(const Expr& e, int digits)
+{
+  return e.approx(extLong(4 * digits + 16), extLong::getPosInfty()).toString(digits, false);
+}
 }  // namespace CORE
 
 namespace staircast {

@@ -19,6 +19,7 @@
 #include <CGAL/number_utils.h>
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace staircast {
@@ -257,16 +258,35 @@ class Ray_shooting_traits_2 : public K {
   struct Construct_hit_2 {
     void operator()(const Ray& r, bool vertical, const FT& c, FT& t, FT& x, FT& y) const
     {
-      // A zero component keeps its coordinate exactly: a rounded t may overflow, and inf * 0 is NaN.
       if (vertical) {
-        t = (c - r.ox) / r.dx;
+        construct(c, r.ox, r.dx, r.oy, r.dy, t, y);
         x = c;
-        y = CGAL::is_zero(r.dy) ? r.oy : r.oy + t * r.dy;
       } else {
-        t = (c - r.oy) / r.dy;
-        x = CGAL::is_zero(r.dx) ? r.ox : r.ox + t * r.dx;
+        construct(c, r.oy, r.dy, r.ox, r.dx, t, x);
         y = c;
       }
+    }
+
+   private:
+    // t = (c - o) / d across the line and the other coordinate o_along + t * d_along. A zero component
+    // keeps its coordinate exactly (inf * 0 is NaN). In double, a difference that overflowed or a t out of
+    // the normal range (overflowed, or subnormal: no precision left for t * d_along) are formed again in
+    // long double, whose exponent range holds every such quotient of doubles.
+    static void construct(const FT& c, const FT& o, const FT& d, const FT& o_along, const FT& d_along, FT& t, FT& along)
+    {
+      t = (c - o) / d;
+      if constexpr (std::is_same<FT, double>::value) {
+        const FT magnitude = std::fabs(t);
+        const bool in_normal_range = magnitude >= std::numeric_limits<FT>::min() && magnitude <= std::numeric_limits<FT>::max();
+        if (!in_normal_range && c != o) {
+          using Wide = long double;
+          const Wide wide_t = (Wide(c) - Wide(o)) / Wide(d);
+          t = static_cast<FT>(wide_t);
+          along = d_along == 0 ? o_along : static_cast<FT>(Wide(o_along) + wide_t * Wide(d_along));
+          return;
+        }
+      }
+      along = CGAL::is_zero(d_along) ? o_along : FT(o_along + t * d_along);
     }
   };
   Construct_hit_2 construct_hit_2_object() const { return Construct_hit_2(); }

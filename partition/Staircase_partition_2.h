@@ -16,6 +16,7 @@
 #include <staircast/partition/internal/Rank_set.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -187,7 +188,7 @@ class Staircase_partition_2 {
   // n = 100).
   void prefetch_pieces(Index pos) const
   {
-    if (large_) internal::prefetch(&pieces_[static_cast<std::size_t>(lower_edge_piece_begin(pos))]);
+    if (large_ && has_pieces()) internal::prefetch(&pieces_[static_cast<std::size_t>(lower_edge_piece_begin(pos))]);
   }
   // The same for the records a binary search over the candidate positions lo..hi reads: its first probes,
   // or, when the range is short, every cache line of lo..hi + 1 (the crossed edge's record and the vertex
@@ -212,6 +213,7 @@ class Staircase_partition_2 {
   void prefetch_first_probe_below(Index pos) const
   {
     const Lower_position& r = position(pos);
+    if (r.span_first == none) return;  // a box side: no region below, no next search
     internal::prefetch(&position(r.span_first + (r.span_last + 1 - r.span_first) / 2));
   }
   // Asks for the records of the positions around pos (pos - 1 .. pos + 3, within the array): where a walk
@@ -225,10 +227,12 @@ class Staircase_partition_2 {
   // Every cache line of the records first..last.
   void prefetch_records(std::size_t first, std::size_t last) const
   {
-    const char* from = reinterpret_cast<const char*>(&positions_[first]);
-    const char* to = reinterpret_cast<const char*>(&positions_[last]) + sizeof(Lower_position) - 1;
-    for (const char* at = from; at < to; at += 64) internal::prefetch(at);
-    internal::prefetch(to);
+    assert(first <= last && last < positions_.size());
+    // Addresses as integers: a pointer stepped past the array's end would be undefined even unread.
+    const std::uintptr_t from = reinterpret_cast<std::uintptr_t>(&positions_[first]);
+    const std::uintptr_t to = reinterpret_cast<std::uintptr_t>(&positions_[last]) + sizeof(Lower_position) - 1;
+    for (std::uintptr_t at = from; at < to; at += 64) internal::prefetch(reinterpret_cast<const void*>(at));
+    internal::prefetch(reinterpret_cast<const void*>(to));
   }
   // Whether the traversal structure is too large for the caches (Partition_options::large_from_bytes), so
   // that asking for memory ahead pays.
@@ -753,8 +757,17 @@ class Staircase_partition_2 {
     rec.span_first = rec.span_last = none;
     return rec;
   }
-  Lower_position& position(Index pos) { return positions_[static_cast<std::size_t>(pos)]; }
-  const Lower_position& position(Index pos) const { return positions_[static_cast<std::size_t>(pos)]; }
+  // Every index formed, also one only handed to a prefetch, lies in the array (forming another is undefined).
+  Lower_position& position(Index pos)
+  {
+    assert(pos >= 0 && static_cast<std::size_t>(pos) < positions_.size());
+    return positions_[static_cast<std::size_t>(pos)];
+  }
+  const Lower_position& position(Index pos) const
+  {
+    assert(pos >= 0 && static_cast<std::size_t>(pos) < positions_.size());
+    return positions_[static_cast<std::size_t>(pos)];
+  }
 
   void free_graph()
   {

@@ -10,17 +10,17 @@ target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CM
 target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
 
 foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf tr1 peers simulate simulate_sqrt)
-  add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]")
+  add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]" -w NoTests)
 endforeach()
 
 foreach(case ulp_grid ulp_turn side_lines exact_transforms extreme_magnitudes)
-  add_test(NAME robustness.${case} COMMAND staircast_tests "[${case}]")
+  add_test(NAME robustness.${case} COMMAND staircast_tests "[${case}]" -w NoTests)
 endforeach()
 
 file(GLOB fixtures CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/degenerate/*.json")
 foreach(f IN LISTS fixtures)
   get_filename_component(name "${f}" NAME_WE)
-  add_test(NAME fixture.${name} COMMAND staircast_tests "[fixture]" --fixture ${name})
+  add_test(NAME fixture.${name} COMMAND staircast_tests "[fixture]" --fixture ${name} -w NoTests)
 endforeach()
 
 if(TARGET staircast_cli)
@@ -33,6 +33,9 @@ if(TARGET staircast_cli)
   add_test(NAME cli.robustness COMMAND staircast_cli robustness --out-dir ${CMAKE_CURRENT_BINARY_DIR}/robustness_maps)
   add_test(NAME cli.trace_methods_agree COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_trace_agree.sh"
                                                 $<TARGET_FILE:staircast_cli>)
+  foreach(script output_files numbers simulate)
+    add_test(NAME cli.${script} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_${script}.sh" $<TARGET_FILE:staircast_cli>)
+  endforeach()
 endif()
 
 # The partition's prefetch requests survive into the object code (tests/prefetch_emitted.sh).

@@ -52,6 +52,24 @@ expect unknown_kernel "--kernel" -- "$cli" trace "$dir/scene.csv" --rays "$dir/f
 # The bad file is the rays file; the error is written before anything else, to stdout nothing.
 expect bad_rays_stdout "$dir/zero.csv:3" -- "$cli" trace "$dir/scene.csv" --rays "$dir/zero.csv"
 
+# A repeated JSON key is an error at the repetition, not a silent choice of one of them.
+scene_case duplicate_key.json '{"rectangles": [[0,0,1,1]],\n "rectangles": [[5,5,6,6]]}\n' "2: duplicate key 'rectangles'"
+# Oversized input: a number longer than any literal is rejected, quoting a short prefix only; so is a line
+# longer than any valid one (before it is split into fields).
+head -c 200000 /dev/zero | tr '\0' '7' > "$dir/long_number"
+{ printf 'xmin,ymin,xmax,ymax\n0,0,'; cat "$dir/long_number"; printf ',1\n'; } > "$dir/long_number.csv"
+expect long_number "$dir/long_number.csv:2: line longer than 8192 bytes" -- "$cli" trace "$dir/long_number.csv" --rays "$dir/rays.csv" --out "$dir/out.csv"
+{ printf '0,0,'; head -c 2000 /dev/zero | tr '\0' '7'; printf ',1\n'; } > "$dir/long_field.csv"
+expect long_field "$dir/long_field.csv:1: column xmax: number literal longer than 1024 characters: '7777777777777777777777777777777777777777...' (2000 characters)" -- "$cli" trace "$dir/long_field.csv" --rays "$dir/rays.csv" --out "$dir/out.csv"
+{ printf '0'; for i in $(seq 1 3000); do printf ',0'; done; printf '\n'; } > "$dir/many_columns.csv"
+expect many_columns "$dir/many_columns.csv:1: expected 4 columns, found 3001" -- "$cli" trace "$dir/many_columns.csv" --rays "$dir/rays.csv" --out "$dir/out.csv"
+{ printf '{"rectangles": [[0,0,1,0.'; head -c 2000 /dev/zero | tr '\0' '0'; printf '1]]}\n'; } > "$dir/long_number.json"
+expect long_number_json "$dir/long_number.json:1: rectangle 0: number literal longer than 1024 characters" -- "$cli" trace "$dir/long_number.json" --rays "$dir/rays.csv" --out "$dir/out.csv"
+{ printf '{"rectangles": [[0,0,1,'; head -c 2000 /dev/zero | tr '\0' '9'; printf ']]}\n'; } > "$dir/huge_number.json"
+expect huge_number_json "$dir/huge_number.json:1: JSON number out of double range" -- "$cli" trace "$dir/huge_number.json" --rays "$dir/rays.csv" --out "$dir/out.csv"
+# More threads than the tool allows: one usage error, not an abort.
+expect threads "--threads" -- "$cli" trace "$dir/scene.csv" --rays "$dir/fine.csv" --threads 40000 --out "$dir/out.csv"
+
 # Scenes with materials (staircast simulate, docs/simulate.md).
 sim_case() {  # NAME CONTENT EXPECTED
   printf "$2" > "$dir/$1"
@@ -64,8 +82,9 @@ sim_case no_ior.json '{"rectangles": [[0,0,1,1]],\n "materials": {"g": {"type": 
 sim_case mirror_ior.json '{"rectangles": [[0,0,1,1]],\n "materials": {"g": {"type": "mirror", "ior": 2}}}\n' "2: material 'g': 'ior' is for glass only"
 sim_case emitter_key.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "ray", "origin": [2,2], "direction": [1,0],\n "colour": 1}]}\n' "3: emitter 0: unknown key 'colour'"
 sim_case emitter_zero.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "ray", "origin": [2,2],\n "direction": [0,0]}]}\n' "3: emitter 0: zero direction"
-sim_case fan_count.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "fan", "origin": [2,2], "count": 0}]}\n' "2: emitter 0: count must be between 1 and 10^7"
-sim_case depth.json '{"rectangles": [[0,0,1,1]],\n "max_depth": 1.5}\n' "2: 'max_depth' must be an integer"
+sim_case fan_count.json '{"rectangles": [[0,0,1,1]],\n "emitters": [{"type": "fan", "origin": [2,2], "count": 0}]}\n' "2: emitter 0: count must be an integer between 1 and 10^7"
+sim_case depth.json '{"rectangles": [[0,0,1,1]],\n "max_depth": 1.5}\n' "2: 'max_depth' must be an integer between 0 and 10^8"
+sim_case depth_huge.json '{"rectangles": [[0,0,1,1]],\n "max_depth": 1e16}\n' "2: 'max_depth' must be an integer between 0 and 10^8"
 sim_case light_key.json '{"rectangles": [[0,0,1,1]],\n "lights": [{"position": [2,2], "power": 3}]}\n' "2: light 0: unknown key 'power'"
 sim_case rect_key.json '{"rectangles": [\n {"box": [0,0,1,1], "matrial": "mirror"}]}\n' "2: rectangle 0: unknown key 'matrial'"
 

@@ -12,10 +12,12 @@
 #include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>
+#include <gmp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -41,16 +43,27 @@ std::vector<std::array<double, 6>> adversarial_side_inputs()
     const double dx = rng.uniform() * 2 - 1, dy = rng.uniform() * 2 - 1;
     const double s = rng.uniform() * 4;
     double vx = ox + s * dx, vy = oy + s * dy;  // on the line up to rounding
+    double ox_short = 0, oy_short = 0, dx_short = 0, dy_short = 0;
     switch (k % 4) {
       case 1: vx = std::nextafter(vx, 10.0); break;
       case 2: vy = std::nextafter(vy, -10.0); break;
-      case 3: vx = ox; vy = oy; break;  // exact tie
+      case 3: {  // an exact tie away from the origin: short mantissas, a power-of-two step (no rounding)
+        const double step = std::ldexp(1.0, static_cast<int>(rng.integer(-8, 8)));
+        ox_short = std::ldexp(static_cast<double>(rng.integer(-4096, 4096)), -10);
+        oy_short = std::ldexp(static_cast<double>(rng.integer(-4096, 4096)), -10);
+        dx_short = std::ldexp(static_cast<double>(rng.integer(-4096, 4096)), -12);
+        dy_short = std::ldexp(static_cast<double>(rng.integer(-4096, 4096)), -12);
+        vx = ox_short + step * dx_short;
+        vy = oy_short + step * dy_short;
+        break;
+      }
       default: break;
     }
-    const int e = static_cast<int>(rng.integer(-1074, 1000));
-    const double scale = std::ldexp(1.0, e / 2);
-    if (k % 3 == 0) v.push_back({dx, dy, ox, oy, vx, vy});
-    else v.push_back({dx, dy, ox * scale, oy * scale, vx * scale, vy * scale});
+    const double scale = std::ldexp(1.0, static_cast<int>(rng.integer(-1074, 1000)));  // 2^-1074 .. 2^1000
+    const bool tie = k % 4 == 3;
+    const double rx = tie ? dx_short : dx, ry = tie ? dy_short : dy, px = tie ? ox_short : ox, py = tie ? oy_short : oy;
+    if (k % 3 == 0) v.push_back({rx, ry, px, py, vx, vy});
+    else v.push_back({rx, ry, px * scale, py * scale, vx * scale, vy * scale});
   }
   // Overflow of the products, subnormal differences, zeros.
   v.push_back({1e300, 1e300, 0, 0, 1e300, -1e300});
@@ -66,10 +79,17 @@ std::vector<std::array<double, 6>> adversarial_side_inputs()
 
 TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kernel]")
 {
-  std::size_t zeros = 0;
+  // How hard the inputs are, by exact arithmetic alone: exact ties away from the origin, and points whose
+  // determinant is not zero but below 10^-12 of its terms' size (the filter cannot decide those).
+  std::size_t ties_off_origin = 0, near_ties = 0;
   for (const auto& a : adversarial_side_inputs()) {
     const CGAL::Sign want = reference_side(a[0], a[1], a[2], a[3], a[4], a[5]);
-    zeros += want == CGAL::ZERO;
+    ties_off_origin += want == CGAL::ZERO && (a[4] != a[2] || a[5] != a[3]);
+    {
+      const Q left = Q(a[0]) * (Q(a[5]) - Q(a[3])), right = Q(a[1]) * (Q(a[4]) - Q(a[2]));
+      const Q det = left - right, size = CGAL::abs(left) + CGAL::abs(right);
+      near_ties += want != CGAL::ZERO && CGAL::abs(det) * Q(1e12) < size;
+    }
     INFO(a[0] << " " << a[1] << " " << a[2] << " " << a[3] << " " << a[4] << " " << a[5]);
     REQUIRE(internal::filtered_side_sign(a[0], a[1], a[2], a[3], a[4], a[5]) == want);
     const Ray_shooting_traits_2<Kernel_epick>::Side_of_ray_2 side_epick;
@@ -107,7 +127,8 @@ TEST_CASE("the filtered side predicate equals exact rational arithmetic", "[kern
       CHECK(calls == 2);
     }
   }
-  CHECK(zeros > 1000);  // the ties really were exercised
+  CHECK(ties_off_origin > 2000);
+  CHECK(near_ties > 2000);
 }
 
 // Count_negative_sides_2 counts a run of points by their doubles, without the side predicate: whenever it
@@ -285,6 +306,104 @@ TEST_CASE("numbers are read as the nearest double or exactly", "[io]")
   CHECK(parse_exact_rational("1/0", q)->find("zero denominator") != std::string::npos);
   CHECK(parse_exact_rational("1.5/2", q));
   CHECK(parse_exact_rational("x", q));
+}
+
+namespace {
+
+// The exact value of a decimal literal by a route of its own: the literal rewritten as the fraction
+// "digits/1" or "digits/10^k" (leading zeros kept) and read by GMP in base 10, printed in lowest terms.
+std::string reference_fraction(std::string literal)
+{
+  bool negative = false;
+  if (!literal.empty() && literal[0] == '-') {
+    negative = true;
+    literal.erase(0, 1);
+  }
+  std::string p, q;
+  const std::size_t slash = literal.find('/');
+  if (slash != std::string::npos) {
+    p = literal.substr(0, slash);
+    q = literal.substr(slash + 1);
+  } else {
+    long exponent = 0;
+    const std::size_t e = literal.find_first_of("eE");
+    if (e != std::string::npos) {
+      exponent = std::stol(literal.substr(e + 1));
+      literal = literal.substr(0, e);
+    }
+    const std::size_t dot = literal.find('.');
+    std::string digits = literal;
+    if (dot != std::string::npos) {
+      digits = literal.substr(0, dot) + literal.substr(dot + 1);
+      exponent -= static_cast<long>(literal.size() - dot - 1);
+    }
+    p = digits;
+    q = "1";
+    if (exponent > 0) p += std::string(static_cast<std::size_t>(exponent), '0');
+    if (exponent < 0) q += std::string(static_cast<std::size_t>(-exponent), '0');
+  }
+  mpq_t v;
+  mpq_init(v);
+  REQUIRE(mpq_set_str(v, (p + "/" + q).c_str(), 10) == 0);
+  mpq_canonicalize(v);
+  if (negative) mpq_neg(v, v);
+  char* text = mpq_get_str(nullptr, 10, v);
+  std::string out(text);
+  void (*release)(void*, std::size_t);
+  mp_get_memory_functions(nullptr, nullptr, &release);
+  release(text, std::strlen(text) + 1);
+  mpq_clear(v);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("exact literals are read in base 10 in every form the docs accept", "[io]")
+{
+  // Leading zeros are not octal ("0.25" is 1/4, not 21/100; "010/1" is 10); every form against GMP.
+  const std::vector<std::string> literals = {"0.25", "0.9", "0.09", "010", "010/1", "007/008", "-0.0625", "00.5", ".5", "5.",
+                                             "-.5e-1", "1e-2", "1E+2", "0.1e1", "0e0", "-0", "000", "09e09", "1.000e-0003",
+                                             "123456789012345678901234567890.000000000000000000001", "3/4", "-7/21", "0/5"};
+  for (const std::string& s : literals) {
+    Q q;
+    INFO(s);
+    REQUIRE_FALSE(parse_exact_rational(s, q));
+    CHECK(exact_fraction(q) == reference_fraction(s));
+  }
+  // Random literals: digit runs with leading zeros, a dot anywhere, exponents with signs and zeros.
+  Random_source rng(2025);
+  const auto below = [&](int k) { return static_cast<std::size_t>(rng.integer(0, k - 1)); };
+  const auto digits = [&](std::size_t count) {
+    std::string d;
+    for (std::size_t i = 0; i < count; ++i) d += static_cast<char>('0' + below(10));
+    return d;
+  };
+  for (int k = 0; k < 4000; ++k) {
+    std::string s = below(2) ? "-" : "";
+    if (below(5) == 0) {
+      s += digits(1 + below(12)) + "/" + std::string(below(3), '0') + "1" + digits(below(12));
+    } else {
+      const std::string int_part = std::string(below(4), '0') + digits(below(8));
+      const std::string frac_part = digits(below(10));
+      if (int_part.empty() && frac_part.empty()) continue;
+      s += int_part;
+      if (!frac_part.empty() || below(2)) s += "." + frac_part;
+      if (s.back() == '.' && int_part.empty()) continue;
+      if (below(2)) s += std::string(below(2) ? "e" : "E") + (below(3) == 0 ? "-" : below(2) ? "+" : "") +
+                             std::string(below(3), '0') + std::to_string(below(40));
+    }
+    Q q;
+    INFO(s);
+    REQUIRE_FALSE(parse_exact_rational(s, q));
+    CHECK(exact_fraction(q) == reference_fraction(s));
+  }
+  Q q;
+  CHECK(parse_exact_rational("+1", q)->find("malformed") != std::string::npos);
+  CHECK(parse_exact_rational("0x10", q)->find("malformed") != std::string::npos);
+  CHECK(parse_exact_rational("1e99999", q)->find("exponent out of range") != std::string::npos);
+  CHECK(parse_exact_rational("1/00", q)->find("zero denominator") != std::string::npos);
+  CHECK(parse_exact_rational(".", q)->find("malformed") != std::string::npos);
+  CHECK(parse_exact_rational("1e", q)->find("malformed") != std::string::npos);
 }
 
 TEST_CASE("exact numbers are written as the nearest double and as fractions", "[io]")

@@ -101,11 +101,15 @@ TEST_CASE("peers: the judge accepts tied rectangles and nothing else", "[peers]"
   CHECK(j.rays == 6);
   CHECK(j.wrong == 3);
   CHECK(j.wrong_origin_in_rectangle == 1);
-  // The strict judge wants the oracle's own answer: hit(0) with feature miss is not the oracle's corner hit.
+  // The strict judge wants the exact answer: the shared corner (1, 1) at t = 1, least index 0, and t = 0
+  // inside square 0, worked out by hand; hit(0) with feature miss is not it.
   std::vector<double> t;
   for (const auto& r : rays) t.push_back(tr2.first_hit(r).t());
-  const auto strict = staircast_app::judge_strict(oracle, oracle, t);
+  const Answer corner{Hit_kind::hit, Hit_feature::corner, 0}, inside{Hit_kind::hit, Hit_feature::inside, 0};
+  const std::vector<Answer> by_hand = {corner, corner, corner, corner, inside, inside};
+  const auto strict = staircast_app::judge_strict(by_hand, oracle, t);
   CHECK(strict.wrong == 0);
+  CHECK(t == std::vector<double>{1, 1, 1, 1, 0, 0});
   const auto strict_peer = staircast_app::judge_strict(answers, oracle, t);
   CHECK(strict_peer.wrong == 6);
   CHECK(strict_peer.wrong_origin_in_rectangle == 2);

@@ -70,13 +70,21 @@ TEST_CASE("simulate: a ray between two facing mirrors, worked by hand", "[simula
 TEST_CASE("simulate: the hall of mirrors scene diverges under epick exactly where the exact path meets a corner", "[simulate]")
 {
   // scenes/hall_of_mirrors.json: the mirrors end at y = 4275 = (15 + 30 * 997)/7: the exact path's hit 997
-  // is the mirror's corner (it goes back), the rounded one misses the corner by rounding.
+  // is the mirror's top corner, which it only grazes (nothing of the mirror lies ahead of it), so it passes
+  // on and leaves the box; the rounded path misses the corner by rounding.
   const std::string path = staircast_test::data_dir() + "/../../scenes/hall_of_mirrors.json";
   const auto exact_scene = read_optical_scene<FT>(path);
   const auto exact = Simulator_2<Exact_traits>(exact_scene).trace_path(exact_scene.emitted_rays()[0]);
   REQUIRE(exact.events.size() > 998);
   CHECK(exact.events[997].feature == Hit_feature::corner);
   CHECK(exact.events[997].y == FT(4275));
+  REQUIRE(exact.events.size() == 999);
+  CHECK(exact.end == Path_end::exit);
+  // Passing on: the exit point lies on the line through the corner with the direction unchanged.
+  const auto& corner = exact.events[997];
+  const auto& exit = exact.events[998];
+  const auto& before = exact.events[996];
+  CHECK((exit.x - corner.x) * (corner.y - before.y) == (exit.y - corner.y) * (corner.x - before.x));
   const auto rounded_scene = read_optical_scene<double>(path);
   const auto rounded = Simulator_2<Ray_shooting_traits_2<Kernel_epick>>(rounded_scene).trace_path(rounded_scene.emitted_rays()[0]);
   REQUIRE(rounded.events.size() > 997);
@@ -113,6 +121,76 @@ TEST_CASE("simulate: a corner reflector sends the ray back parallel", "[simulate
   CHECK(p.events[0].y == FT(3));
   CHECK(p.events[1].x == FT(20));
   CHECK(p.events[1].y == FT(20));
+}
+
+TEST_CASE("simulate: abutting mirrors reflect as one, a corner met head-on sends the ray back, a graze passes on", "[simulate]")
+{
+  const auto last_point = [](const Path_2<FT>& p) { return std::make_pair(p.events.back().x, p.events.back().y); };
+  // A floor of two mirrors meeting at x = 5: the ray meets the seam (5, 1) and goes on as off a flat floor.
+  for (const bool split : {false, true}) {
+    auto s = split ? optical({{0, 0, 5, 1}, {5, 0, 10, 1}}, {1, 1}, {0, 0, 10, 10}) : optical({{0, 0, 10, 1}}, {1}, {0, 0, 10, 10});
+    const auto p = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(3, 3, 1, -1));
+    REQUIRE(p.events.size() == 2);
+    CHECK(p.events[0].x == FT(5));
+    CHECK(p.events[0].y == FT(1));
+    CHECK(last_point(p) == std::make_pair(FT(10), FT(6)));
+  }
+  // A wall of two mirrors meeting at y = 5, met at the seam (9, 5) from (5, 1): x negated, on to (4, 10).
+  {
+    auto s = optical({{9, 0, 10, 5}, {9, 5, 10, 10}}, {1, 1}, {0, 0, 10, 10});
+    const auto p = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(5, 1, 1, 1));
+    REQUIRE(p.events.size() == 2);
+    CHECK(last_point(p) == std::make_pair(FT(4), FT(10)));
+  }
+  // A convex corner met head-on: back the way the ray came.
+  {
+    auto s = optical({{4, 4, 6, 6}}, {1}, {-1, -1, 10, 10});
+    const auto p = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(0, 0, 1, 1));
+    REQUIRE(p.events.size() == 2);
+    CHECK(p.events[0].feature == Hit_feature::corner);
+    CHECK(last_point(p) == std::make_pair(FT(-1), FT(-1)));
+  }
+  // Touching the corner (4, 3) of a mirror and passing below it: the direction is kept, exit (10, 0).
+  {
+    auto s = optical({{4, 3, 6, 6}}, {1}, {-2, -2, 10, 10});
+    const auto p = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(0, 5, 2, -1));
+    REQUIRE(p.events.size() == 2);
+    CHECK(p.events[0].x == FT(4));
+    CHECK(p.events[0].y == FT(3));
+    CHECK(last_point(p) == std::make_pair(FT(10), FT(0)));
+  }
+  // Running along a mirror's side from its corner: a graze too; straight into a wall: back.
+  {
+    auto s = optical({{4, 0, 6, 3}}, {1}, {0, 0, 10, 10});
+    const auto along = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(0, 3, 1, 0));
+    CHECK(last_point(along) == std::make_pair(FT(10), FT(3)));
+    const auto into = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(0, 1, 1, 0));
+    CHECK(last_point(into) == std::make_pair(FT(0), FT(1)));
+  }
+}
+
+TEST_CASE("simulate: max_depth bounds the events with glass as with mirrors, and glass sides see the lights", "[simulate]")
+{
+  // A glass slab and a mirror behind it, max_depth 1: the entry (bounce 0) and the exit (bounce 1), no more.
+  auto s = optical({{2, -50, 4, 50}, {8, -50, 9, 50}}, {2, 1}, {0, -60, 10, 60});
+  s.max_depth = 1;
+  const auto p = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(0, 0, 1, FT(1) / FT(2)));
+  CHECK(p.events.size() == 2);
+  CHECK(p.end == Path_end::depth);
+  for (const int depth : {0, 2, 3, 5}) {
+    s.max_depth = depth;
+    const auto q = Simulator_2<Exact_traits>(s).trace_path(Query_ray_2<FT>(0, 0, 1, FT(1) / FT(2)));
+    CHECK(q.events.size() <= static_cast<std::size_t>(depth) + 1);
+  }
+  // A light beyond the slab sees the point where the ray leaves it, on the side facing the light.
+  auto g = optical({{2, -50, 4, 50}}, {2}, {0, -60, 10, 60});
+  g.lights = {{FT(8), FT(0)}};
+  const Simulator_2<Ray_shooting_traits_2<Kernel_exact>, Brute_force_tracer_2<Ray_shooting_traits_2<Kernel_exact>>> sim(g);
+  const auto lit = sim.trace_path(Query_ray_2<FT>(0, 0, 1, FT(1) / FT(2)));
+  REQUIRE(lit.events.size() == 3);
+  CHECK(lit.events[1].x == FT(4));
+  CHECK(lit.events[1].lit == 1u);
+  CHECK(lit.events[0].lit == 0u);  // the entry side faces away from the light
 }
 
 TEST_CASE("simulate: refraction follows Snell's law, total internal reflection at and beyond the critical angle", "[simulate]")

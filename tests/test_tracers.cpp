@@ -81,7 +81,11 @@ void check_fixture_ray(const Tracer& tracer, const Query_ray_2<typename Traits::
     REQUIRE(h.is_hit());
     CHECK(static_cast<long long>(h.rectangle()) == rect);
   }
-  check_number<Traits>(h.t(), parse_q(expect.at("t").get<std::string>()));
+  const Q t = parse_q(expect.at("t").get<std::string>());
+  check_number<Traits>(h.t(), t);
+  // The point is o + t d, in exact arithmetic here from the fixture's own t.
+  check_number<Traits>(h.x(), Q(internal::exact_value(ray.ox)) + t * Q(internal::exact_value(ray.dx)));
+  check_number<Traits>(h.y(), Q(internal::exact_value(ray.oy)) + t * Q(internal::exact_value(ray.dy)));
 }
 
 }  // namespace
@@ -91,7 +95,9 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
 {
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename Traits::FT;
-  for (const std::string& path : staircast_test::fixture_paths()) {
+  const std::vector<std::string> paths = staircast_test::fixture_paths();
+  REQUIRE_FALSE(paths.empty());
+  for (const std::string& path : paths) {
     INFO("fixture " << path);
     const Scene_2<FT> scene = read_scene<FT>(path);
     const Brute_force_tracer_2<Traits> tr2(scene);
@@ -161,6 +167,17 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
           CHECK(Q(internal::exact_value(h.t())) == want.t);
           CHECK(Q(internal::exact_value(h.x())) == want.x);
           CHECK(Q(internal::exact_value(h.y())) == want.y);
+        }
+        if (!h.is_miss() && !Traits::has_exact_constructions) {
+          // Rounded constructions: t = (c - o)/d and o + t d, each a few roundings of numbers no larger
+          // than |o| + |t d| (the scenes here are far from underflow and overflow).
+          const auto within = [](double computed, const Q& exact, const Q& size) {
+            return CGAL::abs(Q(computed) - exact) <= Q(4) * Q(std::ldexp(1.0, -52)) * size;
+          };
+          const Q t = want.t;
+          CHECK(within(CGAL::to_double(h.t()), t, CGAL::abs(t)));
+          CHECK(within(CGAL::to_double(h.x()), want.x, CGAL::abs(Q(rays0[i].ox)) + CGAL::abs(t * Q(rays0[i].dx))));
+          CHECK(within(CGAL::to_double(h.y()), want.y, CGAL::abs(Q(rays0[i].oy)) + CGAL::abs(t * Q(rays0[i].dy))));
         }
       }
     }

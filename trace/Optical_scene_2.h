@@ -79,7 +79,7 @@ inline void check_keys(const std::string& path, const Json_value& object, std::i
   for (const auto& m : object.members) {
     bool ok = false;
     for (const char* a : allowed) ok = ok || m.first == a;
-    if (!ok) throw Input_error(path, m.second.line, what + ": unknown key '" + m.first + "'");
+    if (!ok) throw Input_error(path, m.second.line, what + ": unknown key " + excerpt(m.first));
   }
 }
 
@@ -90,11 +90,14 @@ inline const Json_value& required(const std::string& path, const Json_value& obj
   return *v;
 }
 
-inline long long json_integer(const std::string& path, const Json_value& v, const std::string& what)
+// An integer in [lo, hi]; `bounds` names them for the message ("between 1 and 10^7").
+inline long long json_integer(const std::string& path, const Json_value& v, const std::string& what, long long lo, long long hi,
+                              const char* bounds)
 {
   double d = 0;
-  if (v.type != Json_value::Type::number || parse_double(v.text, d) || !std::isfinite(d) || d != std::floor(d) || std::fabs(d) > 1e15)
-    throw Input_error(path, v.line, what + " must be an integer");
+  const bool integer = v.type == Json_value::Type::number && !parse_double(v.text, d) && std::isfinite(d) && d == std::floor(d);
+  if (!integer || d < static_cast<double>(lo) || d > static_cast<double>(hi))
+    throw Input_error(path, v.line, what + " must be an integer " + bounds);
   return static_cast<long long>(d);
 }
 
@@ -119,7 +122,7 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
   if (const Json_value* mats = root.find("materials")) {
     if (mats->type != T::object) throw Input_error(path, mats->line, "'materials' must be an object of named materials");
     for (const auto& [name, m] : mats->members) {
-      const std::string what = "material '" + name + "'";
+      const std::string what = "material " + excerpt(name);
       if (by_name.count(name)) throw Input_error(path, m.line, what + " is defined twice or redefines a built-in one");
       if (m.type != T::object) throw Input_error(path, m.line, what + " must be an object");
       internal::check_keys(path, m, {"type", "ior"}, what);
@@ -129,7 +132,7 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
       if (type.text == "absorber") mat.type = Material_type::absorber;
       else if (type.text == "mirror") mat.type = Material_type::mirror;
       else if (type.text == "glass") mat.type = Material_type::glass;
-      else throw Input_error(path, type.line, what + ": unknown type '" + type.text + "' (absorber, mirror or glass)");
+      else throw Input_error(path, type.line, what + ": unknown type " + excerpt(type.text) + " (absorber, mirror or glass)");
       const Json_value* ior = m.find("ior");
       if (mat.type == Material_type::glass) {
         if (!ior) throw Input_error(path, m.line, what + ": glass needs 'ior'");
@@ -154,7 +157,7 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
       if (const Json_value* mat = item.find("material")) {
         if (mat->type != T::string) throw Input_error(path, mat->line, what + ": 'material' must be a string");
         const auto it = by_name.find(mat->text);
-        if (it == by_name.end()) throw Input_error(path, mat->line, what + ": unknown material '" + mat->text + "'");
+        if (it == by_name.end()) throw Input_error(path, mat->line, what + ": unknown material " + excerpt(mat->text));
         m = it->second;
       }
     }
@@ -180,8 +183,7 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
       } else {
         internal::check_keys(path, e, {"type", "origin", "count"}, what);
         const Json_value& cv = internal::required(path, e, "count", what);
-        const long long c = internal::json_integer(path, cv, what + " count");
-        if (c < 1 || c > 10000000) throw Input_error(path, cv.line, what + ": count must be between 1 and 10^7");
+        const long long c = internal::json_integer(path, cv, what + ": count", 1, 10000000, "between 1 and 10^7");
         em.ray = Query_ray_2<FT>(origin[0], origin[1], FT(1), FT(0));
         em.fan_count = static_cast<std::size_t>(c);
       }
@@ -200,8 +202,7 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
     }
   }
   if (const Json_value* md = root.find("max_depth")) {
-    const long long d = internal::json_integer(path, *md, "'max_depth'");
-    if (d < 0 || d > 100000000) throw Input_error(path, md->line, "'max_depth' must be between 0 and 10^8");
+    const long long d = internal::json_integer(path, *md, "'max_depth'", 0, 100000000, "between 0 and 10^8");
     s.max_depth = static_cast<int>(d);
   }
   return s;

@@ -125,13 +125,13 @@ class Simulator_2 {
 
   // How many lights see the point (x, y) on the boundary of rectangle `rect` (the rule of the hits:
   // docs/simulate.md), e.g. to draw lit and shadowed sides.
-  std::uint32_t lights_visible_from(std::size_t rect, const FT& x, const FT& y) const
+  std::uint32_t lights_visible_from(std::size_t rect, const FT& x, const FT& y, Simulation_statistics* stats = nullptr) const
   {
     Event e;
     e.rect = rect;
     e.x = x;
     e.y = y;
-    return visible_lights(e, nullptr);
+    return visible_lights(e, stats);
   }
 
   std::vector<Path> simulate(Simulation_statistics* stats = nullptr) const
@@ -202,18 +202,45 @@ class Simulator_2 {
     else return v;
   }
 
-  // Specular reflection at e: d's x component is negated when e lies on a vertical side that the ray meets
-  // from outside, of the mirror that was hit or of another mirror through the same point; y alike. So a
-  // corner, and the inner corner where two mirrors meet, send the ray back; abutting mirrors act as one.
+  // Specular reflection at e by the boundary of the union of the mirrors through e (docs/simulate.md, "What
+  // happens at a hit"). Which of the four open quadrants around e the union covers, seen along the ray: the
+  // ray goes on into the quadrant ahead (for an axis-parallel ray, the two ahead of it); when that is free,
+  // the ray only grazes the mirrors (touches a corner or runs along a side) and passes on. Otherwise the
+  // quadrants reached by turning back in x alone and in y alone decide: only the y-turned one free, the
+  // boundary is horizontal there (y negated); only the x-turned one free, vertical (x negated); both free (a
+  // convex corner met head-on) or neither (an inner corner), both components negated. So abutting mirrors
+  // act as one flat mirror, and a corner sends the ray back the way it came.
   Ray reflected(const Ray& ray, const Event& e) const
   {
-    bool flip_x = false, flip_y = false;
+    const int sx = CGAL::sign(ray.dx), sy = CGAL::sign(ray.dy);
+    // covered[qx][qy]: the quadrant (x side qx, y side qy; 0: below e's coordinate, 1: above) lies in a mirror.
+    bool covered[2][2] = {{false, false}, {false, false}};
     stabbing_->for_each_containing(scene_.geometry, e.x, e.y, [&](std::size_t i) {
       if (scene_.material(i).type != Material_type::mirror) return;
       const Rectangle_2<FT>& r = scene_.geometry.rectangle(i);
-      flip_x = flip_x || (e.x == r.xmin && CGAL::is_positive(ray.dx)) || (e.x == r.xmax && CGAL::is_negative(ray.dx));
-      flip_y = flip_y || (e.y == r.ymin && CGAL::is_positive(ray.dy)) || (e.y == r.ymax && CGAL::is_negative(ray.dy));
+      // A side of zero length is a wall: it covers the side the ray comes to.
+      const bool x_side[2] = {r.xmin < e.x || (r.xmin == r.xmax && sx < 0), e.x < r.xmax || (r.xmin == r.xmax && sx > 0)};
+      const bool y_side[2] = {r.ymin < e.y || (r.ymin == r.ymax && sy < 0), e.y < r.ymax || (r.ymin == r.ymax && sy > 0)};
+      for (int qx = 0; qx < 2; ++qx)
+        for (int qy = 0; qy < 2; ++qy) covered[qx][qy] = covered[qx][qy] || (x_side[qx] && y_side[qy]);
     });
+    // Whether the union covers what lies ahead when the ray moves by (mx, my) (each -1, 0 or +1). Moving
+    // along an axis, the ray runs between two quadrants: a wall only when both are covered (one alone is a
+    // side the ray runs along).
+    const auto blocked = [&](int mx, int my) {
+      const auto side = [](int m, int q) { return m == 0 || (m > 0) == (q == 1); };
+      bool all = true, any = false;
+      for (int qx = 0; qx < 2; ++qx)
+        for (int qy = 0; qy < 2; ++qy)
+          if (side(mx, qx) && side(my, qy)) {
+            all = all && covered[qx][qy];
+            any = any || covered[qx][qy];
+          }
+      return (mx == 0 || my == 0) ? all : any;
+    };
+    if (!blocked(sx, sy)) return Ray(e.x, e.y, ray.dx, ray.dy);  // a graze: nothing ahead
+    const bool flip_x = sx != 0 && (sy == 0 || !blocked(-sx, sy) || blocked(sx, -sy));
+    const bool flip_y = sy != 0 && (sx == 0 || !blocked(sx, -sy) || blocked(-sx, sy));
     return Ray(e.x, e.y, flip_x ? FT(-ray.dx) : ray.dx, flip_y ? FT(-ray.dy) : ray.dy);
   }
 
@@ -235,7 +262,7 @@ class Simulator_2 {
       const FT side_x = CGAL::is_positive(dx) ? r.xmax : r.xmin, side_y = CGAL::is_positive(dy) ? r.ymax : r.ymin;
       const FT tx = has_x ? (side_x - ox) / dx : FT(0), ty = has_y ? (side_y - oy) / dy : FT(0);
       const bool leave_x = has_x && (!has_y || !(ty < tx));  // a tie (the corner) counts as the vertical side
-      Event e;  // lit stays 0: from inside the glass no light is seen directly
+      Event e;
       e.rect = entry.rect;
       e.exact = exact;
       e.rational = rational;
@@ -248,9 +275,10 @@ class Simulator_2 {
         e.y = side_y;
         e.feature = CGAL::is_positive(dy) ? Hit_feature::top : Hit_feature::bottom;
       }
+      if (lights_) e.lit = visible_lights(e, stats);  // the point on the glass's side, seen from outside
       path.events.push_back(e);
       ++bounce;
-      if (bounce > scene_.max_depth) {
+      if (bounce >= scene_.max_depth) {  // the event just written is bounce max_depth: the path stops here
         path.end = Path_end::depth;
         return false;
       }

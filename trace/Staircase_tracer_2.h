@@ -32,6 +32,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -240,6 +241,7 @@ class Staircase_tracer_2 {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<Hit> out(rays.size(), Hit::make_miss());
     const std::size_t chunk = 256;
+    threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, (rays.size() + chunk - 1) / chunk)));
     std::atomic<std::size_t> next{0};
     const auto work = [&] {
       for (;;) {
@@ -254,7 +256,11 @@ class Staircase_tracer_2 {
       }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    try {
+      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      // The system refused another thread: the ones started, and this one, share the work.
+    }
     work();
     for (auto& t : pool) t.join();
     return out;

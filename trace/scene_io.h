@@ -106,6 +106,9 @@ inline std::string trim(const std::string& s)
   return s.substr(a, b - a);
 }
 
+// The longest line a CSV reader accepts: a few fields of at most max_literal_length characters each.
+constexpr std::size_t max_line_length = 8192;
+
 // Reads a CSV of rows of exactly `columns.size()` numbers. The first data line may instead be the header
 // naming exactly those columns. Calls row(line_number, numbers) for each row.
 template <class FT, class Row>
@@ -119,6 +122,8 @@ void read_number_csv(const std::string& path, const std::vector<std::string>& co
   std::vector<FT> numbers(columns.size());
   while (std::getline(in, line)) {
     ++line_number;
+    if (line.size() > max_line_length)
+      throw Input_error(path, line_number, "line longer than " + std::to_string(max_line_length) + " bytes (" + std::to_string(line.size()) + ")");
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     std::vector<std::string> fields = split_fields(t);
@@ -131,7 +136,7 @@ void read_number_csv(const std::string& path, const std::vector<std::string>& co
         if (!same) {
           std::string expected;
           for (const auto& c : columns) expected += (expected.empty() ? "" : ",") + c;
-          throw Input_error(path, line_number, "unexpected header '" + t + "' (expected '" + expected + "')");
+          throw Input_error(path, line_number, "unexpected header " + excerpt(t) + " (expected '" + expected + "')");
         }
         continue;
       }
@@ -208,7 +213,7 @@ Scene_2<FT> read_scene(const std::string& path, Number_reading reading = Number_
     for (const auto& m : root.members)
       if (m.first != "box" && m.first != "rectangles" && m.first != "materials" && m.first != "emitters" &&
           m.first != "lights" && m.first != "max_depth" && m.first != "rays")
-        throw Input_error(path, m.second.line, "unknown key '" + m.first + "'");
+        throw Input_error(path, m.second.line, "unknown key " + excerpt(m.first));
     if (const internal::Json_value* b = root.find("box")) {
       box = internal::checked_rectangle(path, b->line, internal::json_numbers<FT>(path, *b, 4, reading, "box"), "the box");
       box_line = b->line;

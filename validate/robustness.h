@@ -142,7 +142,7 @@ inline std::vector<Robustness_case> robustness_cases()
       c.groups.push_back(std::move(g));
     };
     const auto same = [](Robust_answer a) { return a; };
-    for (int k = -60; k <= 60; k += 6) {
+    for (int k = -60; k <= 60; ++k) {
       const double s = std::ldexp(1.0, k);
       transformed([s](double x, double y) { return std::make_pair(x * s, y * s); },
                   [](double x, double y) { return std::make_pair(x, y); }, s, same);

@@ -6,6 +6,8 @@
 #ifndef STAIRCAST_TRACE_INTERNAL_JSON_DOM_H
 #define STAIRCAST_TRACE_INTERNAL_JSON_DOM_H
 
+#include <staircast/kernel/number_io.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
@@ -117,7 +119,10 @@ class Json_dom_builder {
     std::string what = ex.what();
     // nlohmann's text: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
     const std::size_t colon = what.find(": ", what.find("parse error"));
-    throw Json_syntax_error(*token_line_, colon == std::string::npos ? what : "JSON " + what.substr(colon + 2));
+    std::string message = colon == std::string::npos ? what : "JSON " + what.substr(colon + 2);
+    if (what.find("number overflow") != std::string::npos) message = "JSON number out of double range";
+    if (message.size() > 200) message = message.substr(0, 200) + "...";  // nlohmann quotes the last token read, whole
+    throw Json_syntax_error(*token_line_, message);
   }
 
   Json_value result() { return std::move(root_); }
@@ -143,8 +148,13 @@ class Json_dom_builder {
       return true;
     }
     Json_value& top = *stack_.back();
-    if (top.type == Json_value::Type::array) top.items.push_back(std::move(v));
-    else top.members.emplace_back(pending_key_, std::move(v));
+    if (top.type == Json_value::Type::array) {
+      top.items.push_back(std::move(v));
+      return true;
+    }
+    // JSON leaves a repeated key's meaning to the reader; here it is an error, never a silent choice.
+    if (top.find(pending_key_)) throw Json_syntax_error(v.line, "duplicate key " + excerpt(pending_key_));
+    top.members.emplace_back(pending_key_, std::move(v));
     return true;
   }
   bool open(Json_value::Type t)
