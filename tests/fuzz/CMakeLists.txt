@@ -7,6 +7,12 @@ if(NOT corpus)
   message(FATAL_ERROR "tests/fuzz/corpus is empty")
 endif()
 add_test(NAME fuzz.corpus_replay COMMAND fuzz_tr1_replay ${corpus})
+# The bytes of regression-1 decoded by hand (docs/robustness.md: the table, in reading order): rectangle
+# [0, 3e300] x [-2, 0] and the ray from (-2, 0) along (2^-1070, 0), the axis-parallel case that once made a
+# NaN. Every compiler must decode it so (the reads are sequenced), not only the one that recorded it.
+add_test(NAME fuzz.decoding COMMAND fuzz_tr1_replay --print ${CMAKE_CURRENT_SOURCE_DIR}/corpus/regression-1)
+set_tests_properties(fuzz.decoding PROPERTIES PASS_REGULAR_EXPRESSION
+  "rect 0x0p\\+0 -0x1p\\+1 0x1.1eb2d66005835p\\+998 0x0p\\+0\n  ray -0x1p\\+1 0x0p\\+0 0x0.000000000001p-1022 0x0p\\+0")
 
 if(STAIRCAST_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -32,9 +32,14 @@
 using namespace staircast;
 
 // A difference from the oracle: aborts under libFuzzer, is counted by the corpus replay (regression_main.cpp).
+// With staircast_fuzz_verbose set (the replay's --print), every decoded case is printed.
 extern "C" void staircast_fuzz_failure();
+extern "C" int staircast_fuzz_verbose;
 #ifdef STAIRCAST_LIBFUZZER
 extern "C" void staircast_fuzz_failure() { std::abort(); }
+extern "C" {
+int staircast_fuzz_verbose = 0;
+}
 #endif
 
 namespace {
@@ -130,6 +135,7 @@ struct Checker {
 
   void run()
   {
+    if (staircast_fuzz_verbose) print_input(scene, rays);
     const Brute_force_tracer_2<Exact> oracle(convert_scene<Q>(scene));
     // Every memory scheme of TR1 forced on (they are otherwise for structures beyond the caches), and the
     // line walked in pieces from every anchor row (column) it crosses.

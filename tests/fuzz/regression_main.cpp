@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -16,11 +17,19 @@ int failures_in_input = 0;
 }
 
 extern "C" void staircast_fuzz_failure() { ++failures_in_input; }
+extern "C" {
+int staircast_fuzz_verbose = 0;
+}
 
+// fuzz_tr1_replay [--print] FILE...   (--print: the decoded scenes and rays of every input)
 int main(int argc, char** argv)
 {
-  int files = 0, failed = 0;
-  for (int i = 1; i < argc; ++i) {
+  int files = 0, failed = 0, first = 1;
+  if (argc > 1 && std::string(argv[1]) == "--print") {
+    staircast_fuzz_verbose = 1;
+    first = 2;
+  }
+  for (int i = first; i < argc; ++i) {
     std::ifstream in(argv[i], std::ios::binary);
     if (!in) {
       std::fprintf(stderr, "cannot read %s\n", argv[i]);
