@@ -30,15 +30,23 @@ if(STAIRCAST_SANITIZE)
   add_link_options(-fsanitize=address,undefined,pointer-overflow)
 endif()
 
-# Headers live in the top-level folders (kernel/, partition/, trace/, validate/) and are included as
-# <staircast/FOLDER/...>, in the build tree through a directory of links, after installation from include/.
-set(STAIRCAST_HEADER_DIRS kernel partition trace validate)
+# Headers live in the top-level folders, one per layer, each including only the layers before it:
+#   kernel/     traits over a CGAL kernel, the value types (rectangle, scene, query ray, hit), number conversions
+#   partition/  the staircase partition as plain data and its build
+#   trace/      the tracers, point location, the walk and its memory-access schemes
+#   simulate/   materials, emitters, lights, the simulator
+#   io/         scene, ray and optical-scene files; FILE:LINE errors (the only layer that needs nlohmann-json)
+#   validate/   generators, the Arrangement_2 cross-check, the robustness cases
+# They are included as <staircast/FOLDER/...>, in the build tree through a directory of links, after
+# installation from include/.
+set(STAIRCAST_HEADER_DIRS kernel partition trace simulate io validate)
 set(staircast_build_include "${CMAKE_CURRENT_BINARY_DIR}/include")
 file(MAKE_DIRECTORY "${staircast_build_include}/staircast")
 foreach(dir IN LISTS STAIRCAST_HEADER_DIRS)
   file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/${dir}" "${staircast_build_include}/staircast/${dir}" SYMBOLIC)
 endforeach()
 
+# staircast::staircast: kernel, partition, trace, validate (CGAL alone).
 add_library(staircast INTERFACE)
 add_library(staircast::staircast ALIAS staircast)
 target_compile_features(staircast INTERFACE cxx_std_17)
@@ -47,8 +55,18 @@ target_include_directories(staircast INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(staircast INTERFACE CGAL::CGAL)
 
+# staircast::simulate: the simulator on top of the tracers.
+add_library(staircast_simulate INTERFACE)
+add_library(staircast::simulate ALIAS staircast_simulate)
+set_target_properties(staircast_simulate PROPERTIES EXPORT_NAME simulate)
+target_link_libraries(staircast_simulate INTERFACE staircast)
+
+# staircast::io: the file readers (nlohmann-json's SAX parser keeps line numbers and number literals).
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(staircast INTERFACE nlohmann_json::nlohmann_json)
+add_library(staircast_io INTERFACE)
+add_library(staircast::io ALIAS staircast_io)
+set_target_properties(staircast_io PROPERTIES EXPORT_NAME io)
+target_link_libraries(staircast_io INTERFACE staircast staircast_simulate nlohmann_json::nlohmann_json)
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 
@@ -60,7 +78,7 @@ if(STAIRCAST_BUILD_APPS)
                                apps/peers/Embree_tracer.cpp)
   set_target_properties(staircast_cli PROPERTIES OUTPUT_NAME staircast)
   find_package(Threads REQUIRED)
-  target_link_libraries(staircast_cli PRIVATE staircast::staircast CLI11::CLI11 Threads::Threads)
+  target_link_libraries(staircast_cli PRIVATE staircast::staircast staircast::simulate staircast::io CLI11::CLI11 Threads::Threads)
   target_compile_definitions(staircast_cli PRIVATE STAIRCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Embree 3 is a comparison peer of `staircast report` only (Debian libembree-dev); without it the report
   # says so and leaves its column empty.
@@ -85,7 +103,7 @@ include(CMakePackageConfigHelpers)
 foreach(dir IN LISTS STAIRCAST_HEADER_DIRS)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/staircast/${dir} FILES_MATCHING PATTERN "*.h")
 endforeach()
-install(TARGETS staircast EXPORT staircastTargets)
+install(TARGETS staircast staircast_simulate staircast_io EXPORT staircastTargets)
 install(EXPORT staircastTargets NAMESPACE staircast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)
 configure_package_config_file(cmake/staircastConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/staircastConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)

@@ -7,8 +7,8 @@
 
 #include <staircast/kernel/Query_ray_2.h>
 #include <staircast/partition/Staircase_partition_2.h>
-#include <staircast/trace/Ray_hit_2.h>
-#include <staircast/trace/Scene_2.h>
+#include <staircast/kernel/Ray_hit_2.h>
+#include <staircast/kernel/Scene_2.h>
 #include <staircast/validate/Arrangement_check_report.h>
 
 #include <cstddef>

@@ -8,14 +8,15 @@
 #include "output_file.h"
 #include "report/measure_impl.h"
 
+#include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
+#include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
-#include <staircast/trace/Simulator_2.h>
+#include <staircast/simulate/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/robustness.h>
 
 #include <algorithm>

@@ -5,8 +5,8 @@
 #include "output_file.h"
 
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/io/number_text.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
 
 #include <CLI/CLI.hpp>

@@ -5,9 +5,10 @@
 #include "commands.h"
 #include "output_file.h"
 
+#include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
-#include <staircast/trace/Optical_scene_2.h>
+#include <staircast/io/number_text.h>
+#include <staircast/simulate/Optical_scene_2.h>
 
 #include <algorithm>
 #include <iomanip>

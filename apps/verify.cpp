@@ -7,7 +7,7 @@
 #include "commands.h"
 
 #include <staircast/partition/Staircase_partition_2.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/Arrangement_check_2.h>
 #include <staircast/validate/generators.h>
 

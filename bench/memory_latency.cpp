@@ -13,7 +13,7 @@
 // pages (a virtual machine): the locality table tells whether address translation or the memory itself is
 // the cost, the parallelism table how many misses the machine keeps in flight.
 //   memory_latency [MiB...]   (default 1 2 4 8 16 32 128 512)
-#include <staircast/partition/internal/Large_array.h>
+#include <staircast/kernel/internal/Large_array.h>
 
 #include <algorithm>
 #include <array>

@@ -7,7 +7,7 @@
 
 #include <staircast/kernel/Supported_kernels.h>
 
-#include <staircast/kernel/number_io.h>
+#include <staircast/kernel/number_conversions.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
 

@@ -12,7 +12,7 @@
 #define STAIRCAST_PARTITION_STAIRCASE_PARTITION_2_H
 
 #include <staircast/partition/Symbolic_keys_2.h>
-#include <staircast/partition/internal/Large_array.h>
+#include <staircast/kernel/internal/Large_array.h>
 #include <staircast/partition/internal/Rank_set.h>
 
 #include <algorithm>

@@ -7,9 +7,9 @@
 #define STAIRCAST_TESTS_SLAB_ORACLE_H
 
 #include <staircast/kernel/Query_ray_2.h>
-#include <staircast/kernel/number_io.h>
-#include <staircast/trace/Ray_hit_2.h>
-#include <staircast/trace/Scene_2.h>
+#include <staircast/kernel/number_conversions.h>
+#include <staircast/kernel/Ray_hit_2.h>
+#include <staircast/kernel/Scene_2.h>
 
 #include <CGAL/Exact_rational.h>
 

@@ -7,8 +7,8 @@
 #include <staircast/kernel/Quadrant_2.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/io/number_text.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>

@@ -5,11 +5,12 @@
 // simulator on TR2 under the exact kernel, event by event, on generated mirror scenes.
 #include "test_support.h"
 
+#include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
+#include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
-#include <staircast/trace/Simulator_2.h>
+#include <staircast/simulate/Simulator_2.h>
 #include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>

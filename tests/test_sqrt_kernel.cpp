@@ -5,7 +5,7 @@
 #include <staircast/kernel/Kernel_with_sqrt.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
-#include <staircast/trace/Simulator_2.h>
+#include <staircast/simulate/Simulator_2.h>
 #include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>

@@ -11,7 +11,7 @@
 #include <staircast/partition/Staircase_partition_2.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>

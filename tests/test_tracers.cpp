@@ -8,11 +8,11 @@
 
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
+#include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
 
 #include <catch2/catch.hpp>

@@ -6,7 +6,7 @@
 #define STAIRCAST_TRACE_RAY_TRACER_CONCEPT_H
 
 #include <staircast/kernel/Query_ray_2.h>
-#include <staircast/trace/Ray_hit_2.h>
+#include <staircast/kernel/Ray_hit_2.h>
 
 #include <CGAL/enum.h>
 

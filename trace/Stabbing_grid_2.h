@@ -8,10 +8,10 @@
 #define STAIRCAST_TRACE_STABBING_GRID_2_H
 
 #include <staircast/partition/Symbolic_keys_2.h>
-#include <staircast/partition/internal/Both_axes.h>
-#include <staircast/partition/internal/Large_array.h>
-#include <staircast/partition/internal/Radix_sort.h>
-#include <staircast/trace/Scene_2.h>
+#include <staircast/kernel/internal/Both_axes.h>
+#include <staircast/kernel/internal/Large_array.h>
+#include <staircast/kernel/internal/Radix_sort.h>
+#include <staircast/kernel/Scene_2.h>
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #define STAIRCAST_VALIDATE_GENERATORS_H
 
 #include <staircast/kernel/Query_ray_2.h>
-#include <staircast/trace/Scene_2.h>
+#include <staircast/kernel/Scene_2.h>
 
 #include <algorithm>
 #include <cmath>

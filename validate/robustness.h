@@ -14,7 +14,7 @@
 
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
+#include <staircast/kernel/number_conversions.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/validate/generators.h>

@@ -7,7 +7,7 @@
 #define STAIRCAST_APPS_PEERS_PEER_HIT_H
 
 #include <staircast/kernel/Query_ray_2.h>
-#include <staircast/trace/Scene_2.h>
+#include <staircast/kernel/Scene_2.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -9,10 +9,10 @@
 
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
+#include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
-#include <staircast/trace/Simulator_2.h>
+#include <staircast/simulate/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 
 #include <limits>

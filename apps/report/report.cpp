@@ -10,9 +10,10 @@
 #include "picture.h"
 #include "timing.h"
 
+#include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/trace/Optical_scene_2.h>
-#include <staircast/trace/scene_io.h>
+#include <staircast/simulate/Optical_scene_2.h>
+#include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
 #include <staircast/validate/robustness.h>
 

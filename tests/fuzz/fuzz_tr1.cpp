@@ -15,7 +15,7 @@
 //   clang++-14 -fsanitize=fuzzer,address,undefined ... ; ./fuzz_tr1 -max_total_time=60 tests/fuzz/corpus
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
-#include <staircast/kernel/number_io.h>
+#include <staircast/kernel/number_conversions.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>

@@ -8,8 +8,8 @@
 
 #include <staircast/kernel/Quadrant_2.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
-#include <staircast/trace/Ray_hit_2.h>
-#include <staircast/trace/Scene_2.h>
+#include <staircast/kernel/Ray_hit_2.h>
+#include <staircast/kernel/Scene_2.h>
 
 #include <cstddef>
 

@@ -13,8 +13,8 @@
 // docs/benchmarks.md, session 8).
 // Cost: at most 2 MiB of unused tail per large block (the block is rounded up to whole huge pages).
 // Define STAIRCAST_NO_HUGE_PAGES to use std::allocator throughout.
-#ifndef STAIRCAST_PARTITION_INTERNAL_LARGE_ARRAY_H
-#define STAIRCAST_PARTITION_INTERNAL_LARGE_ARRAY_H
+#ifndef STAIRCAST_KERNEL_INTERNAL_LARGE_ARRAY_H
+#define STAIRCAST_KERNEL_INTERNAL_LARGE_ARRAY_H
 
 #include <cstddef>
 #include <cstdlib>

@@ -3,8 +3,8 @@
 // both_axes(parallel, x, y): the results of x() and y(), with `parallel` y() on a thread of its own while
 // this one runs x(). The key tables and the stabbing grid sort their two axes this way (each sort is a
 // pass over all rectangles, and the two are independent).
-#ifndef STAIRCAST_PARTITION_INTERNAL_BOTH_AXES_H
-#define STAIRCAST_PARTITION_INTERNAL_BOTH_AXES_H
+#ifndef STAIRCAST_KERNEL_INTERNAL_BOTH_AXES_H
+#define STAIRCAST_KERNEL_INTERNAL_BOTH_AXES_H
 
 #include <future>
 #include <utility>

@@ -1,12 +1,12 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Reading and writing numbers without silent rounding: input literals as the nearest double (every kernel sees
-// the same input) or, on request, as exact rationals; output as shortest round-trip decimals and as exact
-// fractions p/q.
-#ifndef STAIRCAST_KERNEL_NUMBER_IO_H
-#define STAIRCAST_KERNEL_NUMBER_IO_H
+// Numbers as text, without silent rounding: input literals as the nearest double (every kernel sees the same
+// input) or, on request, as exact rationals; output as shortest round-trip decimals, and as decimals of a
+// given number of digits where no double holds the value. Exact fractions p/q: kernel/number_conversions.h.
+#ifndef STAIRCAST_IO_NUMBER_TEXT_H
+#define STAIRCAST_IO_NUMBER_TEXT_H
 
-#include <staircast/kernel/internal/number_traits.h>
+#include <staircast/kernel/number_conversions.h>
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Fraction_traits.h>
@@ -167,46 +167,6 @@ inline std::optional<std::string> parse_exact_rational(std::string_view text, CG
   return std::nullopt;
 }
 
-// ---- exact values of a kernel number ------------------------------------------------------------------------
-
-namespace internal {
-template <class FT>
-decltype(auto) exact_value(const FT& x)
-{
-  if constexpr (std::is_floating_point<FT>::value) return CGAL::Exact_rational(x);
-  else if constexpr (Is_lazy_exact_nt<FT>::value) return CGAL::exact(x);
-  else return (x);
-}
-}  // namespace internal
-
-// The double nearest to x (ties to even), also for exact numbers: CGAL::to_double of a rational truncates.
-template <class FT>
-double nearest_double(const FT& x)
-{
-  if constexpr (std::is_floating_point<FT>::value) {
-    return static_cast<double>(x);
-  } else {
-    const auto& e = internal::exact_value(x);
-    using ET = std::decay_t<decltype(e)>;
-    const std::pair<double, double> iv = CGAL::to_interval(e);
-    if (iv.first == iv.second) return iv.first;
-    // Beyond the largest double: IEEE rounds to infinity from half an ulp above DBL_MAX (2^1024 - 2^970).
-    constexpr double max = std::numeric_limits<double>::max();
-    if (!std::isfinite(iv.second)) return e < ET(max) + ET(std::ldexp(1.0, 970)) ? max : iv.second;
-    if (!std::isfinite(iv.first)) return e > ET(-max) - ET(std::ldexp(1.0, 970)) ? -max : iv.first;
-    // iv.first < e < iv.second are adjacent doubles (to_interval is tight for rationals).
-    const ET mid = (ET(iv.first) + ET(iv.second)) / ET(2);
-    const CGAL::Comparison_result c = CGAL::compare(e, mid);
-    if (c == CGAL::SMALLER) return iv.first;
-    if (c == CGAL::LARGER) return iv.second;
-    // Exactly half-way: the one with an even mantissa.
-    int exp_lo;
-    const double m_lo = std::frexp(iv.first, &exp_lo);
-    const double scaled = std::ldexp(m_lo, 53);
-    return std::fmod(scaled, 2.0) == 0.0 ? iv.first : iv.second;
-  }
-}
-
 // Shortest decimal that reads back as the same double.
 inline std::string shortest_decimal(double x)
 {
@@ -259,22 +219,6 @@ inline std::string decimal_digits(const CGAL::Exact_rational& q, int digits)
   const long magnitude = e < 0 ? -e : e;
   out += (magnitude < 10 ? "0" : "") + std::to_string(magnitude);
   return out;
-}
-
-// An exact number as "p/q" in lowest terms, or "p" when it is an integer.
-template <class FT>
-std::string exact_fraction(const FT& x)
-{
-  const auto& e = internal::exact_value(x);
-  using ET = std::decay_t<decltype(e)>;
-  using FTr = CGAL::Fraction_traits<ET>;
-  typename FTr::Numerator_type num;
-  typename FTr::Denominator_type den;
-  typename FTr::Decompose()(e, num, den);
-  std::ostringstream out;
-  out << num;
-  if (den != typename FTr::Denominator_type(1)) out << '/' << den;
-  return out.str();
 }
 
 }  // namespace staircast

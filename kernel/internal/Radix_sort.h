@@ -5,8 +5,8 @@
 // exponent bytes of coordinates of one scale). The sort of the symbolic keys is the first step of every
 // build; on 2 * 10^6 records of (key, slot) it takes 44 ms here against 102 ms for Boost's spreadsort and
 // 150 ms for std::sort (measured on random doubles in [0, 1], see docs/benchmarks.md).
-#ifndef STAIRCAST_PARTITION_INTERNAL_RADIX_SORT_H
-#define STAIRCAST_PARTITION_INTERNAL_RADIX_SORT_H
+#ifndef STAIRCAST_KERNEL_INTERNAL_RADIX_SORT_H
+#define STAIRCAST_KERNEL_INTERNAL_RADIX_SORT_H
 
 #include <array>
 #include <cstdint>

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Ray_hit_2<FT>: the one result type of every tracer (docs/contract.md, "Output").
-#ifndef STAIRCAST_TRACE_RAY_HIT_2_H
-#define STAIRCAST_TRACE_RAY_HIT_2_H
+#ifndef STAIRCAST_KERNEL_RAY_HIT_2_H
+#define STAIRCAST_KERNEL_RAY_HIT_2_H
 
 #include <cassert>
 #include <cstddef>

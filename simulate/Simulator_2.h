@@ -3,11 +3,11 @@
 // Simulator_2: paths of rays through a scene with materials (docs/simulate.md). The loop is assembled from
 // what the scene contains (absorbers only: one query per emitted ray; no lights: no shadow rays; no glass:
 // no refraction); the tracer answers first-hit queries and never knows which effect asked.
-#ifndef STAIRCAST_TRACE_SIMULATOR_2_H
-#define STAIRCAST_TRACE_SIMULATOR_2_H
+#ifndef STAIRCAST_SIMULATE_SIMULATOR_2_H
+#define STAIRCAST_SIMULATE_SIMULATOR_2_H
 
 #include <staircast/kernel/internal/number_traits.h>
-#include <staircast/trace/Optical_scene_2.h>
+#include <staircast/simulate/Optical_scene_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 
 #include <CGAL/number_utils.h>

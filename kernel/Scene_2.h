@@ -1,8 +1,8 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Scene_2<FT>: closed axis-parallel rectangles in a closed box (docs/contract.md, "Input").
-#ifndef STAIRCAST_TRACE_SCENE_2_H
-#define STAIRCAST_TRACE_SCENE_2_H
+#ifndef STAIRCAST_KERNEL_SCENE_2_H
+#define STAIRCAST_KERNEL_SCENE_2_H
 
 #include <CGAL/number_utils.h>
 

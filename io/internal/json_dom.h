@@ -3,10 +3,10 @@
 // A small JSON document tree built by nlohmann-json's SAX parser, for one reason: it keeps what the ordinary
 // nlohmann DOM throws away, the source line of every value (so that errors name the line) and the literal
 // text of every number (so that --exact-input can read 0.1 as 1/10).
-#ifndef STAIRCAST_TRACE_INTERNAL_JSON_DOM_H
-#define STAIRCAST_TRACE_INTERNAL_JSON_DOM_H
+#ifndef STAIRCAST_IO_INTERNAL_JSON_DOM_H
+#define STAIRCAST_IO_INTERNAL_JSON_DOM_H
 
-#include <staircast/kernel/number_io.h>
+#include <staircast/io/number_text.h>
 
 #include <nlohmann/json.hpp>
 

@@ -7,13 +7,13 @@
 //   rays CSV        ox,oy,dx,dy per line, header optional
 // Numbers are read as the nearest double for every kernel, so that all kernels see the same input; with
 // Number_reading::exact an exact kernel reads decimal and p/q literals exactly.
-#ifndef STAIRCAST_TRACE_SCENE_IO_H
-#define STAIRCAST_TRACE_SCENE_IO_H
+#ifndef STAIRCAST_IO_SCENE_IO_H
+#define STAIRCAST_IO_SCENE_IO_H
 
 #include <staircast/kernel/Query_ray_2.h>
-#include <staircast/kernel/number_io.h>
-#include <staircast/trace/Scene_2.h>
-#include <staircast/trace/internal/json_dom.h>
+#include <staircast/io/number_text.h>
+#include <staircast/kernel/Scene_2.h>
+#include <staircast/io/internal/json_dom.h>
 
 #include <array>
 #include <cctype>
