@@ -6,7 +6,7 @@
 // tracer of its own; only the quadrant the rays need is built (x+y-), so n = 10^7 fits in about 7 GB. The
 // answers of every variant must equal the first's. Prints the median ns per ray, the ratio to the first
 // variant, and the growth from the previous n against sqrt(n)'s.
-//   bench_pieces N[,N...] PASSES SPACING...   (SPACING: anchor rows per piece, Tracer_options::piece_lines;
+//   bench_pieces N[,N...] PASSES SPACING...   (SPACING: anchor rows per piece, Tr1_tuning::piece_lines;
 //                                              0: pieces off, the one walk looking ahead along the line)
 //   bench_pieces 1000000 7 0 16 32 64
 //   bench_pieces 100000,1000000,10000000 5 0 32
@@ -80,13 +80,13 @@ int main(int argc, char** argv)
     const auto scene = staircast::generate_paper_scene(static_cast<std::size_t>(n), 1);
     size.rays = staircast::generate_paper_rays(scene.box(), 45, 2, staircast::Ray_quadrants::canonical);
     for (long s : spacing) {
-      staircast::Tracer_options o;
+      staircast::internal::Tr1_tuning o;
       if (s == 0) o.pieces_from_bytes = static_cast<std::size_t>(-1);
       else {
         o.pieces_from_bytes = 0;
         o.piece_lines = static_cast<std::size_t>(s);
       }
-      size.tracers.push_back(std::make_unique<Tracer>(scene, o));
+      size.tracers.push_back(std::make_unique<Tracer>(scene, Tracer::Traits(), staircast::Tracer_options(), o));
       for (const auto& r : size.rays) size.tracers.back()->first_hit(r);  // builds the quadrant, warms the caches
     }
     for (const auto& r : size.rays) {

@@ -73,7 +73,7 @@ void run(const char* name, std::size_t n, const Scene_2<double>& scene0, const s
   const Staircase_tracer_2<Traits> tr1_mf(scene, paper_steps);
   tr1_mf.build_all();
   Trace_statistics stats;
-  for (const auto& r : rays) tr1.first_hit(r, Origin_mode::closed, &stats);
+  for (const auto& r : rays) stats += tr1.statistics(r);
   const double regions = double(stats.traversal_regions) / double(rays.size());
   const double t1 = time_tracer(tr1, rays, reps);
   const double t1_mf = time_tracer(tr1_mf, rays, reps);
@@ -81,7 +81,7 @@ void run(const char* name, std::size_t n, const Scene_2<double>& scene0, const s
     for (const auto& r : rays) sink += static_cast<std::size_t>(tr1.locate_origin(r));
   });
   const double t1_big = time_tracer(tr1, big, reps);
-  // The same rays through trace_batch on one thread: interleaved walks from Tracer_options::interleave_from on.
+  // The same rays through trace_batch on one thread: interleaved walks from Tr1_tuning::interleave_from on.
   const double t1_lanes = median_ns(reps, big.size(), [&] {
     for (const auto& h : tr1.trace_batch(big, Origin_mode::closed, 1)) sink += h.is_hit();
   });

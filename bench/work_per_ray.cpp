@@ -38,16 +38,15 @@ int main(int argc, char** argv)
   }
   const auto scene = staircast::generate_paper_scene(static_cast<std::size_t>(n), 1);
   const auto rays = staircast::generate_paper_rays(scene.box(), 45, 2, staircast::Ray_quadrants::canonical);
-  staircast::Tracer_options options;
+  staircast::internal::Tr1_tuning tuning;
   if (walk) {
     const std::size_t never = std::numeric_limits<std::size_t>::max();
-    options.large_from_bytes = options.lookahead_from_bytes = options.pieces_from_bytes = never;
+    tuning.ask_ahead_from_bytes = tuning.look_ahead_from_bytes = tuning.pieces_from_bytes = never;
   }
-  const Tracer tracer(scene, options);
+  const Tracer tracer(scene, Tracer::Traits(), staircast::Tracer_options(), tuning);
   double regions = 0;
-  for (const auto& r : rays) {  // builds the quadrant; the statistics path is the single walk's
-    staircast::Trace_statistics stats;
-    tracer.first_hit(r, staircast::Origin_mode::closed, &stats);
+  for (const auto& r : rays) {  // builds the quadrant; the statistics are the single walk's
+    const staircast::Trace_statistics stats = tracer.statistics(r);
     regions += static_cast<double>(stats.traversal_regions + stats.location_regions);
   }
   std::size_t hits = 0;

@@ -8,6 +8,7 @@
 #include "test_support.h"
 
 #include <staircast/kernel/Supported_kernels.h>
+#include <staircast/kernel/number_conversions.h>
 #include <staircast/partition/Staircase_partition_2.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/Arrangement_check_2.h>
@@ -19,6 +20,7 @@
 #include <functional>
 
 using namespace staircast;
+using Q = CGAL::Exact_rational;
 using Point = staircast_test::Al1_lists::Point;
 
 namespace {
@@ -121,18 +123,21 @@ TEST_CASE("the partition agrees with Arrangement_2 and the formulas on 1000 scen
   }
 }
 
-// The partition compares input coordinates only, and comparisons are exact in every kernel: so every kernel
-// builds the very same partition (ranks, graph, regions, pieces) as the double one.
-TEMPLATE_LIST_TEST_CASE("every kernel builds the same partition", "[partition][kernels]", Supported_kernels)
+// The partition depends on the number type alone (double for the double and epick kernels, lazy-exact for
+// epeck), and every decision of its build compares input coordinates: each must build exactly the
+// partition of the exact rational number type (ranks, graph, regions, the traversal records, pieces).
+TEMPLATE_TEST_CASE("every number type builds the exact kernel's partition", "[partition][kernels]", double, Kernel_epeck::FT)
 {
-  using FT = typename TestType::FT;
+  using FT = TestType;
+  using Exact_FT = Kernel_exact::FT;
   for (const auto& [name, gen] : generators())
     for (std::uint64_t seed = 0; seed < 150; ++seed) {
       const Scene_2<double> scene = gen(seed);
       const Scene_2<FT> converted = convert_scene<FT>(scene);
+      const Scene_2<Exact_FT> exact = convert_scene<Exact_FT>(scene);
       for (Quadrant_2 q : Quadrant_2::all()) {
         INFO(name << " seed " << seed << " quadrant " << q.name());
-        const Staircase_partition_2<double> a(scene, q, keep_graph);
+        const Staircase_partition_2<Exact_FT> a(exact, q, keep_graph);
         const Staircase_partition_2<FT> b(converted, q, keep_graph);
         REQUIRE(a.vertex_count() == b.vertex_count());
         REQUIRE(a.region_count() == b.region_count());
@@ -147,6 +152,19 @@ TEMPLATE_LIST_TEST_CASE("every kernel builds the same partition", "[partition][k
           const auto id = static_cast<std::int32_t>(e);
           REQUIRE(a.region_below(id) == b.region_below(id));
           REQUIRE(a.piece_end(id) == b.piece_end(id));
+        }
+        for (std::int32_t k = 0; k < static_cast<std::int32_t>(a.region_count()); ++k) {
+          REQUIRE(a.lower_position_begin(k) == b.lower_position_begin(k));
+          REQUIRE(a.lower_position_end(k) == b.lower_position_end(k));
+          for (std::int32_t pos = a.lower_position_begin(k); pos + 1 < a.lower_position_end(k); ++pos) {
+            REQUIRE(a.lower_x(pos) == b.lower_x(pos));
+            REQUIRE(a.lower_y(pos) == b.lower_y(pos));
+            REQUIRE(a.lower_edge_owner(pos) == b.lower_edge_owner(pos));
+            REQUIRE(a.lower_edge_below(pos) == b.lower_edge_below(pos));
+            REQUIRE(a.lower_edge_span_first(pos) == b.lower_edge_span_first(pos));
+            REQUIRE(a.lower_edge_span_last(pos) == b.lower_edge_span_last(pos));
+            REQUIRE(Q(internal::exact_value(a.lower_x_value(pos))) == Q(internal::exact_value(b.lower_x_value(pos))));
+          }
         }
       }
     }

@@ -10,6 +10,7 @@
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/partition/Staircase_partition_2.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
+#include <staircast/trace/Line_walk_point_location_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
@@ -82,11 +83,11 @@ void compare_on_scene(const Scene_2<double>& scene0, const std::vector<Query_ray
   const Scene_2<FT> scene = convert_scene<FT>(scene0);
   Tracer_options paper_steps;
   paper_steps.narrowing = Narrowing::mf_pieces;
-  Tracer_options line_in_pieces;  // single rays walked in pieces, one from every fourth anchor row (column)
-  line_in_pieces.large_from_bytes = 0;
+  internal::Tr1_tuning line_in_pieces;  // single rays walked in pieces, one from every fourth anchor row (column)
+  line_in_pieces.ask_ahead_from_bytes = 0;
   line_in_pieces.pieces_from_bytes = 0;
   line_in_pieces.piece_lines = 4;
-  const Staircase_tracer_2<Traits> by_span(scene), by_pieces(scene, paper_steps), in_pieces(scene, line_in_pieces);
+  const Staircase_tracer_2<Traits> by_span(scene), by_pieces(scene, paper_steps), in_pieces(scene, Traits(), Tracer_options(), line_in_pieces);
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < rays0.size(); ++i) {
     const Query_ray_2<FT> ray(FT(rays0[i].ox), FT(rays0[i].oy), FT(rays0[i].dx), FT(rays0[i].dy));
@@ -155,15 +156,12 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches equal one-by-one tracing", "[tr1][batch]", 
   for (Quadrant_2 q : Quadrant_2::all()) CHECK(parallel.is_built(q));
 }
 
-// trace_batch interleaves the walks of several rays only on large scenes (Tracer_options::interleave_from);
-// forced here on degenerate scenes, so that the lanes' bookkeeping (rays answered before any walk, walks
-// ending at different steps, both origin modes) is checked against the exact oracle and against first_hit.
-// Likewise the walks that ask for memory ahead (structures of Tracer_options::large_from_bytes and more)
-// and look ahead along the line (lookahead_from_bytes): forced for a third tracer's first_hit and for the
-// lanes, whose prefetches then run under the sanitizers; and single rays walked in pieces from anchor rows
-// or columns (pieces_from_bytes), a piece every row (every third row), for a fourth tracer.
-TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking for memory ahead, equal the exact oracle", "[tr1][batch][lanes]",
-                        Exact_predicates_kernels)
+// The memory-access schemes take the steps of the plain walk, so they give its answers; on small scenes
+// they are off (they pay only beyond the caches), so here they are forced on through the tuning: trace_batch
+// with interleaved walks, walks asking for memory ahead and looking ahead along the line, and single rays
+// walked in pieces from every anchor row (every third row), each checked against the exact oracle and
+// against the plain walk, whose prefetches then also run under the sanitizers.
+TEMPLATE_LIST_TEST_CASE("TR1's memory-access schemes give the plain walk's answers", "[tr1][batch][lanes]", Exact_predicates_kernels)
 {
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename TestType::FT;
@@ -173,23 +171,23 @@ TEMPLATE_LIST_TEST_CASE("TR1 batches with interleaved walks, and walks asking fo
   std::size_t total = 0;
   for (Narrowing narrowing : {Narrowing::edge_span, Narrowing::mf_pieces}) {
     for (const Scene_2<double>& scene0 : scenes) {
-      Tracer_options interleaved;
+      const Tracer_options options{narrowing};
+      internal::Tr1_tuning interleaved;
       interleaved.interleave_from = 0;
-      interleaved.narrowing = narrowing;
-      interleaved.large_from_bytes = 0;
-      Tracer_options ahead_options;
-      ahead_options.narrowing = narrowing;
-      ahead_options.large_from_bytes = 0;
-      ahead_options.lookahead_from_bytes = 0;
-      Tracer_options pieces_options = ahead_options;  // single rays walked in pieces, a piece every row or third row
-      pieces_options.pieces_from_bytes = 0;
-      pieces_options.piece_lines = narrowing == Narrowing::edge_span ? 1 : 3;
+      interleaved.ask_ahead_from_bytes = 0;
+      internal::Tr1_tuning ahead_tuning;
+      ahead_tuning.ask_ahead_from_bytes = 0;
+      ahead_tuning.look_ahead_from_bytes = 0;
+      internal::Tr1_tuning pieces_tuning = ahead_tuning;  // single rays walked in pieces, a piece every row or third row
+      pieces_tuning.pieces_from_bytes = 0;
+      pieces_tuning.piece_lines = narrowing == Narrowing::edge_span ? 1 : 3;
       const auto rays0 = stress_rays(scene0, 120, 23);
       const Scene_2<FT> scene = convert_scene<FT>(scene0);
       std::vector<Query_ray_2<FT>> rays;
       for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
       const Oracle tr2(scene0);
-      const Staircase_tracer_2<Traits> one(scene), lanes(scene, interleaved), ahead(scene, ahead_options), pieces(scene, pieces_options);
+      const Staircase_tracer_2<Traits> one(scene, options), lanes(scene, Traits(), options, interleaved), ahead(scene, Traits(), options, ahead_tuning),
+          pieces(scene, Traits(), options, pieces_tuning);
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto batch = lanes.trace_batch(rays, mode, 2);
         REQUIRE(batch.size() == rays.size());
@@ -272,37 +270,6 @@ TEST_CASE("TR1 builds only the quadrants its rays need", "[tr1][lazy]")
   CHECK(tr1.is_built(Quadrant_2(true, true)));
 }
 
-// The size that decides how walks meet memory counts the structures rays walk, not those built for
-// quadrants no ray uses (Tracer_options::pieces_from_bytes).
-TEST_CASE("TR1 counts the memory of the quadrants its rays walk, each once", "[tr1][lazy]")
-{
-  using Traits = Ray_shooting_traits_2<Kernel_epick>;
-  const Quadrant_2 x_plus_y_minus(false, false), x_minus_y_plus(true, true);
-  for (std::size_t interleave_from : {std::size_t(0), std::size_t(1) << 30}) {  // batches by lanes, or one by one
-    Tracer_options options;
-    options.interleave_from = interleave_from;
-    const Staircase_tracer_2<Traits> tr1(generate_paper_scene(300, 4), options);
-    tr1.build_all();
-    CHECK(tr1.traced_bytes() == 0);
-    tr1.first_hit({-5, 0.5, 1, 1});  // misses the box: no walk
-    CHECK(tr1.traced_bytes() == 0);
-    tr1.first_hit({0.5, 0.5, 1, -1});
-    const std::size_t one = tr1.bytes(x_plus_y_minus);
-    CHECK(tr1.traced_bytes() == one);
-    tr1.first_hit({0.25, 0.75, 0.5, -2});
-    CHECK(tr1.traced_bytes() == one);
-    tr1.trace_batch({{0.5, 0.5, -1, 1}, {0.25, 0.5, -1, 3}}, Origin_mode::closed, 2);
-    CHECK(tr1.traced_bytes() == one + tr1.bytes(x_minus_y_plus));
-    std::vector<Query_ray_2<double>> all;
-    for (int i = 0; i < 64; ++i) all.push_back({0.1 + 0.01 * i, 0.9 - 0.01 * i, i % 2 ? 1.0 : -1.0, i % 4 < 2 ? 1.0 : -1.0});
-    tr1.trace_batch(all, Origin_mode::closed, 2);
-    std::size_t four = 0;
-    for (bool fx : {false, true})
-      for (bool fy : {false, true}) four += tr1.bytes(Quadrant_2(fx, fy));
-    CHECK(tr1.traced_bytes() == four);
-  }
-}
-
 TEST_CASE("both point-location schemes give TR2's answers", "[tr1][location]")
 {
   using Traits = Ray_shooting_traits_2<Kernel_epeck>;
@@ -311,8 +278,10 @@ TEST_CASE("both point-location schemes give TR2's answers", "[tr1][location]")
     const Scene_2<FT> scene = convert_scene<FT>(seed % 2 ? generate_grid_scene(60, 12, seed) : generate_nested_scene(40, 10, seed));
     const Brute_force_tracer_2<Traits> tr2(scene);
     for (double density : {0.2, 1.0, 4.0}) {
-      const Staircase_tracer_2<Traits> grid(scene, Tracer_options{Point_location::anchor_grid, density});
-      const Staircase_tracer_2<Traits> walk(scene, Tracer_options{Point_location::line_walk, density});
+      internal::Tr1_tuning tuning;
+      tuning.anchor_density = density;
+      const Staircase_tracer_2<Traits> grid(scene, Traits(), Tracer_options(), tuning);
+      const Staircase_tracer_2<Traits, Line_walk_point_location_2<Traits>> walk(scene);
       for (const auto& r : generate_grid_rays(12, 100, seed + 3)) {
         const Query_ray_2<FT> ray(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
         for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
@@ -345,12 +314,14 @@ TEST_CASE("TR1 from every pair of side coordinates equals TR2", "[tr1][location]
     }
     const Brute_force_tracer_2<Traits> tr2(scene);
     for (double density : {0.5, 1.0, 3.0}) {
-      const Staircase_tracer_2<Traits> tr1(scene, Tracer_options{Point_location::anchor_grid, density});
+      internal::Tr1_tuning tuning;
+      tuning.anchor_density = density;
+      const Staircase_tracer_2<Traits> tr1(scene, Traits(), Tracer_options(), tuning);
       // Walked in pieces from every anchor row (column) the line crosses: its lines pass through anchors.
-      Tracer_options every_line{Point_location::anchor_grid, density};
+      internal::Tr1_tuning every_line = tuning;
       every_line.pieces_from_bytes = 0;
       every_line.piece_lines = 1;
-      const Staircase_tracer_2<Traits> in_pieces(scene, every_line);
+      const Staircase_tracer_2<Traits> in_pieces(scene, Traits(), Tracer_options(), every_line);
       for (double x : xs)
         for (double y : ys) {
           ++origins;

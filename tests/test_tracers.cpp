@@ -136,7 +136,7 @@ struct Three_tracers {
   const Staircase_tracer_2<Traits> tr1;
 };
 
-// The slab oracle is computed once per ray and compared with TR2 and TR3 under every exact-predicates kernel:
+// The slab oracle is computed once per ray and compared with TR1, TR2 and TR3 under every exact-predicates kernel:
 // kind, rectangle, feature, and t (exactly for the exact-construction kernels).
 template <class K>
 void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0,
@@ -236,7 +236,7 @@ void check_all_exact_kernels(const Scene_2<double>& scene, const std::vector<Que
 
 }  // namespace
 
-TEST_CASE("TR2 and TR3 equal the exact slab oracle on degenerate grid scenes", "[oracle]")
+TEST_CASE("TR1, TR2 and TR3 equal the exact slab oracle on degenerate grid scenes", "[oracle]")
 {
   for (std::uint64_t seed = 0; seed < 300 * staircast_test::test_scale(); ++seed) {
     const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 9);
@@ -245,7 +245,7 @@ TEST_CASE("TR2 and TR3 equal the exact slab oracle on degenerate grid scenes", "
   }
 }
 
-TEST_CASE("TR2 and TR3 equal the exact slab oracle on paper scenes", "[oracle]")
+TEST_CASE("TR1, TR2 and TR3 equal the exact slab oracle on paper scenes", "[oracle]")
 {
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Scene_2<double> scene = generate_paper_scene(1 + seed * 3, seed);

@@ -52,7 +52,7 @@ template <class Tracer, class Ray>
 void tr1_details(Method_result& m, const Tracer& tr1, const std::vector<Ray>& rays, const Measure_options& o)
 {
   staircast::Trace_statistics stats;
-  for (const auto& r : rays) tr1.first_hit(r, staircast::Origin_mode::closed, &stats);
+  for (const auto& r : rays) stats += tr1.statistics(r);
   const double count = static_cast<double>(std::max<std::size_t>(1, rays.size()));
   m.regions_per_ray = static_cast<double>(stats.traversal_regions) / count;
   m.location_regions_per_ray = static_cast<double>(stats.location_regions) / count;

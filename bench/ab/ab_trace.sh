@@ -19,12 +19,15 @@ sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(100 1000 10000 100000 1000000)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-headers() {  # $1 revision, $2 destination: the header tree staircast/... of that revision
+layers="kernel partition trace simulate io validate"
+headers() {  # $1 revision, $2 destination: the header tree staircast/... of that revision (its layer folders)
   mkdir -p "$2/staircast"
   if [ "$1" = "." ]; then
-    for d in kernel partition trace validate; do cp -r "$repo/$d" "$2/staircast/"; done
+    for d in $layers; do [ -d "$repo/$d" ] && cp -r "$repo/$d" "$2/staircast/"; done
   else
-    git -C "$repo" archive "$1" kernel partition trace validate | tar -x -C "$2/staircast"
+    local present=()
+    for d in $layers; do git -C "$repo" cat-file -e "$1:$d" 2> /dev/null && present+=("$d"); done
+    git -C "$repo" archive "$1" "${present[@]}" | tar -x -C "$2/staircast"
   fi
 }
 headers "$rev_a" "$work/a"

@@ -139,9 +139,9 @@ struct Checker {
     const Brute_force_tracer_2<Exact> oracle(convert_scene<Q>(scene));
     // Every memory scheme of TR1 forced on (they are otherwise for structures beyond the caches), and the
     // line walked in pieces from every anchor row (column) it crosses.
-    Tracer_options ahead;
-    ahead.large_from_bytes = 0;
-    ahead.lookahead_from_bytes = 0;
+    internal::Tr1_tuning ahead;
+    ahead.ask_ahead_from_bytes = 0;
+    ahead.look_ahead_from_bytes = 0;
     ahead.pieces_from_bytes = 0;
     ahead.piece_lines = 1;
     ahead.interleave_from = 0;
@@ -150,7 +150,7 @@ struct Checker {
     using Epick = Ray_shooting_traits_2<Kernel_epick>;
     using Epeck = Ray_shooting_traits_2<Kernel_epeck>;
     const Staircase_tracer_2<Epick> epick(scene);
-    const Staircase_tracer_2<Epick> epick_ahead(scene, ahead);
+    const Staircase_tracer_2<Epick> epick_ahead(scene, Epick(), Tracer_options(), ahead);
     const Staircase_tracer_2<Epick> epick_pieces(scene, paper_steps);
     const Brute_force_tracer_2<Epick> epick_tr2(scene);
     const Sorted_list_tracer_2<Epick> epick_tr3(scene);
