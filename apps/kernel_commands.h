@@ -148,10 +148,7 @@ Demo_row demo_row(const char* kernel, const Tracer& tracer, const std::vector<ty
   std::vector<typename Tracer::Hit> hits;
   std::vector<double> ns;
   while (ns.size() < 3) {
-    const auto start = std::chrono::steady_clock::now();
-    hits = trace_all(tracer, rays, staircast::Origin_mode::closed);
-    const auto stop = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(rays.size()));
+    ns.push_back(time_once([&] { hits = trace_all(tracer, rays, staircast::Origin_mode::closed); }) * 1e9 / static_cast<double>(rays.size()));
     if (ns.back() * static_cast<double>(rays.size()) > 1e9) break;
   }
   std::sort(ns.begin(), ns.end());
@@ -203,10 +200,10 @@ Sim_result simulate_with(const Scene& scene, bool picture)
   out.kernel = staircast::Kernel_name<typename Simulator::Traits::Kernel>::value;
   out.exact_kernel = Simulator::Traits::has_exact_constructions;
   staircast::Simulation_statistics stats;
-  const auto start = std::chrono::steady_clock::now();
+  const staircast::internal::Stopwatch clock;
   const Simulator sim(scene);
   const auto paths = sim.simulate(&stats);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = clock.seconds();
   out.queries = stats.queries;
   out.shadow_queries = stats.shadow_queries;
   out.refractions = stats.refractions;

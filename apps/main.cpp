@@ -2,6 +2,7 @@
 //
 // The staircast command-line tool. The string-to-kernel map lives here and nowhere else.
 #include "commands.h"
+#include "kernel_dispatch.h"
 #include "output_file.h"
 
 #include <staircast/kernel/Supported_kernels.h>
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace {
@@ -24,16 +26,6 @@ using namespace staircast_app;
 using staircast::shortest_decimal;
 
 constexpr int input_error_status = 2;
-
-template <class F>
-int dispatch_kernel(const std::string& kernel, F f)
-{
-  if (kernel == "double") return f(staircast::Kernel_double());
-  if (kernel == "epick") return f(staircast::Kernel_epick());
-  if (kernel == "epeck") return f(staircast::Kernel_epeck());
-  if (kernel == "exact") return f(staircast::Kernel_exact());
-  throw std::invalid_argument("unknown kernel '" + kernel + "'");
-}
 
 void write_scene(std::ostream& out, const staircast::Scene_2<double>& s, bool json)
 {
@@ -91,6 +83,17 @@ void find_optical_scenes(const std::string& real_dir, std::vector<std::string>& 
   std::sort(files.begin(), files.end());
 }
 
+// The paper's names of the methods and the descriptive ones, each mapped to the paper's (tr3 only for trace).
+std::map<std::string, std::string> method_aliases(bool with_sorted_lists = true)
+{
+  std::map<std::string, std::string> m = {{"tr1", "tr1"}, {"staircase", "tr1"}, {"tr2", "tr2"}, {"brute-force", "tr2"}};
+  if (with_sorted_lists) {
+    m["tr3"] = "tr3";
+    m["sorted-lists"] = "tr3";
+  }
+  return m;
+}
+
 int run_demo_command(std::size_t n, std::uint64_t seed)
 {
   Demo_input in{staircast::generate_paper_scene(n, seed), {}};
@@ -145,8 +148,8 @@ int main(int argc, char** argv)
   trace->add_option("--kernel", targs.kernel, "double|epick|epeck|exact")
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
-  trace->add_option("--method", targs.method, "tr1 (staircase partition) | tr2 (brute force) | tr3 (sorted lists)")
-      ->check(CLI::IsMember({"tr1", "tr2", "tr3"}))
+  trace->add_option("--method", targs.method, "tr1 or staircase (the staircase partition) | tr2 or brute-force | tr3 or sorted-lists")
+      ->transform(CLI::IsMember(method_aliases()))
       ->capture_default_str();
   trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores, at most 1024); answers do not depend on it")
       ->check(CLI::Range(0u, 1024u))
@@ -209,8 +212,8 @@ int main(int argc, char** argv)
   simulate->add_option("--kernel", sargs.kernel, "double|epick|epeck|exact")
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
-  simulate->add_option("--method", sargs.method, "tr1 | tr2 (the brute-force tracer, for checking)")
-      ->check(CLI::IsMember({"tr1", "tr2"}))
+  simulate->add_option("--method", sargs.method, "tr1 or staircase | tr2 or brute-force (for checking)")
+      ->transform(CLI::IsMember(method_aliases(false)))
       ->capture_default_str();
   simulate->add_option("--out", sargs.out, "PATHS.csv (default: stdout, the summary then goes to stderr)");
   simulate->add_option("--svg", sargs.svg, "picture of the scene and the paths");

@@ -3,6 +3,7 @@
 // `staircast simulate` (docs/simulate.md): paths through a scene with materials, as CSV, a summary, an SVG,
 // and with --compare the bounce where each path leaves the exact one.
 #include "commands.h"
+#include "kernel_dispatch.h"
 #include "output_file.h"
 
 #include <staircast/io/optical_scene_io.h>
@@ -29,11 +30,7 @@ Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& a)
   // Refraction needs square roots: an exact kernel asked for a scene with glass is the square-root one.
   if ((kernel == "epeck" || kernel == "exact") && staircast::read_optical_scene<double>(a.scene).uses(staircast::Material_type::glass))
     return simulate_with_sqrt_kernel(a);
-  if (kernel == "double") return simulate_scene<staircast::Kernel_double>(a);
-  if (kernel == "epick") return simulate_scene<staircast::Kernel_epick>(a);
-  if (kernel == "epeck") return simulate_scene<staircast::Kernel_epeck>(a);
-  if (kernel == "exact") return simulate_scene<staircast::Kernel_exact>(a);
-  throw std::invalid_argument("unknown kernel '" + kernel + "'");
+  return dispatch_kernel(kernel, [&](auto k) { return simulate_scene<decltype(k)>(a); });
 }
 
 Path_divergence divergence(const Sim_path& p, const Sim_path& exact)

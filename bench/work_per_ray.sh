@@ -3,8 +3,8 @@
 # simulated data-cache misses (48 KiB first level, 1 MiB second: callgrind simulates two levels, and this
 # machine's VM reports a 508 MiB third) per ray, with the growth of instructions from one n to the next
 # against sqrt(n)'s and the least-squares exponent over all n. Counts, not times: they do not drift with the
-# machine's load. (No branch column: callgrind's predictor has no global history, and a change that
-# halved its mispredictions measured 1.15-1.20x slower on the machine; docs/benchmarks.md, session 10.)
+# machine's load. (No branch column: callgrind's predictor has no global history, so its mispredictions
+# do not follow the machine's.)
 #   bench/work_per_ray.sh BUILD_DIR VARIANT N...     (VARIANT: default or walk, see work_per_ray.cpp)
 #   bench/work_per_ray.sh build-rel default 100 1000 10000 100000 1000000
 set -euo pipefail

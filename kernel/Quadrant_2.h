@@ -1,11 +1,12 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The exact reflection into the canonical (x+, y-) quadrant (ALGORITHM.md section 2).
+// The exact reflection into the canonical (x+, y-) quadrant (docs/algorithm.md, "Quadrants").
 //
 // A ray of direction d is mapped by the involution (x, y) -> (qx*x, -qy*y) with qx = (dx >= 0 ? +1 : -1) and
 // qy = (dy <= 0 ? -1 : +1), after which dx >= 0 and dy <= 0. Negation is exact, but under Epeck it would still
-// allocate lazy nodes; Canonical_frame_2 therefore never negates anything: it answers the canonical
-// predicates on the original coordinates with a sign factor.
+// allocate lazy nodes; so nothing is negated: Canonical_sides names the original coordinate a canonical side
+// is the image of, the canonical comparisons compare originals with a sign, and the canonical side
+// predicate is the original one times Quadrant_2::side_factor().
 #ifndef STAIRCAST_KERNEL_QUADRANT_2_H
 #define STAIRCAST_KERNEL_QUADRANT_2_H
 

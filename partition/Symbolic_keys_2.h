@@ -69,12 +69,6 @@ class Symbolic_keys_2 {
   Rank far_x(std::size_t i) const { return x_rank(3 + 2 * i); }
   Rank near_y(std::size_t i) const { return y_rank(2 + 2 * i); }
   Rank far_y(std::size_t i) const { return y_rank(3 + 2 * i); }
-  // Where the rank of far_y(i) (y_axis) or far_x(i) is stored, for prefetching.
-  const Rank* far_rank_address(std::size_t i, bool y_axis) const
-  {
-    const std::size_t slot = 3 + 2 * i;
-    return y_axis ? &y_->rank[y_reversed_ ? slot ^ 1 : slot] : &x_->rank[x_reversed_ ? slot ^ 1 : slot];
-  }
   Rank box_near_x() const { return x_rank(0); }
   Rank box_far_x() const { return x_rank(1); }
   Rank box_near_y() const { return y_rank(0); }

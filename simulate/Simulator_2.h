@@ -118,7 +118,6 @@ class Simulator_2 {
       : scene_(scene), tracer_(scene.geometry), bounces_(scene.uses(Material_type::mirror) || scene.uses(Material_type::glass)),
         lights_(!scene.lights.empty())
   {
-    if (scene.uses(Material_type::mirror)) stabbing_ = std::make_unique<Stabbing_grid_2<FT>>(scene.geometry);
   }
 
   const Tracer& tracer() const { return tracer_; }
@@ -215,7 +214,7 @@ class Simulator_2 {
     const int sx = CGAL::sign(ray.dx), sy = CGAL::sign(ray.dy);
     // covered[qx][qy]: the quadrant (x side qx, y side qy; 0: below e's coordinate, 1: above) lies in a mirror.
     bool covered[2][2] = {{false, false}, {false, false}};
-    stabbing_->for_each_containing(scene_.geometry, e.x, e.y, [&](std::size_t i) {
+    tracer_.for_each_containing(e.x, e.y, [&](std::size_t i) {
       if (scene_.material(i).type != Material_type::mirror) return;
       const Rectangle_2<FT>& r = scene_.geometry.rectangle(i);
       // A side of zero length is a wall: it covers the side the ray comes to.
@@ -314,7 +313,6 @@ class Simulator_2 {
 
   const Optical_scene_2<FT>& scene_;
   Tracer tracer_;
-  std::unique_ptr<Stabbing_grid_2<FT>> stabbing_;  // mirrors through a reflection point (scenes with mirrors)
   bool bounces_;  // some rectangle reflects or refracts: secondary rays exist
   bool lights_;   // shadow rays exist
 };

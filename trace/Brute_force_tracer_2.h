@@ -45,6 +45,15 @@ class Brute_force_tracer_2 {
     return q.make_hit(best.valid() ? best : exit);
   }
 
+  // Calls f(i) for every rectangle i that contains the point (closed), in increasing i.
+  template <class F>
+  void for_each_containing(const FT& x, const FT& y, F f) const
+  {
+    const auto& rects = scene_.rectangles();
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      if (rects[i].contains(x, y)) f(i);
+  }
+
   // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
   {

@@ -39,7 +39,7 @@ template <class Query, class Compare_t, class Entry, class FT>
 bool entry_not_after(const Query& q, const Compare_t& compare_t, const Entry& e, const FT& t_max)
 {
   const auto& r = q.ray();
-  const CGAL::Comparison_result c = e.vertical ? compare_t(*e.line, r.ox, r.dx, t_max) : compare_t(*e.line, r.oy, r.dy, t_max);
+  const CGAL::Comparison_result c = e.vertical ? compare_t(*e.coordinate, r.ox, r.dx, t_max) : compare_t(*e.coordinate, r.oy, r.dy, t_max);
   return c != CGAL::LARGER;
 }
 

@@ -69,6 +69,28 @@ class Sorted_list_tracer_2 {
            internal::entry_not_after(q, traits_.compare_ray_parameter_2_object(), best, t_max);
   }
 
+  // Every rectangle containing (x, y) lies in all four prefixes {xmin <= x}, {xmax >= x}, {ymin <= y},
+  // {ymax >= y}; f(i) for each of those in the shortest one, in its order.
+  template <class F>
+  void for_each_containing(const FT& x, const FT& y, F f) const
+  {
+    const auto& rects = scene_.rectangles();
+    const auto prefix = [&](const std::vector<std::uint32_t>& list, auto in_prefix) {
+      return static_cast<std::size_t>(std::partition_point(list.begin(), list.end(), in_prefix) - list.begin());
+    };
+    const std::vector<std::uint32_t>* lists[4] = {&by_xmin_ascending_, &by_xmax_descending_, &by_ymin_ascending_,
+                                                  &by_ymax_descending_};
+    const std::size_t lengths[4] = {
+        prefix(by_xmin_ascending_, [&](std::uint32_t i) { return !(x < rects[i].xmin); }),
+        prefix(by_xmax_descending_, [&](std::uint32_t i) { return !(rects[i].xmax < x); }),
+        prefix(by_ymin_ascending_, [&](std::uint32_t i) { return !(y < rects[i].ymin); }),
+        prefix(by_ymax_descending_, [&](std::uint32_t i) { return !(rects[i].ymax < y); })};
+    const std::size_t shortest = static_cast<std::size_t>(std::min_element(lengths, lengths + 4) - lengths);
+    const std::vector<std::uint32_t>& list = *lists[shortest];
+    for (std::size_t k = 0; k < lengths[shortest]; ++k)
+      if (rects[list[k]].contains(x, y)) f(static_cast<std::size_t>(list[k]));
+  }
+
  private:
   using Sides = Canonical_sides<FT>;
 
@@ -107,28 +129,10 @@ class Sorted_list_tracer_2 {
     return best;
   }
 
-  // Every rectangle containing o lies in all four prefixes {xmin <= ox}, {xmax >= ox}, {ymin <= oy},
-  // {ymax >= oy}; scan the shortest one.
   std::size_t least_rectangle_containing_origin(const Ray& ray) const
   {
-    const auto& rects = scene_.rectangles();
-    const auto prefix = [&](const std::vector<std::uint32_t>& list, auto in_prefix) {
-      return static_cast<std::size_t>(std::partition_point(list.begin(), list.end(), in_prefix) - list.begin());
-    };
-    const std::vector<std::uint32_t>* lists[4] = {&by_xmin_ascending_, &by_xmax_descending_, &by_ymin_ascending_,
-                                                  &by_ymax_descending_};
-    const std::size_t lengths[4] = {
-        prefix(by_xmin_ascending_, [&](std::uint32_t i) { return !(ray.ox < rects[i].xmin); }),
-        prefix(by_xmax_descending_, [&](std::uint32_t i) { return !(rects[i].xmax < ray.ox); }),
-        prefix(by_ymin_ascending_, [&](std::uint32_t i) { return !(ray.oy < rects[i].ymin); }),
-        prefix(by_ymax_descending_, [&](std::uint32_t i) { return !(rects[i].ymax < ray.oy); })};
-    const std::size_t shortest = static_cast<std::size_t>(std::min_element(lengths, lengths + 4) - lengths);
     std::size_t least = Hit::no_rectangle;
-    const std::vector<std::uint32_t>& list = *lists[shortest];
-    for (std::size_t k = 0; k < lengths[shortest]; ++k) {
-      const std::uint32_t i = list[k];
-      if (i < least && rects[i].contains(ray.ox, ray.oy)) least = i;
-    }
+    for_each_containing(ray.ox, ray.oy, [&](std::size_t i) { least = std::min(least, i); });
     return least;
   }
 

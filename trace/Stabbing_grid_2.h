@@ -124,8 +124,8 @@ class Stabbing_grid_2 {
     return b;
   }
   // The 2n sides in increasing order of value: by a radix sort of the order bits of their doubles when every
-  // value is exactly a double (always for double input; a third of std::sort's time at 10^6, and under
-  // epeck a twentieth: no lazy comparisons), else by comparison. Ties in any order.
+  // value is exactly a double (always for double input; under epeck it makes no lazy comparison), else by
+  // comparison. Ties in any order.
   template <class Value>
   static internal::Large_vector<std::uint32_t> sorted_sides(std::size_t n, Value value, internal::Large_vector<double>& hint)
   {

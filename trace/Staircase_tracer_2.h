@@ -133,6 +133,13 @@ class Staircase_tracer_2 {
     return out;
   }
 
+  // Calls f(i) for every rectangle i that contains the point (closed), in increasing i (the stabbing grid).
+  template <class F>
+  void for_each_containing(const FT& x, const FT& y, F f) const
+  {
+    s_->stabbing().for_each_containing(scene(), x, y, f);
+  }
+
   // Point location alone (for benchmarks and tests): the region of the ray's quadrant structure that
   // contains the origin, or -1 when the origin is outside the closed box.
   Index locate_origin(const Ray& ray) const

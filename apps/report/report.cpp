@@ -9,6 +9,7 @@
 #include "measure.h"
 #include "picture.h"
 #include "timing.h"
+#include "../kernel_dispatch.h"
 
 #include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Supported_kernels.h>
@@ -57,16 +58,11 @@ using staircast::Query_ray_2;
 using staircast::Scene_2;
 using Rays = std::vector<Query_ray_2<double>>;
 
-const char* const kernels[] = {"double", "epick", "epeck", "exact"};
 
 Method_result measure(const std::string& kernel, const std::string& method, const Scene_2<double>& scene, const Rays& rays,
                       const Measure_options& o)
 {
-  if (kernel == "double") return measure_method<staircast::Kernel_double>(method, scene, rays, o);
-  if (kernel == "epick") return measure_method<staircast::Kernel_epick>(method, scene, rays, o);
-  if (kernel == "epeck") return measure_method<staircast::Kernel_epeck>(method, scene, rays, o);
-  if (kernel == "exact") return measure_method<staircast::Kernel_exact>(method, scene, rays, o);
-  throw std::invalid_argument("unknown kernel '" + kernel + "'");
+  return dispatch_kernel(kernel, [&](auto k) { return measure_method<decltype(k)>(method, scene, rays, o); });
 }
 
 // How much each section measures. `quick` is CI's smoke run, the default a few minutes, `full` the run
@@ -113,7 +109,7 @@ class Progress {
   void operator()(const std::string& what) const
   {
     if (!on_) return;
-    std::cerr << "\r\033[K[" << num(seconds_since(start_), 0) << " s] " << what << std::flush;
+    std::cerr << "\r\033[K[" << num(clock_.seconds(), 0) << " s] " << what << std::flush;
   }
   ~Progress()
   {
@@ -122,7 +118,7 @@ class Progress {
 
  private:
   bool on_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  Stopwatch clock_;
 };
 
 struct Context {
@@ -218,7 +214,7 @@ Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines, b
 // (interleaved_tr1), replacing the separate measurements of sweep_point: the growth from one n to the next
 // is then free of the machine's drift between them. The same scenes and rays (same seeds), one scene of
 // each n at a time: with every scene resident at once the largest n would be measured in several times
-// its own memory (on a VM every miss pays more translation in more memory; docs/benchmarks.md, session 8).
+// its own memory (every miss pays more address translation in more memory).
 void interleave_tr1_times(Context& c, std::vector<Sweep_point>& sweep, int scenes)
 {
   for (Sweep_point& p : sweep) {
@@ -630,7 +626,7 @@ void section_accuracy(Context& c)
     Measure_options once;
     once.reps = 0;
     oracles.push_back(measure("exact", "tr2", w.scene, w.rays, once));
-    for (const char* k : kernels)
+    for (const char* k : kernel_names)
       for (const char* m : {"tr1", "tr2", "tr3"}) {
         c.progress(std::string("accuracy: ") + k + " " + m + " on " + w.name);
         Measure_options mo = o;
@@ -650,8 +646,8 @@ void section_accuracy(Context& c)
         staircast::run_robustness_case<staircast::Kernel_double>(rc, oracle), staircast::run_robustness_case<staircast::Kernel_epick>(rc, oracle),
         staircast::run_robustness_case<staircast::Kernel_epeck>(rc, oracle), staircast::run_robustness_case<staircast::Kernel_exact>(rc, oracle)};
     for (int k = 0; k < 4; ++k) {
-      robust[kernels[k]].first += out[k].wrong;
-      robust[kernels[k]].second += out[k].rays;
+      robust[kernel_names[k]].first += out[k].wrong;
+      robust[kernel_names[k]].second += out[k].rays;
       if (k > 0) robust_other += out[k].non_finite + out[k].outside_box + out[k].t_not_scaled + out[k].non_monotone;
     }
   }
@@ -662,7 +658,7 @@ void section_accuracy(Context& c)
   Markdown_table t(header);
   Csv_file csv(c.dir + "/accuracy.csv", {"label", "kernel", "method", "ns_per_ray", "wrong", "rays", "x"});
   int x = 0;
-  for (const char* k : kernels)
+  for (const char* k : kernel_names)
     for (const char* m : {"tr1", "tr2", "tr3"}) {
       const auto& rs = results[k][m];
       std::vector<std::string> row = {k, m, sig(rs[0].build_seconds * 1e3), sig(rs[0].ns_per_ray)};
@@ -725,6 +721,7 @@ Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>
   const Method_result oracle = measure("epick", "tr2", scene, rays, once);
   Measure_options o;
   o.reps = c.level.reps;
+  o.tr1_batch = true;
   for (const auto& m : peer_methods()) {
     c.progress("peers: " + m + " on " + workload + " n = " + std::to_string(scene.size()));
     if (m.rfind("tr1-", 0) == 0) row.methods.push_back(measure(m.substr(4), "tr1", scene, rays, o));
@@ -856,7 +853,9 @@ void section_peers(Context& c, const Paper_results& paper)
           "equal to TR2 under exact rationals). A peer names only a rectangle: it is right when the ray reaches that "
           "rectangle exactly at the oracle's first-hit parameter (ties allowed), decided in rational arithmetic; \"at t = 0\" "
           "counts wrong answers where the origin is on or in a rectangle (the contract answers t = 0; peers that model sides "
-          "as walls report the far wall).\n\n"
+          "as walls report the far wall). TR1 traces the rays as one batch (`trace_batch` on one thread: the memory scheme "
+          "of the quadrant structures the rays use together, and on large scenes the walks of several rays interleaved); the "
+          "peers one ray at a time.\n\n"
        << "- **grid-dda**: uniform grid of about n cells over the box, rectangles listed in every cell they meet, "
           "Amanatides-Woo walk, double slab tests, stops when the cell boundary passes the best hit.\n"
        << "- **boost-rtree**: Boost.Geometry R*-tree (16 per node, bulk-loaded) of the rectangles; the query is "
@@ -877,9 +876,9 @@ void section_peers(Context& c, const Paper_results& paper)
        << "A region step is a binary search of a few candidate edges (exact side tests) and the wall test; the candidates "
           "come from the crossed edge's own record (its span: the ranges of its Mf pieces together), so a step reads the "
           "records of one region, and once the structure outgrows the caches each step waits for memory about once "
-          "(less since session 6: each probe asks for the next region's first probe; since session 7, beyond 32 MiB "
-          "the ray's line is walked in pieces from the anchor rows it crosses, up to eight interleaved, so that their "
-          "waits overlap; docs/tr1.md). A grid cell step touches one cell list and a rectangle or "
+          "(less where the structure is large: each probe asks for the next region's first probe, and far beyond the "
+          "caches the ray's line is walked in pieces from the anchor rows it crosses, up to eight interleaved, so that "
+          "their waits overlap; docs/tr1.md). A grid cell step touches one cell list and a rectangle or "
           "two. docs/benchmarks.md has the profile and the memory latency.\n\n"
        << "### Batch throughput (TR1, epick, 40000 random rays, all cores)\n\n" << bt.str() << '\n';
 }
@@ -903,7 +902,7 @@ void section_bounces(Context& c, const std::vector<std::string>& scenes)
     a.scene = path;
     c.progress("bounces: " + name + " under exact");
     const Sim_result exact = simulate_by_kernel("exact", a);
-    for (const char* k : kernels) {
+    for (const char* k : kernel_names) {
       c.progress(std::string("bounces: ") + name + " under " + k);
       const Sim_result r = std::string(k) == "exact" ? exact : simulate_by_kernel(k, a);
       std::size_t events = 0, inexact = 0, diverged = 0;
@@ -974,7 +973,7 @@ int run_report(const Report_args& args)
   CPU_SET(sched_getcpu() >= 0 ? sched_getcpu() : 0, &one);
   sched_setaffinity(0, sizeof(one), &one);
 
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   std::vector<Claim> claims;
   const Paper_results paper = section_paper(c);
   section_formulas(c, paper, claims);
@@ -987,7 +986,7 @@ int run_report(const Report_args& args)
 
   std::ofstream out(c.dir + "/report.md");
   out << "# staircast report\n\n"
-      << "Level `" << c.level.name << "` (`staircast report" << (c.level.name == "default" ? "" : " --" + c.level.name) << "`), written in " << num(seconds_since(start), 0)
+      << "Level `" << c.level.name << "` (`staircast report" << (c.level.name == "default" ? "" : " --" + c.level.name) << "`), written in " << num(clock.seconds(), 0)
       << " s on: " << machine_description() << ". Embree: " << (peer_available("embree3") ? "3.13 (libembree-dev)" : "not built in")
       << ". Real scenes: " << (c.real_scenes.empty() ? "none found" : std::to_string(c.real_scenes.size()) + " from " + args.real_scenes_origin)
       << ".\n\nRaw numbers: the CSV files beside this report; figures drawn by gnuplot from them.\n\n"

@@ -5,8 +5,9 @@
 #ifndef STAIRCAST_APPS_REPORT_TIMING_H
 #define STAIRCAST_APPS_REPORT_TIMING_H
 
+#include <staircast/kernel/internal/Stopwatch.h>
+
 #include <algorithm>
-#include <chrono>
 #include <vector>
 
 namespace staircast_app {
@@ -16,10 +17,7 @@ struct Pass_timing {
   int passes = 0;
 };
 
-inline double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using staircast::internal::Stopwatch;
 
 // The median of timings (the upper middle one of an even count). Precondition: t is not empty.
 inline double median_of(std::vector<double> t)
@@ -28,31 +26,26 @@ inline double median_of(std::vector<double> t)
   return t[t.size() / 2];
 }
 
+template <class F>
+double time_once(F f)
+{
+  const Stopwatch clock;
+  f();
+  return clock.seconds();
+}
+
 // `first` runs once (the warm-up, which may also record answers); `pass` runs `reps` more times unless the
 // warm-up took longer than `budget` seconds, in which case the warm-up is the measurement.
 template <class First, class Pass>
 Pass_timing time_passes(int reps, double budget, First first, Pass pass)
 {
-  auto start = std::chrono::steady_clock::now();
-  first();
-  const double warm = seconds_since(start);
+  const double warm = time_once(first);
   if (warm > budget || reps <= 0) return {warm, 1};
   std::vector<double> t;
-  for (int r = 0; r < reps; ++r) {
-    start = std::chrono::steady_clock::now();
-    pass();
-    t.push_back(seconds_since(start));
-  }
+  for (int r = 0; r < reps; ++r) t.push_back(time_once(pass));
   return {median_of(t), reps};
 }
 
-template <class F>
-double time_once(F f)
-{
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return seconds_since(start);
-}
 
 }  // namespace staircast_app
 

@@ -3,14 +3,11 @@
 // Large_vector<T>: a std::vector whose blocks of 8 MiB and more are aligned to 2 MiB and advised as
 // transparent huge pages (Linux, madvise(MADV_HUGEPAGE)); smaller blocks come from std::allocator.
 //
-// Why: a build at n = 10^6 writes about a gigabyte of fresh arrays. With 4 KiB pages that is a quarter of a
-// million page faults, which on the 2-core VM of docs/benchmarks.md cost more than the sweep itself (perf:
-// 14 % of the whole build, 24 % of the key sort, in the fault handler); and a ray crossing a few hundred
-// regions of a 200 MB structure misses the TLB at almost every region. 2 MiB pages divide both by 512.
-// The advice is only advice: where the kernel refuses it (THP "never") the memory is ordinary memory. In a
-// virtual machine whose host maps the guest's memory in small pages, the host's half of each translation
-// remains: there a random load still costs 3-4x more at 2 GiB than within 32 KiB (bench/memory_latency,
-// docs/benchmarks.md, session 8).
+// Why: a large build writes a gigabyte or so of fresh arrays, which in 4 KiB pages is a quarter of a
+// million page faults, and a ray crossing a few hundred regions of a large structure misses the TLB at
+// almost every region (docs/benchmarks.md, "Huge pages"). 2 MiB pages divide both by 512. The advice is
+// only advice: where the kernel refuses it (THP "never") the memory is ordinary memory. In a virtual machine
+// whose host maps the guest's memory in small pages, the host's half of each translation remains.
 // Cost: at most 2 MiB of unused tail per large block (the block is rounded up to whole huge pages).
 // Define STAIRCAST_NO_HUGE_PAGES to use std::allocator throughout.
 #ifndef STAIRCAST_KERNEL_INTERNAL_LARGE_ARRAY_H
@@ -35,10 +32,9 @@ namespace internal {
 
 // While a Block_reuse_scope is alive on a thread, the large blocks freed on that thread are kept, and a
 // later request of (nearly) the same size there takes one back instead of fresh memory from the system;
-// the scope frees what is left when it ends. Why: the kernel clears every fresh page before handing it out
-// (on the VM of docs/benchmarks.md, 15% of a partition build at n = 10^6), and one thread building several
-// partitions of a scene one after another frees and asks for the same temporary arrays (about 500 MB at
-// n = 10^6) each time.
+// the scope frees what is left when it ends. Why: the kernel clears every fresh page before handing it out,
+// and one thread building several partitions of a scene one after another frees and asks for the same
+// temporary arrays (hundreds of bytes per rectangle) each time.
 class Block_reuse_scope {
  public:
   Block_reuse_scope() : previous_(current()) { current() = this; }
@@ -144,8 +140,7 @@ using Large_vector = std::vector<T, Large_array_allocator<T>>;
 // of vertex ids to be visited) and a dependent load would otherwise wait for memory at each step.
 // The empty volatile asm is what keeps the request: GCC counts __builtin_prefetch as free of side effects,
 // so a function that only prefetches (and is not inlined early) is found pure and every call to it is
-// deleted as dead code. That is what happened to Staircase_partition_2::prefetch_positions until session 6:
-// the batches' prefetches of sessions 4 and 5 were never emitted (objdump shows no prefetch instruction).
+// deleted as dead code (tests/prefetch_emitted.sh checks the object code).
 inline void prefetch(const void* p)
 {
 #if defined(__GNUC__)

@@ -3,8 +3,8 @@
 // A stable least-significant-digit radix sort of records by a 64-bit key: 8 passes of one byte, the
 // histograms of all passes in one read, and every pass whose byte is the same in all records skipped (the
 // exponent bytes of coordinates of one scale). The sort of the symbolic keys is the first step of every
-// build; on 2 * 10^6 records of (key, slot) it takes 44 ms here against 102 ms for Boost's spreadsort and
-// 150 ms for std::sort (measured on random doubles in [0, 1], see docs/benchmarks.md).
+// build; written here because it measured faster than Boost's spreadsort and std::sort on the keys
+// (docs/benchmarks.md, "Sorting the keys").
 #ifndef STAIRCAST_KERNEL_INTERNAL_RADIX_SORT_H
 #define STAIRCAST_KERNEL_INTERNAL_RADIX_SORT_H
 

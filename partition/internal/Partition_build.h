@@ -53,8 +53,7 @@ class Staircase_partition_build {
   // A coordinate as the traversal records hold it (Lower_position): the number for double, else its
   // double hint. The sweep carries it to the records (Vertex_values); an exact number is never copied (an
   // mpq_class is 32 bytes, and copying a lazy-exact handle updates a reference count that the other build
-  // thread updates too: measured, it made the two-thread build of four quadrants under epeck no faster
-  // than one thread).
+  // thread updates too, which serialises the two build threads).
   using Coordinate = typename Records::Record_number;
   // (Keys' hints are the values themselves for double.)
   Coordinate x_coordinate(Rank r) const { return static_cast<Coordinate>(p_.keys_.x_hint(r)); }
@@ -66,7 +65,7 @@ class Staircase_partition_build {
   };
   // What the traversal records of a vertex carry beyond its ranks, found by the sweep where it has them at
   // hand (the rectangle in sweep order, the open line): found later by rank, each would be a cache miss
-  // in a table of 2n entries (measured: the key tables' misses were 30% of laying out the chains).
+  // in a table of 2n entries.
   struct Vertex_values {
     Coordinate x, y;
     Coordinate wall[2];  // per edge leaving v (east: 0, north: 1): the owner's wall end, if it has one
@@ -239,7 +238,7 @@ class Staircase_partition_build {
     Direction arrived;     // the direction of its last edge
     bool upper;
   };
-  static constexpr unsigned block_bits = 8;  // 256 vertices, 16 KiB of records (measured best of 2^5..2^15)
+  static constexpr unsigned block_bits = 8;  // 256 vertices, 16 KiB of records: within the first-level cache
   static std::size_t block_of(Index v) { return static_cast<std::size_t>(v) >> block_bits; }
   using Buckets = std::vector<std::vector<Chain>>;
 

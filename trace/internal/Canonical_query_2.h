@@ -16,13 +16,13 @@
 namespace staircast {
 namespace internal {
 
-// Where a ray first meets a closed rectangle (or leaves the box): on the canonical vertical line x = *line
-// (the near x side) or on the horizontal line y = *line (the near y side). `at_near_corner` records that the
-// point is the canonical top-left corner P (the crossing of both near sides).
+// Where a ray first meets a closed rectangle (or leaves the box): on the vertical line x = *coordinate (the
+// canonical near x side) when `vertical`, else on the horizontal line y = *coordinate (the near y side).
+// `at_near_corner` records that the point is the canonical top-left corner P (the crossing of both near sides).
 template <class FT>
 struct Entry {
   const Rectangle_2<FT>* rect = nullptr;
-  const FT* line = nullptr;
+  const FT* coordinate = nullptr;  // the crossed line's coordinate, a side of *rect
   std::size_t index = Ray_hit_2<FT>::no_rectangle;  // the box exit carries no_rectangle: it loses every tie
   bool vertical = false;
   bool at_near_corner = false;
@@ -105,18 +105,18 @@ class Canonical_query_2 {
     e.at_near_corner = at_p == CGAL::ZERO;
     // At P either line gives the same t; use one whose crossing parameter is defined.
     e.vertical = at_p == CGAL::POSITIVE || (at_p == CGAL::ZERO && moves_x_);
-    e.line = e.vertical ? &nx : &ny;
+    e.coordinate = e.vertical ? &nx : &ny;
     return e;
   }
 
   // Compares the ray parameters at which two entries are reached (not the indices).
   CGAL::Comparison_result compare_parameter(const Entry<FT>& a, const Entry<FT>& b) const
   {
-    if (a.vertical && b.vertical) return compare_x(*a.line, *b.line);
-    if (!a.vertical && !b.vertical) return compare_y(*b.line, *a.line);  // higher line is reached first
+    if (a.vertical && b.vertical) return compare_x(*a.coordinate, *b.coordinate);
+    if (!a.vertical && !b.vertical) return compare_y(*b.coordinate, *a.coordinate);  // higher line is reached first
     // Vertical x = c against horizontal y = c': the side of (c, c') tells which line comes first; side > 0
     // means the horizontal line is reached before the vertical one.
-    const CGAL::Sign s = a.vertical ? side(*a.line, *b.line) : side(*b.line, *a.line);
+    const CGAL::Sign s = a.vertical ? side(*a.coordinate, *b.coordinate) : side(*b.coordinate, *a.coordinate);
     const CGAL::Comparison_result vertical_vs_horizontal = static_cast<CGAL::Comparison_result>(s);
     return a.vertical ? vertical_vs_horizontal : static_cast<CGAL::Comparison_result>(-vertical_vs_horizontal);
   }
@@ -133,14 +133,14 @@ class Canonical_query_2 {
   // Is the near vertical line x = c reached no later than entry b (ties count)?
   bool vertical_line_not_after(const FT& c, const Entry<FT>& b) const
   {
-    if (b.vertical) return compare_x(c, *b.line) != CGAL::LARGER;
-    return side(c, *b.line) != CGAL::POSITIVE;
+    if (b.vertical) return compare_x(c, *b.coordinate) != CGAL::LARGER;
+    return side(c, *b.coordinate) != CGAL::POSITIVE;
   }
   // Is the near horizontal line y = c reached no later than entry b?
   bool horizontal_line_not_after(const FT& c, const Entry<FT>& b) const
   {
-    if (!b.vertical) return compare_y(c, *b.line) != CGAL::SMALLER;
-    return side(*b.line, c) != CGAL::NEGATIVE;
+    if (!b.vertical) return compare_y(c, *b.coordinate) != CGAL::SMALLER;
+    return side(*b.coordinate, c) != CGAL::NEGATIVE;
   }
 
   // Where the ray leaves the closed box, or an invalid entry when it never meets the box. In the canonical
@@ -159,7 +159,7 @@ class Canonical_query_2 {
     const CGAL::Sign at_o2 = side(fx, fy);
     e.rect = &box;
     e.vertical = at_o2 == CGAL::NEGATIVE || (at_o2 == CGAL::ZERO && moves_x_);
-    e.line = e.vertical ? &fx : &fy;
+    e.coordinate = e.vertical ? &fx : &fy;
     return e;
   }
 
@@ -172,12 +172,12 @@ class Canonical_query_2 {
       if (e.vertical != moves_x_ && e.vertical == moves_y_) {
         e.vertical = !e.vertical;
         const bool box = e.index == Hit::no_rectangle;
-        e.line = e.vertical ? (box ? &Sides::far_x(*e.rect, quadrant_) : &Sides::near_x(*e.rect, quadrant_))
+        e.coordinate = e.vertical ? (box ? &Sides::far_x(*e.rect, quadrant_) : &Sides::near_x(*e.rect, quadrant_))
                             : (box ? &Sides::far_y(*e.rect, quadrant_) : &Sides::near_y(*e.rect, quadrant_));
       }
     }
     FT t, x, y;
-    construct_(ray_, e.vertical, *e.line, t, x, y);
+    construct_(ray_, e.vertical, *e.coordinate, t, x, y);
     if constexpr (!Traits::has_exact_predicates) {
       if (t < FT(0)) t = FT(0);  // a rounded decision may put the hit behind the origin
     }

@@ -138,7 +138,7 @@ struct Region_walk {
     e.rect = &r;
     e.index = static_cast<std::size_t>(owner);
     e.vertical = p.lower_edge_is_vertical(pos);
-    e.line = e.vertical ? &Sides::near_x(r, q.quadrant()) : &Sides::near_y(r, q.quadrant());
+    e.coordinate = e.vertical ? &Sides::near_x(r, q.quadrant()) : &Sides::near_y(r, q.quadrant());
     e.at_near_corner = q.side(Sides::near_x(r, q.quadrant()), Sides::near_y(r, q.quadrant())) == CGAL::ZERO;
     return e;
   }
