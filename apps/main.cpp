@@ -149,7 +149,7 @@ int main(int argc, char** argv)
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
   trace->add_option("--method", targs.method, "tr1 or staircase (the staircase partition) | tr2 or brute-force | tr3 or sorted-lists")
-      ->transform(CLI::IsMember(method_aliases()))
+      ->transform(CLI::CheckedTransformer(method_aliases()))
       ->capture_default_str();
   trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores, at most 1024); answers do not depend on it")
       ->check(CLI::Range(0u, 1024u))
@@ -213,7 +213,7 @@ int main(int argc, char** argv)
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
   simulate->add_option("--method", sargs.method, "tr1 or staircase | tr2 or brute-force (for checking)")
-      ->transform(CLI::IsMember(method_aliases(false)))
+      ->transform(CLI::CheckedTransformer(method_aliases(false)))
       ->capture_default_str();
   simulate->add_option("--out", sargs.out, "PATHS.csv (default: stdout, the summary then goes to stderr)");
   simulate->add_option("--svg", sargs.svg, "picture of the scene and the paths");

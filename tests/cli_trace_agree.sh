@@ -25,4 +25,10 @@ for seed in 1 2 3 4 5; do
   lines=$(wc -l < "$dir/tr2.csv")
   [ "$lines" -eq 401 ] || { echo "expected 401 lines, got $lines"; exit 1; }
 done
-echo "tr1 == tr2 == tr3 for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes"
+# The descriptive method names are the paper's.
+for alias in staircase:tr1 brute-force:tr2 sorted-lists:tr3; do
+  "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --method "${alias%%:*}" --out "$dir/alias.csv"
+  "$cli" trace "$dir/scene.csv" --rays "$dir/rays.csv" --method "${alias##*:}" --out "$dir/paper.csv"
+  cmp -s "$dir/alias.csv" "$dir/paper.csv" || { echo "--method ${alias%%:*} differs from ${alias##*:}"; exit 1; }
+done
+echo "tr1 == tr2 == tr3 for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes; the method names agree"
