@@ -2,12 +2,7 @@
 # Numbers in and out of the tool (docs/file-formats.md, "Numbers"): exact input is decimal (no octal reading
 # of "0.25" or "010"), every t written is a finite decimal (also beyond the double range), and the
 # square-root kernel's '~' columns carry 40 significant digits.
-set -u
-cli=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL $1"; failures=$((failures+1)); }
+source "$(dirname "$0")/cli_lib.sh"
 
 # Exact input: 0.25 is 1/4 (not 21/100), 0.9 reads at all, 010/1 is 10.
 printf 'xmin,ymin,xmax,ymax\n0.25,0,0.75,1\n' > "$dir/s.csv"
@@ -40,5 +35,4 @@ printf '{"box": [0,0,10,10], "rectangles": [{"box": [4.001,0,5,10], "material": 
 "$cli" simulate "$dir/glass.json" --kernel exact --exact-input --out "$dir/paths.csv" > /dev/null || fail "simulate under the square-root kernel"
 grep -q ',~4.001000000000000000000000000000000000000,' "$dir/paths.csv" || fail "40 digits: $(sed -n 2p "$dir/paths.csv")"
 
-if [ "$failures" -ne 0 ]; then echo "$failures failures"; exit 1; fi
-echo "numbers: exact input in base 10, finite t, 40-digit decimals"
+finish "numbers: exact input in base 10, finite t, 40-digit decimals"

@@ -2,12 +2,7 @@
 # Output files (docs/file-formats.md, "Output files"): --out through a symbolic link writes the link's target
 # and keeps the link; a dangling link creates its target; a FIFO is written in place, never replaced by a
 # regular file; a command that fails leaves neither of its files behind (simulate with an SVG it cannot write).
-set -u
-cli=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL $1"; failures=$((failures+1)); }
+source "$(dirname "$0")/cli_lib.sh"
 printf 'xmin,ymin,xmax,ymax\n0,0,1,1\n' > "$dir/scene.csv"
 printf 'ox,oy,dx,dy\n-1,0.5,1,0\n' > "$dir/rays.csv"
 
@@ -47,5 +42,4 @@ printf '{"rectangles": [{"box": [0,0,5,1], "material": "mirror"}],\n "emitters":
 [ -e "$dir/paths.csv" ] && fail "simulate left its paths file behind when the SVG could not be written"
 ls "$dir" | grep -q 'paths.csv.tmp' && fail "simulate left a temporary behind"
 
-if [ "$failures" -ne 0 ]; then echo "$failures failures"; exit 1; fi
-echo "output files: links followed, FIFOs written in place, nothing left behind on failure"
+finish "output files: links followed, FIFOs written in place, nothing left behind on failure"
