@@ -2,7 +2,7 @@
 //
 // What a dependent load at a random address costs on this machine, by the size of the memory walked: pointer
 // chases through random cycles of 64-byte records in a block advised as huge pages (as the tracer's arrays
-// are, partition/internal/Large_array.h). What one TR1 step costs once a quadrant's structure is out of
+// are, kernel/internal/Large_array.h). What one TR1 step costs once a quadrant's structure is out of
 // cache is about one such load (docs/benchmarks.md). Three tables:
 //   latency:     one chase over the whole block;
 //   locality:    the cycle visits the lines of one group of G consecutive lines (in random order) before it

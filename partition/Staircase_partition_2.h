@@ -1,7 +1,7 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Staircase_partition_2: the space partition of Taguchi & Iijima (1986) for one direction quadrant, in its
-// canonical (x+, y-) frame (docs/partition.md; ALGORITHM.md sections 4 to 7, 10, 11).
+// canonical (x+, y-) frame (docs/partition.md; docs/algorithm.md sections 4 to 7, 10, 11).
 //   AL1     one sweep over the rectangles by near x rank, O(n log n + n1)
 //   graph   vertices (x rank, y rank) with N/E/S/W neighbours, linked while the sweep runs
 //   AL2     the regions as staircase polygons: upper chain Eu(k), lower chain El(k); per edge the region

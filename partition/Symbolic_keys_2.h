@@ -1,6 +1,6 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Symbolic_keys_2: the index-ordered symbolic enlargement of ALGORITHM.md section 10, realised as ranks
+// Symbolic_keys_2: the index-ordered symbolic enlargement of docs/algorithm.md section 10, realised as ranks
 // (docs/partition.md, section 1). For one quadrant, every canonical coordinate of the box and of every
 // rectangle becomes a key (value, sign, rank); the 2n+2 x keys and the 2n+2 y keys are sorted once with exact
 // comparisons of input coordinates, and each coordinate is replaced by its position in that order.
@@ -124,7 +124,7 @@ class Symbolic_keys_2 {
   // quadrants of one scene), so that summing over quadrants counts the tables once.
   std::size_t bytes() const { return share(x_) + share(y_); }
 
-  // The total order of keys (AN section 10): by value; on equal values the infinitesimal of smaller index
+  // The total order of keys (docs/algorithm.md section 10): by value; on equal values the infinitesimal of smaller index
   // decides by its sign; on the same index (two sides of one rectangle) the signs decide.
   template <class Compare_value>
   static CGAL::Comparison_result compare_keys(const Key& a, const Key& b, Compare_value compare_value)

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The paper's AL1 (ALGORITHM.md section 4) as written, O(n^2), on the same symbolic keys: used only by the
+// The paper's AL1 (docs/algorithm.md section 4) as written, O(n^2), on the same symbolic keys: used only by the
 // tests, as an independent check of the sweep. Step 2 (crossings), step 3 (end of each extension), step 4
 // (drops in x order with flags), step 5 (open lines end at Qbar); then the lists are sorted.
 #ifndef STAIRCAST_TESTS_NAIVE_AL1_H

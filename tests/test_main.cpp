@@ -50,11 +50,11 @@ std::uint64_t test_scale()
 
 int main(int argc, char* argv[])
 {
-  Catch::Session session;
+  Catch::Session runner;
   using namespace Catch::clara;
-  auto cli = session.cli() | Opt(staircast_test::selected_fixture(), "name")["--fixture"]("run one degenerate fixture");
-  session.cli(cli);
-  const int rc = session.applyCommandLine(argc, argv);
+  auto cli = runner.cli() | Opt(staircast_test::selected_fixture(), "name")["--fixture"]("run one degenerate fixture");
+  runner.cli(cli);
+  const int rc = runner.applyCommandLine(argc, argv);
   if (rc != 0) return rc;
-  return session.run();
+  return runner.run();
 }

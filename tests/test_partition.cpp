@@ -224,7 +224,7 @@ TEST_CASE("Mf pieces cover every upper edge and bound the candidates within the 
             REQUIRE(part.piece_t(p) - base < m);
             const auto pos = part.position_of_edge(e);
             if (p > part.piece_begin(e) + 1) REQUIRE(part.piece_breakpoint(p, pos) > part.piece_breakpoint(p - 1, pos));
-            // (s, t) by their definition (ALGORITHM.md section 7) at a point Q inside the piece, in rank
+            // (s, t) by their definition (docs/algorithm.md section 7) at a point Q inside the piece, in rank
             // coordinates: s = min{j : w_{j+1}.x > Q.x}, t = max{j : w_j.y < Q.y}.
             const bool vertical = Staircase_partition_2<double>::edge_is_vertical(e);
             const double lo = p > part.piece_begin(e) ? part.piece_breakpoint(p, pos)

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// TR2 (ALGORITHM.md section 8): every rectangle is tested against the ray; the lexicographically least
+// TR2 (docs/algorithm.md section 8): every rectangle is tested against the ray; the lexicographically least
 // (t, index) wins. Theta(n) per ray, no preprocessing. With an exact-predicates kernel this is the oracle
 // every other tracer is checked against: it is the contract written as a loop.
 #ifndef STAIRCAST_TRACE_BRUTE_FORCE_TRACER_2_H

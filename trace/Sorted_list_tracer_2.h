@@ -1,6 +1,6 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// TR3 (ALGORITHM.md section 8): the rectangles sorted by their near x side and by their near y side, for each
+// TR3 (docs/algorithm.md section 8): the rectangles sorted by their near x side and by their near y side, for each
 // quadrant. A query scans the x list from the origin while the near x side is not beyond the best entry so
 // far (t grows with canonical x), then the y list likewise. O(n log n) preprocessing, O(log n + scanned) per
 // ray, Theta(n) in the paper's setting with a small constant.

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Stabbing_grid_2: "the least index of a rectangle containing the point" (the contract's t = 0 answer, which
-// the partition cannot see: ALGORITHM.md section 10). A grid whose column and row boundaries are input
+// the partition cannot see: docs/algorithm.md section 10). A grid whose column and row boundaries are input
 // coordinates (quantiles of the rectangles' sides), so that locating a point and listing a rectangle's cells
 // are exact comparisons, never a rounded division. O(log n) to find the cell, then the cell's list.
 #ifndef STAIRCAST_TRACE_STABBING_GRID_2_H

@@ -41,9 +41,9 @@ class Random_source {
   std::mt19937_64 engine_;
 };
 
-// The paper's generator (section 6 of the paper; ALGORITHM.md section 9): top-left corner uniform in (0, 1)^2,
+// The paper's generator (section 6 of the paper; docs/algorithm.md section 9): top-left corner uniform in (0, 1)^2,
 // width and height uniform in (0, side_scale/n). The box is the unit square enlarged to contain every
-// rectangle (the paper is silent about rectangles that stick out; ALGORITHM.md section 14, item 12).
+// rectangle (the paper is silent about rectangles that stick out; docs/algorithm.md section 9).
 inline Scene_2<double> generate_paper_scene(std::size_t n, std::uint64_t seed, double side_scale = 2.5)
 {
   Random_source rng(seed);

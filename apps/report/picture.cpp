@@ -105,7 +105,7 @@ std::string draw(const Scene_2<double>& scene, const std::vector<staircast::Quer
     svg.polygon(polys[k], std::string("fill:") + (crossed[k] ? "#ffd27a" : region_fill[k % 6]) + ";stroke:none");
   for (const auto& r : scene.rectangles())
     svg.polygon({{r.xmin, r.ymin}, {r.xmax, r.ymin}, {r.xmax, r.ymax}, {r.xmin, r.ymax}}, "fill:#8a8a8a;stroke:#333;stroke-width:0.6");
-  // Edges: a wall when it lies on its owner's side, an extension otherwise (ALGORITHM.md section 3).
+  // Edges: a wall when it lies on its owner's side, an extension otherwise (docs/algorithm.md section 3).
   const auto& keys = p.keys();
   for (std::size_t v = 0; v < p.vertex_count(); ++v)
     for (const staircast::Direction d : {staircast::Direction::east, staircast::Direction::north}) {

@@ -508,7 +508,7 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
   c.md << "### Chains and regions versus the paper's sqrt(2n)\n\n"
        << c.level.chain_seeds << " scenes per n and scale, canonical quadrant. Chains: the staircases that reach the bottom side. "
           "LDS(P): the longest decreasing subsequence of the top-left corners, computed directly (patience sorting), "
-          "the exact chain count of the paper's point model (c = 0, ALGORITHM.md section 9). BDJ: Baik-Deift-Johansson's "
+          "the exact chain count of the paper's point model (c = 0, docs/algorithm.md section 9). BDJ: Baik-Deift-Johansson's "
           "mean 2 sqrt(n) - 1.7711 n^(1/6).\n\n"
        << t.str() << "\n![chains](chains.svg)\n\n";
   claims.push_back({"the number of regions is about sqrt(2n) for small uniformly spread rectangles (appendix)",
@@ -584,7 +584,7 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
                         num(range_max, 2) + " edges for every n measured",
                     range_max < 8});
   claims.push_back({"AL1 takes O(n^2) time (section 2)",
-                    "superseded: the sweep (ALGORITHM.md section 11) is O(n log n + n1); measured growth per decade in section 3", true});
+                    "superseded: the sweep (docs/algorithm.md section 11) is O(n log n + n1); measured growth per decade in section 3", true});
 }
 
 void write_claims(Context& c, const std::vector<Claim>& claims)

@@ -7,7 +7,7 @@
 #   bench/ab/ab_trace.sh --build 284038c . 7 1000000
 # Run each order once (A/B, then B/A): the first of the pair can gain or lose a few percent. AB_RAYS=all:
 # the paper's origins with directions in all four quadrants (default: one quadrant). AB_KERNEL=epeck: TR1
-# under Epeck (default: Epick).
+# under Epeck (default: Epick). AB_METHOD=batch: the rays as one trace_batch on one thread.
 set -euo pipefail
 repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 mode=()
@@ -41,5 +41,5 @@ pid_b=$!
 wait $pid_a
 wait $pid_b
 g++ "${flags[@]}" "$repo/bench/ab/ab_main.cpp" "$work/a.o" "$work/b.o" -o "$work/ab_trace" -lgmp -lmpfr -pthread
-echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, paper workload${mode:+, build_quadrants(true)}${AB_RAYS:+, rays: $AB_RAYS}${AB_KERNEL:+, kernel: $AB_KERNEL})"
+echo "A = $rev_a, B = $rev_b, median of $passes alternated passes (epick, paper workload${mode:+, build_quadrants(true)}${AB_RAYS:+, rays: $AB_RAYS}${AB_KERNEL:+, kernel: $AB_KERNEL}${AB_METHOD:+, method: $AB_METHOD})"
 "$work/ab_trace" "${mode[@]}" "$passes" "${sizes[@]}"

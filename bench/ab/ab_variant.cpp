@@ -55,8 +55,9 @@ double AB_BUILD(std::size_t n)
 }
 
 // One pass of the paper's 45 x 45 rays on the paper scene of n rectangles (built on the first call for n,
-// with a warm-up pass): ns per ray. The rays are in one quadrant, or in all four with AB_RAYS=all. `hits`
-// counts the rays that hit, so that both sides can be compared.
+// with a warm-up pass): ns per ray. The rays are in one quadrant, or in all four with AB_RAYS=all; traced one
+// after another, or with AB_METHOD=batch as one trace_batch on one thread. `hits` counts the rays that hit,
+// so that both sides can be compared.
 double AB_VARIANT(std::size_t n, std::size_t* hits)
 {
   if (state.n != n) {
@@ -74,8 +75,14 @@ double AB_VARIANT(std::size_t n, std::size_t* hits)
     for (const auto& r : state.rays) state.tracer->first_hit(r);
   }
   std::size_t count = 0;
+  const char* method = std::getenv("AB_METHOD");
+  const bool batch = method != nullptr && std::strcmp(method, "batch") == 0;
   const auto start = std::chrono::steady_clock::now();
-  for (const auto& r : state.rays) count += state.tracer->first_hit(r).is_hit();
+  if (batch) {
+    for (const auto& h : state.tracer->trace_batch(state.rays, staircast::Origin_mode::closed, 1)) count += h.is_hit();
+  } else {
+    for (const auto& r : state.rays) count += state.tracer->first_hit(r).is_hit();
+  }
   const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
   *hits = count;
   return ns / static_cast<double>(state.rays.size());

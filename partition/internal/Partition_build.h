@@ -99,11 +99,11 @@ class Staircase_partition_build {
     ++p_.counters_.m_e;
   }
 
-  // AL1 as one left-to-right sweep (ALGORITHM.md section 11); the graph is linked on the way.
+  // AL1 as one left-to-right sweep (docs/algorithm.md section 11); the graph is linked on the way.
   void sweep()
   {
     const std::size_t n = p_.counters_.n;
-    p_.vertices_.reserve(3 * n + 4);  // 3n + 4 vertices without crossings (AN section 5); more where rectangles overlap
+    p_.vertices_.reserve(3 * n + 4);  // 3n + 4 vertices without crossings (docs/algorithm.md section 5); more where rectangles overlap
     vertex_values_.reserve(3 * n + 4);
     const Rank near_x = p_.keys_.box_near_x(), far_x = p_.keys_.box_far_x(), near_y = p_.keys_.box_near_y(), far_y = p_.keys_.box_far_y();
     const Index o1 = add_box_vertex(near_x, far_y, box_bottom, box_left);
@@ -215,7 +215,7 @@ class Staircase_partition_build {
     p_.counters_.m_p = p_.vertices_.size();
   }
 
-  // AL2 (ALGORITHM.md section 6): from each start vertex, the upper chain turns east whenever it can and
+  // AL2 (docs/algorithm.md section 6): from each start vertex, the upper chain turns east whenever it can and
   // stops on arriving east at a vertex with a south edge; the lower chain turns north whenever it can, stops
   // on arriving north at a vertex with a west edge, and starts a region at every vertex where it arrives east
   // and could go both north and east (the region in that vertex's NE sector).
@@ -433,7 +433,7 @@ class Staircase_partition_build {
     return rec;
   }
 
-  // Mf/Ms/Mt (ALGORITHM.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
+  // Mf/Ms/Mt (docs/algorithm.md section 7) by one merge per region: along Eu(k) and El(k) both coordinates are
   // non-decreasing, so the candidate bounds s and t and the breakpoint scans only move forward.
   // Pieces are stored as the merge emits them, region by region in upper-chain order: an edge's pieces are
   // consecutive, its El position names the first, and the first (whose breakpoint is unused) holds their

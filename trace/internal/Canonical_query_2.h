@@ -1,6 +1,6 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// One ray seen in its canonical (x+, y-) frame: the predicates every tracer shares (ALGORITHM.md sections 3,
+// One ray seen in its canonical (x+, y-) frame: the predicates every tracer shares (docs/algorithm.md sections 3,
 // 8, 10 and 13), written with Side_of_ray_2 and coordinate comparisons only. The hot loops produce cheap
 // Entry records; the rich Ray_hit_2 (t and point, the only constructions) is built once, for the winner.
 #ifndef STAIRCAST_TRACE_INTERNAL_CANONICAL_QUERY_2_H
@@ -85,7 +85,7 @@ class Canonical_query_2 {
 
   bool origin_in(const Rect& r) const { return r.contains(ray_.ox, ray_.oy); }
 
-  // AN section 3 with the closed-set algebra: for a rectangle that does not contain the origin, the ray meets
+  // docs/algorithm.md section 3 with the closed-set algebra: for a rectangle that does not contain the origin, the ray meets
   // it iff the rectangle is not behind the origin and the ray's line passes between the canonical corners
   // V (bottom-left) and H (top-right), both included. The entry is on the near x side when P is strictly
   // left of the ray, on the near y side when strictly right, at P when on it.

@@ -18,11 +18,13 @@
 namespace staircast {
 namespace internal {
 
-// A quadrant's partition as the walks read it: the records, and how a step narrows the next search.
+// A quadrant's partition as the walks read it: the records, how a step narrows the next search, and
+// whether the paper's narrowing asks for the crossed edge's pieces ahead (a structure beyond the caches).
 template <class FT>
 struct Searched_partition {
   Staircase_partition_2<FT> partition;
   Narrowing narrowing;
+  bool pieces_ahead = false;
 };
 
 template <class Traits>
@@ -99,9 +101,10 @@ struct Chain_search {
     // With pieces, the crossed edge's pieces are the next read; their address is in the records the
     // search reads, so the pieces of every probe are requested on the way (the crossed edge is a probe or
     // the first).
-    if constexpr (ask_ahead) prefetch_pieces(p, lo);
+    const bool pieces_ahead = ask_ahead || sp.pieces_ahead;
+    if (pieces_ahead) prefetch_pieces(p, lo);
     return last_below(lo, hi + 1, [&](Index mid) {
-      if constexpr (ask_ahead) prefetch_pieces(p, mid);
+      if (pieces_ahead) prefetch_pieces(p, mid);
       return below(mid);
     });
   }

@@ -65,6 +65,7 @@ class Staircase_structures {
                           [&] { return std::make_unique<Structure>(Partition(scene_, keys, q, build), options_.narrowing); });
       time_into(slot.location_seconds, [&] { st->location = Point_location(st->partition, scene_.size(), tuning_); });
       st->scheme = memory_scheme_for(st->bytes(), tuning_, Point_location::has_anchor_grid);
+      st->pieces_ahead = st->scheme.ask_ahead;
       slot.structure = std::move(st);
       slot.ready.store(slot.structure.get(), std::memory_order_release);
     });
