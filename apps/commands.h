@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -104,7 +105,8 @@ struct Sim_side_piece {
   bool lit;
 };
 struct Sim_result {
-  std::vector<Sim_path> paths;
+  std::vector<Sim_path> paths;        // without a Path_sink only
+  std::size_t path_count = 0;
   std::vector<Sim_side_piece> sides;  // scenes with lights: every side in pieces
   std::size_t queries = 0, shadow_queries = 0, refractions = 0;
   std::size_t picture_shadow_queries = 0;  // the SVG's lit sides (only with --svg)
@@ -112,9 +114,11 @@ struct Sim_result {
   bool exact_kernel = false;
   std::string kernel;  // the kernel used: epeck-sqrt replaces epeck and exact in scenes with glass
 };
-template <class K> Sim_result simulate_scene(const Simulate_args& args);
+// Called with every path as it is simulated (emitted ray k); with a sink the paths are not kept in the result.
+using Path_sink = std::function<void(std::size_t k, const Sim_path& path)>;
+template <class K> Sim_result simulate_scene(const Simulate_args& args, const Path_sink& sink);
 int run_simulate(const Simulate_args& args);  // apps/simulate.cpp
-Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& args);
+Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& args, const Path_sink& sink = Path_sink());
 // Where a path leaves the exact one: the first event whose point differs, and the first whose rectangle or
 // feature differs (or the path ends differently); -1: never.
 struct Path_divergence {

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "output_file.h"
+#include "progress.h"
 #include "report/measure_impl.h"
 
 #include <staircast/io/optical_scene_io.h>
@@ -75,24 +76,35 @@ std::string t_text(const staircast::Ray_hit_2<FT>& h, const staircast::Query_ray
   }
 }
 
+// Appends the hits of rays [first, first + hits.size()) as CSV rows to `out` (docs/file-formats.md).
 template <class FT>
-void write_hits(std::ostream& out, const std::vector<staircast::Ray_hit_2<FT>>& hits, const std::vector<staircast::Query_ray_2<FT>>& rays,
-                const staircast::Scene_2<FT>& scene, bool exact_column)
+void append_hits(std::string& out, std::size_t first, const std::vector<staircast::Ray_hit_2<FT>>& hits,
+                 const std::vector<staircast::Query_ray_2<FT>>& rays, const staircast::Scene_2<FT>& scene, bool exact_column)
 {
   using staircast::nearest_double;
   using staircast::shortest_decimal;
-  out << "ray,rect,feature,t,x,y" << (exact_column ? ",t_exact" : "") << '\n';
   for (std::size_t i = 0; i < hits.size(); ++i) {
     const auto& h = hits[i];
-    out << i << ',' << (h.is_hit() ? static_cast<long long>(h.rectangle()) : -1LL) << ',' << to_string(h.feature());
+    out += std::to_string(first + i);
+    out += ',';
+    out += h.is_hit() ? std::to_string(h.rectangle()) : std::string("-1");
+    out += ',';
+    out += to_string(h.feature());
     if (h.is_miss()) {
-      out << ",,," << (exact_column ? "," : "") << '\n';
+      out += exact_column ? ",,,,\n" : ",,,\n";
       continue;
     }
-    out << ',' << t_text(h, rays[i], scene) << ',' << shortest_decimal(nearest_double(h.x())) << ','
-        << shortest_decimal(nearest_double(h.y()));
-    if (exact_column) out << ',' << staircast::exact_fraction(h.t());
-    out << '\n';
+    out += ',';
+    out += t_text(h, rays[i], scene);
+    out += ',';
+    out += shortest_decimal(nearest_double(h.x()));
+    out += ',';
+    out += shortest_decimal(nearest_double(h.y()));
+    if (exact_column) {
+      out += ',';
+      out += staircast::exact_fraction(h.t());
+    }
+    out += '\n';
   }
 }
 
@@ -106,32 +118,60 @@ std::vector<typename Tracer::Hit> trace_all(const Tracer& tracer, const std::vec
   return hits;
 }
 
+// Rays are read, traced and written a chunk at a time: memory does not grow with their number.
+constexpr std::size_t rays_per_chunk = std::size_t(1) << 16;
+
 template <class K>
 int run_trace(const Trace_args& a)
 {
   using Traits = staircast::Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
+  using Ray = staircast::Query_ray_2<FT>;
   const auto reading = number_reading(a.exact_input);
   const auto mode = a.mode == "exclude-origin" ? staircast::Origin_mode::exclude_origin : staircast::Origin_mode::closed;
-  staircast::Scene_2<FT> scene = staircast::read_scene<FT>(a.scene, reading);
-  const std::vector<staircast::Query_ray_2<FT>> rays = staircast::read_rays<FT>(a.rays, reading);
-  const auto write = [&](const auto& tracer, const std::vector<staircast::Ray_hit_2<FT>>& hits) {
-    Output_file out(a.out);
-    write_hits(out.stream(), hits, rays, tracer.scene(), Traits::has_exact_constructions);
+  Progress_line progress;
+  const auto reading_scene = [&](std::size_t bytes, std::size_t size) { progress.show("reading " + a.scene + Progress_line::percent(bytes, size)); };
+  staircast::Scene_2<FT> scene = staircast::read_scene<FT>(a.scene, reading, nullptr, reading_scene);
+  Output_file out(a.out);
+  // Output that cannot be taken back (standard output, a FIFO) is written only after the whole rays file
+  // has been checked: a bad line late in it must leave no partial output.
+  if (!out.can_take_back()) {
+    staircast::Ray_reader<FT> check(a.rays, reading);
+    std::vector<Ray> chunk;
+    while (check.read(chunk, rays_per_chunk) > 0) {
+      chunk.clear();
+      progress.show("checking " + a.rays + Progress_line::percent(check.bytes_read(), check.size()));
+    }
+  }
+  const auto stream = [&](const auto& tracer, auto trace_chunk) {
+    staircast::Ray_reader<FT> reader(a.rays, reading);
+    std::string text = std::string("ray,rect,feature,t,x,y") + (Traits::has_exact_constructions ? ",t_exact" : "") + "\n";
+    std::vector<Ray> chunk;
+    std::size_t first = 0;
+    while (reader.read(chunk, rays_per_chunk) > 0) {
+      progress.show((first == 0 ? std::string("building and tracing") : "tracing " + std::to_string(first) + " rays") +
+                    Progress_line::percent(reader.bytes_read(), reader.size()));
+      append_hits(text, first, trace_chunk(chunk), chunk, tracer.scene(), Traits::has_exact_constructions);
+      out.stream() << text;
+      text.clear();
+      first += chunk.size();
+      chunk.clear();
+    }
+    progress.clear();
     out.commit();
     return 0;
   };
   if (a.method == "tr1") {
     const staircast::Staircase_tracer_2<Traits> tracer(std::move(scene));
-    return write(tracer, tracer.trace_batch(rays, mode, a.threads));
+    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
   }
   if (a.method == "tr2") {
     const staircast::Brute_force_tracer_2<Traits> tracer(std::move(scene));
-    return write(tracer, trace_all(tracer, rays, mode));
+    return stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); });
   }
   if (a.method == "tr3") {
     const staircast::Sorted_list_tracer_2<Traits> tracer(std::move(scene));
-    return write(tracer, trace_all(tracer, rays, mode));
+    return stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); });
   }
   throw std::invalid_argument("unknown method '" + a.method + "'");
 }
@@ -194,7 +234,7 @@ std::string exact_text(const FT& v)
 // With `picture`, also every rectangle side of a scene with lights in pieces, lit or not (for the SVG);
 // their shadow queries are counted apart (picture_shadow_queries).
 template <class Simulator, class Scene>
-Sim_result simulate_with(const Scene& scene, bool picture)
+Sim_result simulate_with(const Scene& scene, bool picture, const Path_sink& sink)
 {
   Sim_result out;
   out.kernel = staircast::Kernel_name<typename Simulator::Traits::Kernel>::value;
@@ -202,20 +242,28 @@ Sim_result simulate_with(const Scene& scene, bool picture)
   staircast::Simulation_statistics stats;
   const staircast::internal::Stopwatch clock;
   const Simulator sim(scene);
-  const auto paths = sim.simulate(&stats);
-  out.seconds = clock.seconds();
-  out.queries = stats.queries;
-  out.shadow_queries = stats.shadow_queries;
-  out.refractions = stats.refractions;
-  for (const auto& p : paths) {
+  double sink_seconds = 0;  // writing the paths is not simulating them
+  scene.for_each_emitted_ray([&](const auto& ray) {
+    const auto p = sim.trace_path(ray, &stats);
     Sim_path sp;
     sp.end = staircast::to_string(p.end);
     for (const auto& e : p.events)
       sp.events.push_back(Sim_event{e.rect == staircast::Ray_hit_2<typename Simulator::FT>::no_rectangle ? -1LL : static_cast<long long>(e.rect),
                                     e.feature, staircast::nearest_double(e.x), staircast::nearest_double(e.y),
                                     exact_text(e.x), exact_text(e.y), e.exact, e.lit});
-    out.paths.push_back(std::move(sp));
-  }
+    if (sink) {
+      const staircast::internal::Stopwatch writing;
+      sink(out.path_count, sp);
+      sink_seconds += writing.seconds();
+    } else {
+      out.paths.push_back(std::move(sp));
+    }
+    ++out.path_count;
+  });
+  out.seconds = clock.seconds() - sink_seconds;
+  out.queries = stats.queries;
+  out.shadow_queries = stats.shadow_queries;
+  out.refractions = stats.refractions;
   if (picture && !scene.lights.empty()) {
     staircast::Simulation_statistics picture_stats;
     // Each side in 16 pieces, lit when some light sees the piece's midpoint (exactly, in the kernel).
@@ -240,15 +288,15 @@ Sim_result simulate_with(const Scene& scene, bool picture)
 }
 
 template <class K>
-Sim_result simulate_scene(const Simulate_args& a)
+Sim_result simulate_scene(const Simulate_args& a, const Path_sink& sink)
 {
   using Traits = staircast::Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
   const staircast::Optical_scene_2<FT> scene = staircast::read_optical_scene<FT>(a.scene, number_reading(a.exact_input));
   const bool picture = !a.svg.empty();
-  if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene, picture);
+  if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene, picture, sink);
   if (a.method != "tr1") throw std::invalid_argument("simulate: method must be tr1 or tr2");
-  return simulate_with<staircast::Simulator_2<Traits>>(scene, picture);
+  return simulate_with<staircast::Simulator_2<Traits>>(scene, picture, sink);
 }
 
 }  // namespace staircast_app
@@ -265,7 +313,8 @@ Sim_result simulate_scene(const Simulate_args& a)
       const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);          \
   template std::vector<std::pair<double, double>> staircast_app::interleaved_tr1<K>(                          \
       const std::vector<staircast_app::Tr1_workload>&, int);                                                 \
-  template staircast_app::Sim_result staircast_app::simulate_scene<K>(const staircast_app::Simulate_args&);    \
+  template staircast_app::Sim_result staircast_app::simulate_scene<K>(const staircast_app::Simulate_args&,     \
+                                                                      const staircast_app::Path_sink&);      \
   template std::pair<double, double> staircast_app::absorber_overhead<K>(                                    \
       const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);
 

@@ -8,6 +8,9 @@
 
 namespace staircast_app {
 
-Sim_result simulate_with_sqrt_kernel(const Simulate_args& args) { return simulate_scene<staircast::Kernel_epeck_sqrt>(args); }
+Sim_result simulate_with_sqrt_kernel(const Simulate_args& args, const Path_sink& sink)
+{
+  return simulate_scene<staircast::Kernel_epeck_sqrt>(args, sink);
+}
 
 }  // namespace staircast_app

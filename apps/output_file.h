@@ -53,6 +53,9 @@ class Output_file {
   }
 
   std::ostream& stream() { return path_.empty() ? std::cout : static_cast<std::ostream&>(file_); }
+  // Whether what was written disappears if the command fails before commit() (a regular file's temporary),
+  // unlike standard output, a FIFO or a device.
+  bool can_take_back() const { return !temp_.empty(); }
 
   void commit()
   {

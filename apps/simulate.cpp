@@ -19,18 +19,18 @@
 
 namespace staircast_app {
 
-extern template Sim_result simulate_scene<staircast::Kernel_double>(const Simulate_args&);
-extern template Sim_result simulate_scene<staircast::Kernel_epick>(const Simulate_args&);
-extern template Sim_result simulate_scene<staircast::Kernel_epeck>(const Simulate_args&);
-extern template Sim_result simulate_scene<staircast::Kernel_exact>(const Simulate_args&);
-Sim_result simulate_with_sqrt_kernel(const Simulate_args&);  // apps/kernel_epeck_sqrt.cpp
+extern template Sim_result simulate_scene<staircast::Kernel_double>(const Simulate_args&, const Path_sink&);
+extern template Sim_result simulate_scene<staircast::Kernel_epick>(const Simulate_args&, const Path_sink&);
+extern template Sim_result simulate_scene<staircast::Kernel_epeck>(const Simulate_args&, const Path_sink&);
+extern template Sim_result simulate_scene<staircast::Kernel_exact>(const Simulate_args&, const Path_sink&);
+Sim_result simulate_with_sqrt_kernel(const Simulate_args&, const Path_sink&);  // apps/kernel_epeck_sqrt.cpp
 
-Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& a)
+Sim_result simulate_by_kernel(const std::string& kernel, const Simulate_args& a, const Path_sink& sink)
 {
   // Refraction needs square roots: an exact kernel asked for a scene with glass is the square-root one.
   if ((kernel == "epeck" || kernel == "exact") && staircast::read_optical_scene<double>(a.scene).uses(staircast::Material_type::glass))
-    return simulate_with_sqrt_kernel(a);
-  return dispatch_kernel(kernel, [&](auto k) { return simulate_scene<decltype(k)>(a); });
+    return simulate_with_sqrt_kernel(a, sink);
+  return dispatch_kernel(kernel, [&](auto k) { return simulate_scene<decltype(k)>(a, sink); });
 }
 
 Path_divergence divergence(const Sim_path& p, const Sim_path& exact)
@@ -101,65 +101,92 @@ std::string svg_picture(const staircast::Optical_scene_2<double>& scene, const S
   return out.str();
 }
 
+// The summary's rows: the first 40 paths, and the divergence counts of all.
+struct Summary {
+  std::ostringstream rows;
+  std::size_t shown = 0, inexact = 0, diverged = 0;
+};
+
+void summarise(Summary& s, std::size_t k, const Sim_path& p, const Sim_path* exact)
+{
+  std::optional<Path_divergence> d;
+  if (exact) {
+    d = divergence(p, *exact);
+    s.inexact += d->first_inexact >= 0;
+    s.diverged += d->first_divergent >= 0;
+  }
+  if (s.shown == 40) return;
+  ++s.shown;
+  unsigned lit = 0;
+  for (const auto& e : p.events) lit += e.lit > 0;
+  s.rows << std::left << std::setw(6) << k << std::right << std::setw(9) << p.events.size() << std::setw(11) << p.end << std::setw(6) << lit;
+  if (d)
+    s.rows << std::setw(15) << (d->first_inexact < 0 ? std::string("never") : std::to_string(d->first_inexact)) << std::setw(17)
+           << (d->first_divergent < 0 ? std::string("never") : std::to_string(d->first_divergent));
+  s.rows << '\n';
+}
+
+void write_path(std::ostream& csv, std::size_t k, const Sim_path& p, bool exact_columns)
+{
+  std::string text;
+  for (std::size_t b = 0; b < p.events.size(); ++b) {
+    const Sim_event& e = p.events[b];
+    text += std::to_string(k) + ',' + std::to_string(b) + ',' + std::to_string(e.rect) + ',' + staircast::to_string(e.feature) + ',' +
+            staircast::shortest_decimal(e.x) + ',' + staircast::shortest_decimal(e.y);
+    if (exact_columns) text += ',' + e.x_exact + ',' + e.y_exact;
+    text += '\n';
+  }
+  csv << text;
+}
+
 }  // namespace
 
+// The paths file is written as the paths are simulated (memory does not grow with the number of emitted
+// rays), except with --svg, whose picture needs every path. Both files are opened before either is
+// written, and a failure leaves neither.
 int run_simulate(const Simulate_args& a)
 {
-  const Sim_result r = simulate_by_kernel(a.kernel, a);
   Sim_result reference;
   if (a.compare) reference = simulate_by_kernel("exact", a);
-
-  // Everything is computed, and both files are opened, before either is written: a failure leaves neither.
-  const std::string svg = a.svg.empty() ? std::string() : svg_picture(staircast::read_optical_scene<double>(a.scene), r);
-  std::optional<Output_file> picture;
-  if (!a.svg.empty()) picture.emplace(a.svg);
+  const bool picture = !a.svg.empty();
+  std::optional<Output_file> svg_file;
+  if (picture) svg_file.emplace(a.svg);
   Output_file out(a.out);
-  std::ostream& csv = out.stream();
-  csv << "ray,bounce,rect,feature,x,y" << (r.exact_kernel ? ",x_exact,y_exact" : "") << '\n';
-  for (std::size_t k = 0; k < r.paths.size(); ++k)
-    for (std::size_t b = 0; b < r.paths[k].events.size(); ++b) {
-      const Sim_event& e = r.paths[k].events[b];
-      csv << k << ',' << b << ',' << e.rect << ',' << staircast::to_string(e.feature) << ',' << staircast::shortest_decimal(e.x) << ','
-          << staircast::shortest_decimal(e.y);
-      if (r.exact_kernel) csv << ',' << e.x_exact << ',' << e.y_exact;
-      csv << '\n';
+  Summary summary;
+  bool header = false;
+  const auto write = [&](std::size_t k, const Sim_path& p, bool exact_columns) {
+    if (!header) {
+      out.stream() << "ray,bounce,rect,feature,x,y" << (exact_columns ? ",x_exact,y_exact" : "") << '\n';
+      header = true;
     }
-  if (picture) picture->stream() << svg;
-  if (picture) picture->commit();
+    write_path(out.stream(), k, p, exact_columns);
+    summarise(summary, k, p, a.compare ? &reference.paths.at(k) : nullptr);
+  };
+  // Whether this kernel's paths carry exact columns is known once the first path arrives: its kernel's.
+  const bool exact_columns = a.kernel != "double" && a.kernel != "epick";
+  Sim_result r;
+  if (picture) {
+    r = simulate_by_kernel(a.kernel, a);
+    for (std::size_t k = 0; k < r.paths.size(); ++k) write(k, r.paths[k], r.exact_kernel);
+    svg_file->stream() << svg_picture(staircast::read_optical_scene<double>(a.scene), r);
+  } else {
+    r = simulate_by_kernel(a.kernel, a, [&](std::size_t k, const Sim_path& p) { write(k, p, exact_columns); });
+  }
+  if (!header) out.stream() << "ray,bounce,rect,feature,x,y" << (r.exact_kernel ? ",x_exact,y_exact" : "") << '\n';
+  if (svg_file) svg_file->commit();
   if (!a.out.empty()) out.commit();
 
-  std::ostream& summary = a.out.empty() ? std::cerr : std::cout;
-  summary << "staircast simulate: " << r.paths.size() << " emitted rays, kernel " << r.kernel << ", method " << a.method << "; "
-          << r.queries << " first-hit queries, " << r.shadow_queries << " shadow queries (" << r.picture_shadow_queries
-          << " more for the picture), " << r.refractions << " refractions, "
-          << std::fixed << std::setprecision(3) << r.seconds * 1e3 << " ms\n";
-  summary << std::left << std::setw(6) << "ray" << std::right << std::setw(9) << "events" << std::setw(11) << "end" << std::setw(6) << "lit";
-  if (a.compare) summary << std::setw(15) << "first_inexact" << std::setw(17) << "first_divergent";
-  summary << '\n';
-  const std::size_t shown = std::min<std::size_t>(r.paths.size(), 40);
-  for (std::size_t k = 0; k < shown; ++k) {
-    const Sim_path& p = r.paths[k];
-    unsigned lit = 0;
-    for (const auto& e : p.events) lit += e.lit > 0;
-    summary << std::left << std::setw(6) << k << std::right << std::setw(9) << p.events.size() << std::setw(11) << p.end << std::setw(6) << lit;
-    if (a.compare) {
-      const Path_divergence d = divergence(p, reference.paths.at(k));
-      summary << std::setw(15) << (d.first_inexact < 0 ? std::string("never") : std::to_string(d.first_inexact)) << std::setw(17)
-              << (d.first_divergent < 0 ? std::string("never") : std::to_string(d.first_divergent));
-    }
-    summary << '\n';
-  }
-  if (r.paths.size() > shown) summary << "(" << r.paths.size() - shown << " more rays in the CSV)\n";
-  if (a.compare) {
-    std::size_t inexact = 0, diverged = 0;
-    for (std::size_t k = 0; k < r.paths.size(); ++k) {
-      const Path_divergence d = divergence(r.paths[k], reference.paths.at(k));
-      inexact += d.first_inexact >= 0;
-      diverged += d.first_divergent >= 0;
-    }
-    summary << "against the exact kernel: " << inexact << " of " << r.paths.size() << " paths leave the exact points, " << diverged
-            << " leave the exact sequence of rectangles and features\n";
-  }
+  std::ostream& text = a.out.empty() ? std::cerr : std::cout;
+  text << "staircast simulate: " << r.path_count << " emitted rays, kernel " << r.kernel << ", method " << a.method << "; " << r.queries
+       << " first-hit queries, " << r.shadow_queries << " shadow queries (" << r.picture_shadow_queries << " more for the picture), "
+       << r.refractions << " refractions, " << std::fixed << std::setprecision(3) << r.seconds * 1e3 << " ms\n";
+  text << std::left << std::setw(6) << "ray" << std::right << std::setw(9) << "events" << std::setw(11) << "end" << std::setw(6) << "lit";
+  if (a.compare) text << std::setw(15) << "first_inexact" << std::setw(17) << "first_divergent";
+  text << '\n' << summary.rows.str();
+  if (r.path_count > summary.shown) text << "(" << r.path_count - summary.shown << " more rays in the CSV)\n";
+  if (a.compare)
+    text << "against the exact kernel: " << summary.inexact << " of " << r.path_count << " paths leave the exact points, " << summary.diverged
+         << " leave the exact sequence of rectangles and features\n";
   return 0;
 }
 

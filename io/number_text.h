@@ -42,7 +42,9 @@ inline std::string excerpt(std::string_view text)
 }
 
 // Parses a decimal floating-point literal (no leading '+', no hex, no "nan"/"inf") into the nearest double.
-// Returns an error text, or an empty optional on success. Leading and trailing blanks are ignored.
+// Returns an error text, or an empty optional on success. Leading and trailing blanks are ignored. The
+// literal is parsed first (std::from_chars rejects a leading '+' and hex in this format); only a literal
+// that is not a finite double is looked at again, for the message.
 inline std::optional<std::string> parse_double(std::string_view text, double& value)
 {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
@@ -51,7 +53,9 @@ inline std::optional<std::string> parse_double(std::string_view text, double& va
   if (text.size() > max_literal_length) return "number literal longer than " + std::to_string(max_literal_length) + " characters: " + excerpt(text);
   const char* first = text.data();
   const char* last = text.data() + text.size();
-  // from_chars accepts "inf" and "nan"; the contract rejects them with their own message.
+  const std::from_chars_result res = std::from_chars(first, last, value, std::chars_format::general);
+  if (res.ec == std::errc() && res.ptr == last && std::isfinite(value)) return std::nullopt;
+  // Not a finite double: which error. from_chars also reads "inf" and "nan"; the contract names them.
   for (const char* p = first; p != last; ++p) {
     const char c = *p;
     const bool ok = (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
@@ -63,12 +67,8 @@ inline std::optional<std::string> parse_double(std::string_view text, double& va
       return "malformed number: " + excerpt(text);
     }
   }
-  if (*first == '+') return "malformed number: " + excerpt(text);
-  const std::from_chars_result res = std::from_chars(first, last, value, std::chars_format::general);
   if (res.ec == std::errc::result_out_of_range) return "number out of double range: " + excerpt(text);
-  if (res.ec != std::errc() || res.ptr != last) return "malformed number: " + excerpt(text);
-  if (!std::isfinite(value)) return "infinite number: " + excerpt(text);
-  return std::nullopt;
+  return "malformed number: " + excerpt(text);
 }
 
 namespace internal {

@@ -46,19 +46,19 @@ inline long long json_integer(const std::string& path, const Json_value& v, cons
 
 }  // namespace internal
 
+// A scene JSON with materials held in memory, `path` standing for the file in messages.
 template <class FT>
-Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading reading = Number_reading::nearest_double)
+Optical_scene_2<FT> read_optical_scene_json_text(const std::string& path, std::string_view text,
+                                                 Number_reading reading = Number_reading::nearest_double)
 {
   using internal::Json_value;
   using T = Json_value::Type;
   Optical_scene_2<FT> s;
-  s.geometry = read_scene<FT>(path, reading);  // rectangles and box, with their own checks
-  if (!internal::ends_with(path, ".json")) {
-    s.materials = {{"absorber", Material_type::absorber, FT(1)}};
-    s.material_of.assign(s.geometry.size(), 0);
-    return s;
-  }
-  const Json_value root = internal::parse_json_with_lines(internal::read_whole_file(path));
+  internal::Scene_document<FT> doc = internal::parse_scene_json<FT>(path, text, reading);
+  const std::vector<std::pair<std::size_t, Json_value>> objects = std::move(doc.rectangle_objects);
+  const std::size_t count = doc.rectangles.size();
+  s.geometry = internal::scene_of_document(path, doc, reading, nullptr);  // rectangles and box, with their own checks
+  const Json_value& root = doc.top;
   s.materials = {{"absorber", Material_type::absorber, FT(1)}, {"mirror", Material_type::mirror, FT(1)},
                  {"glass", Material_type::glass, FT(3) / FT(2)}};
   std::map<std::string, std::size_t> by_name = {{"absorber", 0}, {"mirror", 1}, {"glass", 2}};
@@ -90,21 +90,16 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
       s.materials.push_back(mat);
     }
   }
-  const Json_value& list = *root.find("rectangles");  // read_scene checked it
-  for (std::size_t i = 0; i < list.items.size(); ++i) {
-    const Json_value& item = list.items[i];
-    std::size_t m = 0;
-    if (item.type == T::object) {
-      const std::string what = "rectangle " + std::to_string(i);
-      internal::check_keys(path, item, {"box", "material"}, what);
-      if (const Json_value* mat = item.find("material")) {
-        if (mat->type != T::string) throw Input_error(path, mat->line, what + ": 'material' must be a string");
-        const auto it = by_name.find(mat->text);
-        if (it == by_name.end()) throw Input_error(path, mat->line, what + ": unknown material " + excerpt(mat->text));
-        m = it->second;
-      }
+  s.material_of.assign(count, 0);
+  for (const auto& [i, item] : objects) {  // the rectangles given as objects: their other members
+    const std::string what = "rectangle " + std::to_string(i);
+    internal::check_keys(path, item, {"material"}, what);
+    if (const Json_value* mat = item.find("material")) {
+      if (mat->type != T::string) throw Input_error(path, mat->line, what + ": 'material' must be a string");
+      const auto it = by_name.find(mat->text);
+      if (it == by_name.end()) throw Input_error(path, mat->line, what + ": unknown material " + excerpt(mat->text));
+      s.material_of[i] = it->second;
     }
-    s.material_of.push_back(m);
   }
   if (const Json_value* ems = root.find("emitters")) {
     if (ems->type != T::array) throw Input_error(path, ems->line, "'emitters' must be an array");
@@ -148,6 +143,21 @@ Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading r
     const long long d = internal::json_integer(path, *md, "'max_depth'", 0, 100000000, "between 0 and 10^8");
     s.max_depth = static_cast<int>(d);
   }
+  return s;
+}
+
+// A scene with materials: a scene JSON, or a rectangles CSV (every rectangle an absorber).
+template <class FT>
+Optical_scene_2<FT> read_optical_scene(const std::string& path, Number_reading reading = Number_reading::nearest_double)
+{
+  if (internal::ends_with(path, ".json")) {
+    const internal::File_bytes file(path);
+    return read_optical_scene_json_text<FT>(path, file.text(), reading);
+  }
+  Optical_scene_2<FT> s;
+  s.geometry = read_scene<FT>(path, reading);
+  s.materials = {{"absorber", Material_type::absorber, FT(1)}};
+  s.material_of.assign(s.geometry.size(), 0);
   return s;
 }
 

@@ -50,13 +50,13 @@ struct Optical_scene_2 {
       if (materials[m].type == t) return true;
     return false;
   }
-  // The emitted rays in order: a fan expands into its rays.
-  std::vector<Query_ray_2<FT>> emitted_rays() const
+  // f(ray) for every emitted ray in order: a fan expands into its rays.
+  template <class F>
+  void for_each_emitted_ray(F f) const
   {
-    std::vector<Query_ray_2<FT>> rays;
     for (const auto& e : emitters) {
       if (e.fan_count == 0) {
-        rays.push_back(e.ray);
+        f(e.ray);
         continue;
       }
       for (std::size_t k = 0; k < e.fan_count; ++k) {
@@ -64,9 +64,15 @@ struct Optical_scene_2 {
         double dx = std::cos(a), dy = std::sin(a);
         if (std::fabs(dx) < 1e-15) dx = 0;  // exact axis directions where the angle is a right angle
         if (std::fabs(dy) < 1e-15) dy = 0;
-        rays.emplace_back(e.ray.ox, e.ray.oy, FT(dx), FT(dy));
+        f(Query_ray_2<FT>(e.ray.ox, e.ray.oy, FT(dx), FT(dy)));
       }
     }
+  }
+  // The emitted rays in order.
+  std::vector<Query_ray_2<FT>> emitted_rays() const
+  {
+    std::vector<Query_ray_2<FT>> rays;
+    for_each_emitted_ray([&](const Query_ray_2<FT>& r) { rays.push_back(r); });
     return rays;
   }
 };

@@ -136,7 +136,7 @@ class Simulator_2 {
   std::vector<Path> simulate(Simulation_statistics* stats = nullptr) const
   {
     std::vector<Path> paths;
-    for (const Ray& r : scene_.emitted_rays()) paths.push_back(trace_path(r, stats));
+    scene_.for_each_emitted_ray([&](const Ray& r) { paths.push_back(trace_path(r, stats)); });
     return paths;
   }
 

@@ -8,6 +8,7 @@
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/io/number_text.h>
+#include <staircast/io/optical_scene_io.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
 
@@ -502,6 +503,116 @@ TEST_CASE("bad rectangle and ray files are rejected with file and line", "[io]")
   require_input_error([] { read_scene<double>("/nonexistent/scene.csv"); }, "/nonexistent/scene.csv", 0, "cannot open");
   Temp_file exact("exact_double.csv", "0,0,1,1\n");
   require_input_error([&] { read_scene<double>(exact.path, Number_reading::exact); }, exact.path, 1, "exact kernel");
+}
+
+// The CSV readers read in blocks and hand out lines across block borders: every block size must read the
+// same data, whatever falls on a border (inside a number, a line end, a "\r\n", the byte-order mark), and
+// name the same line in its errors. Expected: the numbers the text was written from.
+TEST_CASE("the readers read the same data and errors with every block size", "[io]")
+{
+  Random_source rng(17);
+  std::vector<Rectangle_2<double>> rects;
+  std::vector<Query_ray_2<double>> rays;
+  std::string scene_text = "\xEF\xBB\xBFxmin,ymin,xmax,ymax\r\n", ray_text = "ox,oy,dx,dy\n";
+  for (int i = 0; i < 700; ++i) {
+    const double x = rng.uniform() * 100 - 50, y = std::ldexp(rng.uniform(), static_cast<int>(rng.integer(-60, 60)));
+    const Rectangle_2<double> r{x, y, x + rng.uniform(), y + rng.uniform() * 3};
+    rects.push_back(r);
+    const char* end = i % 3 == 0 ? "\r\n" : "\n";
+    scene_text += shortest_decimal(r.xmin) + "," + shortest_decimal(r.ymin) + ", " + shortest_decimal(r.xmax) + " ," +
+                  shortest_decimal(r.ymax) + end;
+    if (i % 50 == 7) scene_text += "# a comment\n\n   \n";
+    const Query_ray_2<double> ray(r.xmin, r.ymax, rng.uniform() - 0.5, -rng.uniform() - 0.1);
+    rays.push_back(ray);
+    ray_text += shortest_decimal(ray.ox) + "," + shortest_decimal(ray.oy) + "," + shortest_decimal(ray.dx) + "," + shortest_decimal(ray.dy) +
+                (i + 1 < 700 ? "\n" : "");  // the last line without '\n'
+  }
+  for (std::size_t block : {std::size_t(1), std::size_t(2), std::size_t(3), std::size_t(7), std::size_t(64), std::size_t(1000),
+                            std::size_t(1) << 22}) {
+    INFO("block " << block);
+    const Scene_2<double> scene = read_scene_csv_text<double>("scene.csv", scene_text, Number_reading::nearest_double, block);
+    REQUIRE(scene.size() == rects.size());
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+      CHECK(scene.rectangle(i).xmin == rects[i].xmin);
+      CHECK(scene.rectangle(i).ymin == rects[i].ymin);
+      CHECK(scene.rectangle(i).xmax == rects[i].xmax);
+      CHECK(scene.rectangle(i).ymax == rects[i].ymax);
+    }
+    Ray_reader<double, internal::Memory_source> reader("rays.csv", ray_text, Number_reading::nearest_double, block);
+    std::vector<Query_ray_2<double>> got;
+    while (reader.read(got, 33) > 0) {
+    }
+    REQUIRE(got.size() == rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      CHECK(got[i].ox == rays[i].ox);
+      CHECK(got[i].dy == rays[i].dy);
+    }
+    // A bad number on line 400 (a CRLF text: the '\r' is not part of the field) and a long line.
+    std::string bad = scene_text;
+    std::size_t at = 0;
+    for (int line = 1; line < 400; ++line) at = bad.find('\n', at) + 1;
+    bad.insert(at, "1,2,3,4x\r\n");
+    require_input_error([&] { read_scene_csv_text<double>("bad.csv", bad, Number_reading::nearest_double, block); }, "bad.csv", 400,
+                        "column ymax: malformed number: '4x'");
+    require_input_error([&] { read_scene_csv_text<double>("long.csv", "0,0,1,1\n" + std::string(9000, '7'), Number_reading::nearest_double, block); },
+                        "long.csv", 2, "line longer than 8192 bytes");
+  }
+  // No final newline, CRLF line ends and a byte-order mark on the only line.
+  const Scene_2<double> one = read_scene_csv_text<double>("one.csv", "\xEF\xBB\xBF" "0,0,1,2\r\n");
+  CHECK(one.rectangle(0).ymax == 2.0);
+  const Scene_2<double> last = read_scene_csv_text<double>("last.csv", "0,0,1,1\n2,2,3,3");
+  CHECK(last.size() == 2);
+}
+
+// The scene JSON straight into the rectangles, without a document node per number: the same scene as the
+// numbers it was written from, and one FILE:LINE error for each kind of bad rectangle list.
+TEST_CASE("the scene JSON reader reads large lists of rectangles and names bad ones", "[io]")
+{
+  Random_source rng(5);
+  std::string text = "{\"box\": [-100, -100, 200, 200],\n \"rectangles\": [\n";
+  std::vector<Rectangle_2<double>> rects;
+  for (int i = 0; i < 5000; ++i) {
+    const double x = rng.uniform() * 100, y = rng.uniform() * 100;
+    rects.push_back({x, y, x + rng.uniform(), y + rng.uniform()});
+    const auto& r = rects.back();
+    const std::string four = shortest_decimal(r.xmin) + ", " + shortest_decimal(r.ymin) + ", " + shortest_decimal(r.xmax) + ", " +
+                             shortest_decimal(r.ymax);
+    text += (i % 7 == 3 ? "  {\"box\": [" + four + "], \"material\": \"mirror\"}" : "  [" + four + "]") + (i + 1 < 5000 ? ",\n" : "\n");
+  }
+  text += " ]}\n";
+  const Scene_2<double> scene = read_scene_json_text<double>("big.json", text);
+  REQUIRE(scene.size() == rects.size());
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    CHECK(scene.rectangle(i).xmin == rects[i].xmin);
+    CHECK(scene.rectangle(i).ymax == rects[i].ymax);
+  }
+  CHECK(scene.box().xmax == 200.0);
+  const auto optical = read_optical_scene_json_text<double>("big.json", text);
+  CHECK(optical.material(3).type == Material_type::mirror);
+  CHECK(optical.material(4).type == Material_type::absorber);
+  struct Case {
+    const char* text;
+    int line;
+    const char* fragment;
+  };
+  const Case cases[] = {
+      {"[1, 2]", 1, "a scene must be a JSON object"},
+      {"{\"rectangles\": 3}", 1, "'rectangles' must be an array"},
+      {"{\"rectangles\": [\n 3]}", 2, "rectangle 0 must be an array of 4 numbers"},
+      {"{\"rectangles\": [[0,0,1,1],\n [0,0,1]]}", 2, "rectangle 1 must be an array of 4 numbers"},
+      {"{\"rectangles\": [[0,0,1,1],\n [0,0,1,1,1]]}", 2, "rectangle 1 must be an array of 4 numbers"},
+      {"{\"rectangles\": [[0,0,\n [1],1]]}", 2, "rectangle 0: element 2 is an array, not a number"},
+      {"{\"rectangles\": [[0,0,1,\n null]]}", 2, "rectangle 0: element 3 is null, not a number"},
+      {"{\"rectangles\": [\n {\"material\": \"m\"}]}", 2, "rectangle 0: missing key 'box'"},
+      {"{\"rectangles\": [\n {\"box\": [0,0,1]}]}", 2, "rectangle 0 must be an array of 4 numbers"},
+      {"{\"rectangles\": [[0,0,1,1]],\n \"rectangles\": [[5,5,6,6]]}", 2, "duplicate key 'rectangles'"},
+      {"{\"box\": [0,0,1,1],\n \"box\": [0,0,2,2], \"rectangles\": [[0,0,1,1]]}", 2, "duplicate key 'box'"},
+      {"{\"rectangles\": [[0,0,1,1e999]]}", 1, "JSON number out of double range"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.text);
+    require_input_error([&] { read_scene_json_text<double>("bad.json", c.text); }, "bad.json", c.line, c.fragment);
+  }
 }
 
 TEST_CASE("exact input reads decimal and fraction literals exactly", "[io]")

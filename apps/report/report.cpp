@@ -10,6 +10,7 @@
 #include "picture.h"
 #include "timing.h"
 #include "../kernel_dispatch.h"
+#include "../progress.h"
 
 #include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Supported_kernels.h>
@@ -102,23 +103,10 @@ double median(std::vector<double> v)
 }
 double mean(const std::vector<double>& v) { return v.empty() ? std::nan("") : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
 
-// Progress on stderr, only when it is a terminal.
-class Progress {
- public:
-  Progress() : on_(isatty(2) != 0) {}
-  void operator()(const std::string& what) const
-  {
-    if (!on_) return;
-    std::cerr << "\r\033[K[" << num(clock_.seconds(), 0) << " s] " << what << std::flush;
-  }
-  ~Progress()
-  {
-    if (on_) std::cerr << "\r\033[K";
-  }
-
- private:
-  bool on_;
-  Stopwatch clock_;
+// Progress on stderr, only when it is a terminal (every step shown: the report's steps are long).
+struct Progress {
+  void operator()(const std::string& what) { line.show(what, true); }
+  Progress_line line;
 };
 
 struct Context {
@@ -992,6 +980,7 @@ int run_report(const Report_args& args)
       << ".\n\nRaw numbers: the CSV files beside this report; figures drawn by gnuplot from them.\n\n"
       << c.md.str();
   if (!out) throw std::runtime_error("report: cannot write " + c.dir + "/report.md");
+  c.progress.line.clear();
   std::cout << "report written to " << c.dir << "/report.md\n";
   return 0;
 }

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A small JSON document tree built by nlohmann-json's SAX parser, for one reason: it keeps what the ordinary
-// nlohmann DOM throws away, the source line of every value (so that errors name the line) and the literal
-// text of every number (so that --exact-input can read 0.1 as 1/10).
+// A small JSON document tree built by nlohmann-json's SAX parser (io/internal/Scene_json.h builds the
+// scene's with it), for one reason: it keeps what the ordinary nlohmann DOM throws away, the source line of
+// every value (so that errors name the line) and the literal text of every number (so that --exact-input
+// can read 0.1 as 1/10).
 #ifndef STAIRCAST_IO_INTERNAL_JSON_DOM_H
 #define STAIRCAST_IO_INTERNAL_JSON_DOM_H
 
@@ -125,7 +126,14 @@ class Json_dom_builder {
     throw Json_syntax_error(*token_line_, message);
   }
 
-  Json_value result() { return std::move(root_); }
+  // Values from now on go into `node` (a container the caller owns), as if it were the innermost one open.
+  void adopt(Json_value* node) { stack_.assign(1, node); }
+  bool number_literal(std::string literal) { return number(std::move(literal)); }
+  bool close()
+  {
+    stack_.pop_back();
+    return true;
+  }
 
  private:
   Json_value make(Json_value::Type t) const
@@ -141,12 +149,9 @@ class Json_dom_builder {
     v.text = std::move(literal);
     return add(std::move(v));
   }
+  // Precondition: a container was adopted and is open.
   bool add(Json_value v)
   {
-    if (stack_.empty()) {
-      root_ = std::move(v);
-      return true;
-    }
     Json_value& top = *stack_.back();
     if (top.type == Json_value::Type::array) {
       top.items.push_back(std::move(v));
@@ -160,34 +165,15 @@ class Json_dom_builder {
   bool open(Json_value::Type t)
   {
     add(make(t));
-    Json_value* slot = nullptr;
-    if (stack_.empty()) slot = &root_;
-    else if (stack_.back()->type == Json_value::Type::array) slot = &stack_.back()->items.back();
-    else slot = &stack_.back()->members.back().second;
+    Json_value* slot =
+        stack_.back()->type == Json_value::Type::array ? &stack_.back()->items.back() : &stack_.back()->members.back().second;
     stack_.push_back(slot);
     return true;
   }
-  bool close()
-  {
-    stack_.pop_back();
-    return true;
-  }
-
   const int* token_line_;
-  Json_value root_;
   std::vector<Json_value*> stack_;
   std::string pending_key_;
 };
-
-// Parses JSON text into a Json_value tree. Throws Json_syntax_error (with a line) on malformed text.
-inline Json_value parse_json_with_lines(const std::string& text)
-{
-  int line = 1, token_line = 1;
-  Json_dom_builder builder(&token_line);
-  Line_counting_iterator first(text.data(), &line, &token_line), last(text.data() + text.size(), &line, &token_line);
-  nlohmann::json::sax_parse(first, last, &builder);
-  return builder.result();
-}
 
 }  // namespace internal
 }  // namespace staircast

@@ -14,6 +14,7 @@
 #define STAIRCAST_KERNEL_INTERNAL_LARGE_ARRAY_H
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <memory>
@@ -135,6 +136,21 @@ class Large_array_allocator {
 
 template <class T>
 using Large_vector = std::vector<T, Large_array_allocator<T>>;
+
+// Advises the whole 2 MiB pages inside [p, p + bytes) of memory obtained elsewhere (a std::vector's
+// storage) as huge pages, before they are first touched. Only advice; nothing where it does not apply.
+inline void advise_huge_pages(void* p, std::size_t bytes)
+{
+#if defined(STAIRCAST_HUGE_PAGES)
+  constexpr std::uintptr_t huge_page = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge_page - 1) / huge_page * huge_page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / huge_page * huge_page;
+  if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 // Asks for the cache line at p ahead of its use, where the address is known several steps early (a list
 // of vertex ids to be visited) and a dependent load would otherwise wait for memory at each step.

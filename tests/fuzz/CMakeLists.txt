@@ -1,5 +1,6 @@
-# The differential fuzz target: replayed on the kept corpus by every build (fuzz.corpus_replay), and, with
-# STAIRCAST_BUILD_FUZZERS=ON and clang, built as a libFuzzer binary (fuzz_tr1) for fuzzing.
+# The fuzz targets, each replayed on its kept corpus by every build (fuzz.*_replay) and, with
+# STAIRCAST_BUILD_FUZZERS=ON and clang, built as a libFuzzer binary for fuzzing: fuzz_tr1 (the tracers
+# against the exact oracle) and fuzz_readers (the file readers on arbitrary bytes).
 file(GLOB corpus CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*")
 add_executable(fuzz_tr1_replay fuzz_tr1.cpp regression_main.cpp)
 target_link_libraries(fuzz_tr1_replay PRIVATE staircast::staircast Threads::Threads)
@@ -14,6 +15,11 @@ add_test(NAME fuzz.decoding COMMAND fuzz_tr1_replay --print ${CMAKE_CURRENT_SOUR
 set_tests_properties(fuzz.decoding PROPERTIES PASS_REGULAR_EXPRESSION
   "rect 0x0p\\+0 -0x1p\\+1 0x1.1eb2d66005835p\\+998 0x0p\\+0\n  ray -0x1p\\+1 0x0p\\+0 0x0.000000000001p-1022 0x0p\\+0")
 
+file(GLOB readers_corpus CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/readers_corpus/*")
+add_executable(fuzz_readers_replay fuzz_readers.cpp regression_main.cpp)
+target_link_libraries(fuzz_readers_replay PRIVATE staircast::io)
+add_test(NAME fuzz.readers_replay COMMAND fuzz_readers_replay ${readers_corpus})
+
 if(STAIRCAST_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "STAIRCAST_BUILD_FUZZERS needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
@@ -24,4 +30,10 @@ if(STAIRCAST_BUILD_FUZZERS)
   target_compile_definitions(fuzz_tr1 PRIVATE STAIRCAST_LIBFUZZER)
   target_link_options(fuzz_tr1 PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_tr1 PRIVATE staircast::staircast Threads::Threads)
+  add_executable(fuzz_readers fuzz_readers.cpp)
+  target_compile_options(fuzz_readers PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+                                              -D_GLIBCXX_ASSERTIONS -g -O1)
+  target_compile_definitions(fuzz_readers PRIVATE STAIRCAST_LIBFUZZER)
+  target_link_options(fuzz_readers PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_readers PRIVATE staircast::io)
 endif()
