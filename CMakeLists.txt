@@ -37,14 +37,16 @@ endif()
 #   simulate/   materials, emitters, lights, the simulator
 #   io/         scene, ray and optical-scene files; FILE:LINE errors (the only layer that needs nlohmann-json)
 #   validate/   generators, the Arrangement_2 cross-check, the robustness cases
+#   facade/     Ray_shooting_2, the interface in CGAL's types (included as <staircast/Ray_shooting_2.h>)
 # They are included as <staircast/FOLDER/...>, in the build tree through a directory of links, after
 # installation from include/.
-set(STAIRCAST_HEADER_DIRS kernel partition trace simulate io validate)
+set(STAIRCAST_HEADER_DIRS kernel partition trace simulate io validate facade)
 set(staircast_build_include "${CMAKE_CURRENT_BINARY_DIR}/include")
 file(MAKE_DIRECTORY "${staircast_build_include}/staircast")
 foreach(dir IN LISTS STAIRCAST_HEADER_DIRS)
   file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/${dir}" "${staircast_build_include}/staircast/${dir}" SYMBOLIC)
 endforeach()
+file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/facade/Ray_shooting_2.h" "${staircast_build_include}/staircast/Ray_shooting_2.h" SYMBOLIC)
 
 # staircast::staircast: kernel, partition, trace, validate (CGAL alone).
 add_library(staircast INTERFACE)
@@ -103,6 +105,7 @@ include(CMakePackageConfigHelpers)
 foreach(dir IN LISTS STAIRCAST_HEADER_DIRS)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/staircast/${dir} FILES_MATCHING PATTERN "*.h")
 endforeach()
+install(FILES facade/Ray_shooting_2.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/staircast)
 install(TARGETS staircast staircast_simulate staircast_io EXPORT staircastTargets)
 install(EXPORT staircastTargets NAMESPACE staircast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/staircast)
 configure_package_config_file(cmake/staircastConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/staircastConfig.cmake"

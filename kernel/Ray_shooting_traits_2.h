@@ -5,8 +5,8 @@
 //   Side_of_ray_2            sign(dx*(vy-oy) - dy*(vx-ox)), exact for every exact-predicates kernel
 //   Compare_ray_parameter_2  compare (c - o)/d with a given parameter, exactly
 //   Construct_hit_2          t and the point on a line x = c or y = c (the one construction)
-// Decisions never use constructed values: the ray is kept as its four input numbers, never as a CGAL Ray_2
-// (Epick's Ray_2(point, vector) would store a rounded second point).
+// Decisions never use constructed values: the ray is kept as its input numbers (Query_ray_2), a direction
+// through two double points as its rounded difference and the rounding error, never rounded.
 #ifndef STAIRCAST_KERNEL_RAY_SHOOTING_TRAITS_2_H
 #define STAIRCAST_KERNEL_RAY_SHOOTING_TRAITS_2_H
 
@@ -75,13 +75,13 @@ CGAL::Sign lazy_side_sign(const FT& dx, const FT& dy, const FT& ox, const FT& oy
                     CGAL::exact(dy) * (CGAL::exact(vx) - CGAL::exact(ox)));
 }
 
-// sign(a - b - t*d) exactly for doubles: interval filter, then exact.
-inline CGAL::Sign filtered_sign_of_difference(double a, double b, double t, double d)
+// sign(a - b - t*(d + d_lo)) exactly for doubles: interval filter, then exact.
+inline CGAL::Sign filtered_sign_of_difference(double a, double b, double t, double d, double d_lo = 0)
 {
   {
     CGAL::Protect_FPU_rounding<true> protection;
     using I = CGAL::Interval_nt<false>;
-    const I v = (I(a) - I(b)) - I(t) * I(d);
+    const I v = (I(a) - I(b)) - I(t) * (I(d) + I(d_lo));
     if (v.inf() > 0) return CGAL::POSITIVE;
     if (v.sup() < 0) return CGAL::NEGATIVE;
     if (v.inf() == 0 && v.sup() == 0) return CGAL::ZERO;
@@ -91,7 +91,7 @@ inline CGAL::Sign filtered_sign_of_difference(double a, double b, double t, doub
 #else
   using Exact = CGAL::Exact_rational;
 #endif
-  return CGAL::sign((Exact(a) - Exact(b)) - Exact(t) * Exact(d));
+  return CGAL::sign((Exact(a) - Exact(b)) - Exact(t) * (Exact(d) + Exact(d_lo)));
 }
 
 }  // namespace internal
@@ -119,8 +119,10 @@ class Ray_shooting_traits_2 : public K {
   struct Side_of_ray_2 {
     CGAL::Sign operator()(const Ray& r, const FT& vx, const FT& vy) const
     {
-      if constexpr (side_evaluation == Side_evaluation::filtered_double)
+      if constexpr (side_evaluation == Side_evaluation::filtered_double) {
+        if (r.has_residual()) return internal::residual_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy, r.dx_lo, r.dy_lo);
         return internal::filtered_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy);
+      }
       else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
         return internal::lazy_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy);
       else
@@ -135,6 +137,7 @@ class Ray_shooting_traits_2 : public K {
     const Ray* ray = nullptr;
     bool doubles = false;  // the ray's numbers are exactly these doubles (always for FT = double)
     double dx = 0, dy = 0, ox = 0, oy = 0;
+    double dx_lo = 0, dy_lo = 0;  // the direction's residual (Query_ray_2::through)
     double static_bound = -1;  // >= 0: every point tested lies in a box, and this bounds the filter's error
   };
   Prepared_ray prepare_ray(const Ray& r) const
@@ -150,6 +153,8 @@ class Ray_shooting_traits_2 : public K {
       p.dy = r.dy;
       p.ox = r.ox;
       p.oy = r.oy;
+      p.dx_lo = r.dx_lo;
+      p.dy_lo = r.dy_lo;
     }
     return p;
   }
@@ -163,7 +168,7 @@ class Ray_shooting_traits_2 : public K {
       double b[4];
       if (p.doubles && internal::is_exact_double(xmin, b[0]) && internal::is_exact_double(xmax, b[1]) &&
           internal::is_exact_double(ymin, b[2]) && internal::is_exact_double(ymax, b[3]))
-        p.static_bound = internal::static_side_bound(p.dx, p.dy, p.ox, p.oy, b[0], b[1], b[2], b[3]);
+        p.static_bound = internal::static_side_bound(p.dx, p.dy, p.ox, p.oy, b[0], b[1], b[2], b[3], p.dx_lo, p.dy_lo);
     }
     return p;
   }
@@ -171,7 +176,8 @@ class Ray_shooting_traits_2 : public K {
     CGAL::Sign operator()(const Prepared_ray& p, const FT& vx, const FT& vy) const
     {
       if constexpr (side_evaluation == Side_evaluation::filtered_double) {
-        if (p.static_bound >= 0) return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, vx, vy);
+        if (p.static_bound >= 0)
+          return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, vx, vy, p.dx_lo, p.dy_lo);
       }
       if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
         double x, y;
@@ -235,13 +241,15 @@ class Ray_shooting_traits_2 : public K {
   Count_negative_sides_2 count_negative_sides_2_object() const { return Count_negative_sides_2(); }
 
   // Compare_ray_parameter_2: compares the parameter t = (c - o)/d at which a ray coordinate o + t*d reaches
-  // c with the given t_max. Precondition: d != 0. Exact for exact-predicates kernels.
+  // c with the given t_max; d_lo is the component's residual (Query_ray_2::dx_lo, dy_lo), read when FT is
+  // double. Precondition: d != 0. Exact for exact-predicates kernels.
   struct Compare_ray_parameter_2 {
-    CGAL::Comparison_result operator()(const FT& c, const FT& o, const FT& d, const FT& t_max) const
+    CGAL::Comparison_result operator()(const FT& c, const FT& o, const FT& d, const FT& t_max) const { return (*this)(c, o, d, 0.0, t_max); }
+    CGAL::Comparison_result operator()(const FT& c, const FT& o, const FT& d, double d_lo, const FT& t_max) const
     {
       CGAL::Sign s;
       if constexpr (side_evaluation == Side_evaluation::filtered_double)
-        s = internal::filtered_sign_of_difference(c, o, t_max, d);
+        s = internal::filtered_sign_of_difference(c, o, t_max, d, d_lo);
       else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
         s = CGAL::sign((CGAL::exact(c) - CGAL::exact(o)) - CGAL::exact(t_max) * CGAL::exact(d));
       else
@@ -259,10 +267,10 @@ class Ray_shooting_traits_2 : public K {
     void operator()(const Ray& r, bool vertical, const FT& c, FT& t, FT& x, FT& y) const
     {
       if (vertical) {
-        construct(c, r.ox, r.dx, r.oy, r.dy, t, y);
+        construct(c, r.ox, r.dx, r.dx_lo, r.oy, r.dy, r.dy_lo, t, y);
         x = c;
       } else {
-        construct(c, r.oy, r.dy, r.ox, r.dx, t, x);
+        construct(c, r.oy, r.dy, r.dy_lo, r.ox, r.dx, r.dx_lo, t, x);
         y = c;
       }
     }
@@ -271,20 +279,25 @@ class Ray_shooting_traits_2 : public K {
     // t = (c - o) / d across the line and the other coordinate o_along + t * d_along. A zero component
     // keeps its coordinate exactly (inf * 0 is NaN). In double, a difference that overflowed or a t out of
     // the normal range (overflowed, or subnormal: no precision left for t * d_along) are formed again in
-    // long double, whose exponent range holds every such quotient of doubles.
-    static void construct(const FT& c, const FT& o, const FT& d, const FT& o_along, const FT& d_along, FT& t, FT& along)
+    // long double, whose exponent range holds every such quotient of doubles; so is a direction with a
+    // residual (d + d_lo is not a double).
+    static void construct(const FT& c, const FT& o, const FT& d, double d_lo, const FT& o_along, const FT& d_along,
+                          double d_along_lo, FT& t, FT& along)
     {
       t = (c - o) / d;
       if constexpr (std::is_same<FT, double>::value) {
         const FT magnitude = std::fabs(t);
         const bool in_normal_range = magnitude >= std::numeric_limits<FT>::min() && magnitude <= std::numeric_limits<FT>::max();
-        if (!in_normal_range && c != o) {
+        if ((!in_normal_range || d_lo != 0 || d_along_lo != 0) && c != o) {
           using Wide = long double;
-          const Wide wide_t = (Wide(c) - Wide(o)) / Wide(d);
+          const Wide wide_t = (Wide(c) - Wide(o)) / (Wide(d) + Wide(d_lo));
           t = static_cast<FT>(wide_t);
-          along = d_along == 0 ? o_along : static_cast<FT>(Wide(o_along) + wide_t * Wide(d_along));
+          along = d_along == 0 ? o_along : static_cast<FT>(Wide(o_along) + wide_t * (Wide(d_along) + Wide(d_along_lo)));
           return;
         }
+      } else {
+        (void)d_lo;
+        (void)d_along_lo;
       }
       along = CGAL::is_zero(d_along) ? o_along : FT(o_along + t * d_along);
     }

@@ -3,13 +3,13 @@
 find_package(Catch2 2 REQUIRED)
 
 add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp test_partition.cpp test_tr1.cpp test_robustness.cpp
-                               test_peers.cpp test_simulate.cpp test_sqrt_kernel.cpp ${PROJECT_SOURCE_DIR}/apps/report/judge.cpp)
+                               test_peers.cpp test_simulate.cpp test_sqrt_kernel.cpp test_facade.cpp ${PROJECT_SOURCE_DIR}/apps/report/judge.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(staircast_tests PRIVATE staircast::staircast staircast::simulate staircast::io Catch2::Catch2 Threads::Threads)
 target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
 
-foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf tr1 peers simulate simulate_sqrt)
+foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf tr1 peers simulate simulate_sqrt facade)
   add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]" -w NoTests)
 endforeach()
 

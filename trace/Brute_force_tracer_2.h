@@ -27,7 +27,11 @@ class Brute_force_tracer_2 {
   static constexpr const char* name() { return "tr2"; }
 
   // Precondition: !ray.has_zero_direction().
-  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
+  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
+
+  // The first hit among the rectangles i for which skip(i) is false (skip: a callable bool(std::size_t)).
+  template <class Skip>
+  Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
   {
     const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
     const internal::Entry<FT> exit = q.box_exit(scene_.box());
@@ -35,6 +39,7 @@ class Brute_force_tracer_2 {
     internal::Entry<FT> best;
     const auto& rects = scene_.rectangles();
     for (std::size_t i = 0; i < rects.size(); ++i) {
+      if (skip(i)) continue;
       if (q.origin_in(rects[i])) {
         if (mode == Origin_mode::closed) return q.make_inside(i);  // t = 0 and the least such index
         continue;

@@ -10,6 +10,8 @@
 
 #include <CGAL/enum.h>
 
+#include <cstddef>
+
 #include <type_traits>
 #include <utility>
 
@@ -34,12 +36,18 @@ struct is_ray_shooting_traits<
                    decltype(std::declval<const T&>().compare_ray_parameter_2_object()),
                    decltype(std::declval<const T&>().construct_hit_2_object())>> : std::true_type {};
 
+// The skip functor of a query that skips nothing: skip(i) names rectangle i as one to ignore.
+struct No_skip {
+  constexpr bool operator()(std::size_t) const { return false; }
+};
+
 // Is the entry e reached at a parameter t <= t_max?
 template <class Query, class Compare_t, class Entry, class FT>
 bool entry_not_after(const Query& q, const Compare_t& compare_t, const Entry& e, const FT& t_max)
 {
   const auto& r = q.ray();
-  const CGAL::Comparison_result c = e.vertical ? compare_t(*e.coordinate, r.ox, r.dx, t_max) : compare_t(*e.coordinate, r.oy, r.dy, t_max);
+  const CGAL::Comparison_result c =
+      e.vertical ? compare_t(*e.coordinate, r.ox, r.dx, r.dx_lo, t_max) : compare_t(*e.coordinate, r.oy, r.dy, r.dy_lo, t_max);
   return c != CGAL::LARGER;
 }
 

@@ -47,24 +47,28 @@ class Sorted_list_tracer_2 {
   const Scene& scene() const { return scene_; }
   static constexpr const char* name() { return "tr3"; }
 
-  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
+  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
+
+  // The first hit among the rectangles i for which skip(i) is false (skip: a callable bool(std::size_t)).
+  template <class Skip>
+  Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
   {
     const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
     const internal::Entry<FT> exit = q.box_exit(scene_.box());
     if (!exit.valid()) return Hit::make_miss();
     if (mode == Origin_mode::closed) {
-      const std::size_t stabbed = least_rectangle_containing_origin(ray);
+      const std::size_t stabbed = least_rectangle_containing_origin(ray, skip);
       if (stabbed != Hit::no_rectangle) return q.make_inside(stabbed);
     }
-    const internal::Entry<FT> best = first_entry(q, exit);
+    const internal::Entry<FT> best = first_entry(q, exit, skip);
     return q.make_hit(best.valid() ? best : exit);
   }
 
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
   {
-    if (mode == Origin_mode::closed && least_rectangle_containing_origin(ray) != Hit::no_rectangle) return true;
+    if (mode == Origin_mode::closed && least_rectangle_containing_origin(ray, internal::No_skip()) != Hit::no_rectangle) return true;
     const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
-    const internal::Entry<FT> best = first_entry(q, internal::Entry<FT>());
+    const internal::Entry<FT> best = first_entry(q, internal::Entry<FT>(), internal::No_skip());
     return best.valid() && best.index != Hit::no_rectangle &&
            internal::entry_not_after(q, traits_.compare_ray_parameter_2_object(), best, t_max);
   }
@@ -97,7 +101,8 @@ class Sorted_list_tracer_2 {
   // The least (t, index) entry among rectangles that do not contain the origin, starting from `bound` (the
   // box exit, or nothing). Only rectangles whose near x side is strictly ahead of the origin can be entered
   // through it, and likewise for y, so neither scan ever sees a rectangle that contains the origin.
-  internal::Entry<FT> first_entry(const internal::Canonical_query_2<Traits>& q, internal::Entry<FT> best) const
+  template <class Skip>
+  internal::Entry<FT> first_entry(const internal::Canonical_query_2<Traits>& q, internal::Entry<FT> best, const Skip& skip) const
   {
     const auto& rects = scene_.rectangles();
     const Quadrant_2 quad = q.quadrant();
@@ -110,6 +115,7 @@ class Sorted_list_tracer_2 {
       for (; it != list.end(); ++it) {
         const FT& near_x = Sides::near_x(rects[*it], quad);
         if (best.valid() && !q.vertical_line_not_after(near_x, best)) break;  // early exit: t only grows
+        if (skip(*it)) continue;
         const internal::Entry<FT> e = q.entry(rects[*it], *it);
         if (q.before(e, best)) best = e;
       }
@@ -122,6 +128,7 @@ class Sorted_list_tracer_2 {
       for (; it != list.end(); ++it) {
         const FT& near_y = Sides::near_y(rects[*it], quad);
         if (best.valid() && !q.horizontal_line_not_after(near_y, best)) break;
+        if (skip(*it)) continue;
         const internal::Entry<FT> e = q.entry(rects[*it], *it);
         if (q.before(e, best)) best = e;
       }
@@ -129,10 +136,13 @@ class Sorted_list_tracer_2 {
     return best;
   }
 
-  std::size_t least_rectangle_containing_origin(const Ray& ray) const
+  template <class Skip>
+  std::size_t least_rectangle_containing_origin(const Ray& ray, const Skip& skip) const
   {
     std::size_t least = Hit::no_rectangle;
-    for_each_containing(ray.ox, ray.oy, [&](std::size_t i) { least = std::min(least, i); });
+    for_each_containing(ray.ox, ray.oy, [&](std::size_t i) {
+      if (!skip(i)) least = std::min(least, i);
+    });
     return least;
   }
 

@@ -28,6 +28,7 @@
 #include <optional>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace staircast {
@@ -89,6 +90,27 @@ class Staircase_tracer_2 {
     return q.make_hit(e.valid() ? e : exit);
   }
 
+  // The first hit among the rectangles i for which skip(i) is false (skip: a callable bool(std::size_t));
+  // a skipped rectangle is as if it were absent. The same walk as first_hit, through the walls of skipped
+  // rectangles.
+  template <class Skip>
+  Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
+  {
+    const Query q = s_->context().query(ray, Quadrant_2::of(ray));
+    const internal::Entry<FT> exit = q.box_exit(scene().box());
+    if (!exit.valid()) return Hit::make_miss();
+    if (mode == Origin_mode::closed) {
+      std::size_t stabbed = Hit::no_rectangle;
+      s_->stabbing().for_each_containing(scene(), ray.ox, ray.oy, [&](std::size_t i) {
+        if (stabbed == Hit::no_rectangle && !skip(i)) stabbed = i;
+      });
+      if (stabbed != Hit::no_rectangle) return q.make_inside(stabbed);
+    }
+    const Structure& st = s_->structure(q.quadrant());
+    const internal::Entry<FT> e = trace(q, st, st.scheme, mode, skip);
+    return q.make_hit(e.valid() ? e : exit);
+  }
+
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
   {
     const Hit h = first_hit(ray, mode);
@@ -119,7 +141,7 @@ class Staircase_tracer_2 {
         const std::size_t end = std::min(rays.size(), begin + chunk);
         if (interleaved) trace_lanes(rays, begin, end, mode, out);
         else
-          for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode, scheme);
+          for (std::size_t i = begin; i < end; ++i) out[i] = first_hit_with_scheme(rays[i], mode, scheme);
       }
     };
     std::vector<std::thread> pool;
@@ -170,7 +192,7 @@ class Staircase_tracer_2 {
   using Query = internal::Canonical_query_2<Traits>;
   using Walk = internal::Region_walk<Traits>;
 
-  Hit first_hit(const Ray& ray, Origin_mode mode, const internal::Memory_scheme& scheme) const
+  Hit first_hit_with_scheme(const Ray& ray, Origin_mode mode, const internal::Memory_scheme& scheme) const
   {
     const Query q = s_->context().query(ray, Quadrant_2::of(ray));
     const internal::Entry<FT> exit = q.box_exit(scene().box());
@@ -201,29 +223,36 @@ class Staircase_tracer_2 {
   }
 
   // From the origin's region to the wall entry that ends the ray; an invalid entry when the ray reaches the
-  // box boundary. The scheme chooses how the walk asks for memory; every one takes the same steps.
-  internal::Entry<FT> trace(const Query& q, const Structure& st, const internal::Memory_scheme& scheme, Origin_mode mode) const
+  // box boundary. The scheme chooses how the walk asks for memory; every one takes the same steps. Walls of
+  // skipped rectangles are passed (walks in pieces skip nothing: with a skip the walk is one piece).
+  template <class Skip = internal::No_skip>
+  internal::Entry<FT> trace(const Query& q, const Structure& st, const internal::Memory_scheme& scheme, Origin_mode mode,
+                            const Skip& skip = Skip()) const
   {
-    if constexpr (Point_location::has_anchor_grid) {
+    if constexpr (Point_location::has_anchor_grid && std::is_same<Skip, internal::No_skip>::value) {
       if (scheme.in_pieces && q.origin_in(scene().box()))
         return internal::Walk_in_pieces<Traits>::trace(q, st, st.location, s_->context(), mode, s_->tuning().piece_lines);
     }
     typename Walk::State w = Walk::begin(start(q, st, nullptr));
     const Partition& p = st.partition;
-    if (!scheme.ask_ahead) return Walk::template to_end<false>(q, st, scene(), mode, nullptr, w, [](const typename Walk::State&) {});
+    const auto nothing = [](const typename Walk::State&) {};
+    if (!scheme.ask_ahead) return Walk::template to_end<false>(q, st, scene(), mode, nullptr, w, nothing, skip);
     // Out of the caches: the next search's first probe is asked for by this one's probes, its later probes
     // as soon as its range is known.
     const auto ask_for_search = [&](const typename Walk::State& s) { internal::prefetch_search(p, s.first, s.last); };
     if constexpr (Point_location::has_anchor_grid) {
       if (scheme.look_ahead) {
         internal::Line_lookahead<Traits> ahead(q, st.location.grid());
-        return Walk::template to_end<true>(q, st, scene(), mode, nullptr, w, [&](const typename Walk::State& s) {
-          ask_for_search(s);
-          ahead.advance(p, s.crossed);
-        });
+        return Walk::template to_end<true>(
+            q, st, scene(), mode, nullptr, w,
+            [&](const typename Walk::State& s) {
+              ask_for_search(s);
+              ahead.advance(p, s.crossed);
+            },
+            skip);
       }
     }
-    return Walk::template to_end<true>(q, st, scene(), mode, nullptr, w, ask_for_search);
+    return Walk::template to_end<true>(q, st, scene(), mode, nullptr, w, ask_for_search, skip);
   }
 
   // The scheme of a batch's walks: from the sizes of the quadrant structures its rays use together (rays in

@@ -6,6 +6,7 @@
 #ifndef STAIRCAST_KERNEL_INTERNAL_FILTERED_SIDE_H
 #define STAIRCAST_KERNEL_INTERNAL_FILTERED_SIDE_H
 
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/number_utils.h>
@@ -70,7 +71,8 @@ inline CGAL::Sign filtered_side_sign(double dx, double dy, double ox, double oy,
 // |left| + |right| <= (|dx| Y + |dy| X)(1 + 3 eps) + 2 eta (eta: the absolute error of an underflowing
 // product), which (1 + 8 eps) on the rounded sum covers; the semi-static filter's error bound applied to
 // that, plus 4 eta for underflow in the three roundings of the determinant, bounds the error of det.
-inline double static_side_bound(double dx, double dy, double ox, double oy, double xmin, double xmax, double ymin, double ymax)
+inline double static_side_bound(double dx, double dy, double ox, double oy, double xmin, double xmax, double ymin, double ymax,
+                                double dx_lo = 0, double dy_lo = 0)
 {
   constexpr double eps = std::numeric_limits<double>::epsilon() / 2;
   constexpr double bound_factor = (3.0 + 16.0 * eps) * eps;
@@ -79,24 +81,52 @@ inline double static_side_bound(double dx, double dy, double ox, double oy, doub
   const double y = std::max(std::fabs(ymax - oy), std::fabs(ymin - oy));
   const double sum = (std::fabs(dx) * y + std::fabs(dy) * x) * (1.0 + 8.0 * eps);
   if (!(sum <= 1e280)) return -1.0;  // overflow possible, or NaN
-  return bound_factor * sum * (1.0 + 4.0 * eps) + 8.0 * eta;
+  // A direction residual adds dx_lo (vy - oy) - dy_lo (vx - ox) to the determinant of the rounded
+  // direction, which the same argument bounds by (|dx_lo| Y + |dy_lo| X) with rounding margins.
+  const double residual = (std::fabs(dx_lo) * y + std::fabs(dy_lo) * x) * (1.0 + 8.0 * eps) * (1.0 + 4.0 * eps);
+  const double base = bound_factor * sum * (1.0 + 4.0 * eps) + 8.0 * eta;
+  return dx_lo == 0 && dy_lo == 0 ? base : base + residual + 8.0 * eta;
+}
+
+// The side sign for a direction given exactly as (dx + dx_lo, dy + dy_lo) (Query_ray_2::through): an
+// interval filter on the whole expression, then the exact sign.
+inline CGAL::Sign residual_side_sign(double dx, double dy, double ox, double oy, double vx, double vy, double dx_lo, double dy_lo)
+{
+  {
+    CGAL::Protect_FPU_rounding<true> protection;
+    using I = CGAL::Interval_nt<false>;
+    const I det = (I(dx) + I(dx_lo)) * (I(vy) - I(oy)) - (I(dy) + I(dy_lo)) * (I(vx) - I(ox));
+    if (det.inf() > 0) return CGAL::POSITIVE;
+    if (det.sup() < 0) return CGAL::NEGATIVE;
+  }
+#ifdef CGAL_HAS_MPZF
+  using Exact = CGAL::Mpzf;
+#else
+  using Exact = CGAL::Exact_rational;
+#endif
+  const Exact det = (Exact(dx) + Exact(dx_lo)) * (Exact(vy) - Exact(oy)) - (Exact(dy) + Exact(dy_lo)) * (Exact(vx) - Exact(ox));
+  return CGAL::sign(det);
 }
 
 // The semi-static filter and its exact fallback, out of line: where the static filter decides (almost
 // always), its callers stay small enough for the compiler to inline them into the tracers' searches.
-[[gnu::noinline]] inline CGAL::Sign filtered_side_sign_cold(double dx, double dy, double ox, double oy, double vx, double vy)
+[[gnu::noinline]] inline CGAL::Sign filtered_side_sign_cold(double dx, double dy, double ox, double oy, double vx, double vy,
+                                                             double dx_lo, double dy_lo)
 {
+  if (dx_lo != 0 || dy_lo != 0) return residual_side_sign(dx, dy, ox, oy, vx, vy, dx_lo, dy_lo);
   return filtered_side_sign(dx, dy, ox, oy, vx, vy);
 }
 
-// The side sign of a point of the box given to static_side_bound (bound >= 0).
-inline CGAL::Sign static_filtered_side_sign(double bound, double dx, double dy, double ox, double oy, double vx, double vy)
+// The side sign of a point of the box given to static_side_bound (bound >= 0), for the direction
+// (dx + dx_lo, dy + dy_lo).
+inline CGAL::Sign static_filtered_side_sign(double bound, double dx, double dy, double ox, double oy, double vx, double vy,
+                                            double dx_lo = 0, double dy_lo = 0)
 {
   const double det = dx * (vy - oy) - dy * (vx - ox);
   // One predictable branch (the filter almost always succeeds), then the sign without a branch: the sign
   // itself follows no pattern (binary searches), and the caller already branches on it once.
   if (std::fabs(det) > bound) return static_cast<CGAL::Sign>((det > 0) - (det < 0));
-  return filtered_side_sign_cold(dx, dy, ox, oy, vx, vy);
+  return filtered_side_sign_cold(dx, dy, ox, oy, vx, vy, dx_lo, dy_lo);
 }
 
 }  // namespace internal

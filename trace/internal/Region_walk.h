@@ -10,6 +10,7 @@
 
 #include <staircast/kernel/Ray_hit_2.h>
 #include <staircast/kernel/Scene_2.h>
+#include <staircast/trace/Ray_tracer_concept.h>
 #include <staircast/trace/Staircase_tracer_options.h>
 #include <staircast/trace/internal/Chain_search.h>
 
@@ -67,10 +68,12 @@ struct Region_walk {
   static State begin(const Walk_start<Index>& s) { return State{s.region, s.first, s.last, s.past_origin, 0, 0}; }
 
   // The first half of a step: the crossed edge of the region's chain and the wall test. True when the walk
-  // has ended, with the wall entered in `e` (invalid: the ray leaves the box).
-  template <bool ask_ahead = false>
+  // has ended, with the wall entered in `e` (invalid: the ray leaves the box). A wall whose owner `skip`
+  // names (skip(owner) true) is crossed like an edge that is no wall: the partition covers the inside of
+  // every rectangle, so the walk goes on through it.
+  template <bool ask_ahead = false, class Skip = No_skip>
   static bool cross(const Query& q, const Searched_partition<FT>& sp, const Scene_2<FT>& scene, Origin_mode mode, Trace_statistics* stats,
-                    State& w, Entry<FT>& e)
+                    State& w, Entry<FT>& e, const Skip& skip = Skip())
   {
     const Partition& p = sp.partition;
     if (w.steps++ >= p.region_count() + 2) {  // a ray visits each region at most once; only an inconsistent (rounded) predicate gets here
@@ -89,7 +92,8 @@ struct Region_walk {
       return true;
     }
     if (w.past_origin && Search::is_wall_crossing(q, p, pos) &&
-        !(mode == Origin_mode::exclude_origin && q.origin_in(scene.rectangle(static_cast<std::size_t>(owner))))) {
+        !(mode == Origin_mode::exclude_origin && q.origin_in(scene.rectangle(static_cast<std::size_t>(owner)))) &&
+        !skip(static_cast<std::size_t>(owner))) {
       e = wall_entry(q, p, scene, pos, owner);
       return true;
     }
@@ -102,12 +106,12 @@ struct Region_walk {
     Search::enter_below(q, sp, w.crossed, w.region, w.first, w.last);
   }
   // A whole walk, step after step; after_enter(w) runs after each region entered (a scheme's requests).
-  template <bool ask_ahead, class After_enter>
+  template <bool ask_ahead, class After_enter, class Skip = No_skip>
   static Entry<FT> to_end(const Query& q, const Searched_partition<FT>& sp, const Scene_2<FT>& scene, Origin_mode mode,
-                          Trace_statistics* stats, State& w, After_enter after_enter)
+                          Trace_statistics* stats, State& w, After_enter after_enter, const Skip& skip = Skip())
   {
     Entry<FT> e;
-    while (!cross<ask_ahead>(q, sp, scene, mode, stats, w, e)) {
+    while (!cross<ask_ahead>(q, sp, scene, mode, stats, w, e, skip)) {
       enter(q, sp, w);
       after_enter(w);
     }

@@ -1,0 +1,251 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Ray_shooting_2<K, Id, Tracer>: first-hit ray and segment shooting among axis-parallel rectangles, in CGAL's
+// idiom (docs/manual.md). CGAL objects in and out: a range of K::Iso_rectangle_2 or CGAL::Bbox_2 (directly
+// or through property maps), K::Ray_2 and K::Segment_2 queries, K::Point_2 and the tool's own ids back.
+#ifndef STAIRCAST_RAY_SHOOTING_2_H
+#define STAIRCAST_RAY_SHOOTING_2_H
+
+#include <staircast/facade/internal/Ray_shooting_queries.h>
+#include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cstddef>
+#include <iterator>
+#include <optional>
+#include <thread>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace staircast {
+
+/// \brief First-hit queries among closed axis-parallel rectangles.
+///
+/// \tparam K a CGAL 2D kernel: `Epick` and `Epeck` and `Simple_cartesian<Exact_rational>` decide exactly;
+///         `Simple_cartesian<double>` rounds (docs/contract.md).
+/// \tparam Id what a query names a rectangle by: positions 0 .. n-1 by default, else what `id_map` gives.
+/// \tparam Tracer the method, a model of RayTracer_2 over `Ray_shooting_traits_2<K>`: the staircase tracer
+///         (TR1) by default; `Brute_force_tracer_2` (TR2) and `Sorted_list_tracer_2` (TR3) plug in the same way.
+///
+/// The first intersection of a ray is the least parameter at which it meets a rectangle, ties going to the
+/// rectangle of least position in the range; an origin on or inside a rectangle meets it at the origin.
+/// Every decision is exact under an exact-predicates kernel, made on the points the kernel stores.
+template <class K, class Id = std::size_t, class Tracer = Staircase_tracer_2<Ray_shooting_traits_2<K>>>
+class Ray_shooting_2 {
+ public:
+  using Kernel = K;
+  using FT = typename K::FT;
+  using Point_2 = typename K::Point_2;
+  using Ray_2 = typename K::Ray_2;
+  using Segment_2 = typename K::Segment_2;
+  using Iso_rectangle_2 = typename K::Iso_rectangle_2;
+  using Tracer_type = Tracer;
+  using Hit = Ray_hit_2<FT>;
+  /// A first intersection: the point and the id of the rectangle.
+  using Intersection = std::pair<Point_2, Id>;
+  static_assert(std::is_same<typename Tracer::FT, FT>::value, "staircast: the Tracer must trace in K's number type");
+
+  /// An empty set: every query answers "no intersection".
+  Ray_shooting_2() = default;
+
+  /// The rectangles of [first, last) (K::Iso_rectangle_2 or CGAL::Bbox_2), their ids their positions.
+  /// O(n) here; the method's structures are built on first use (`build()` builds them now).
+  /// \throws std::invalid_argument for a CGAL::Bbox_2 with min > max or a coordinate that is not finite.
+  template <class InputIterator>
+  Ray_shooting_2(InputIterator first, InputIterator last)
+  {
+    static_assert(std::is_convertible<std::size_t, Id>::value, "staircast: without an id map, the ids are positions (std::size_t)");
+    using Value = typename std::iterator_traits<InputIterator>::value_type;
+    insert(first, last, CGAL::Identity_property_map<Value>(), static_cast<const Positions_as_ids*>(nullptr));
+  }
+
+  /// The rectangles `get(rectangle_map, *it)` (K::Iso_rectangle_2 or CGAL::Bbox_2) for it in [first, last),
+  /// named by `get(id_map, *it)`: readable property maps keyed by the range's value type.
+  template <class InputIterator, class RectangleMap, class IdMap>
+  Ray_shooting_2(InputIterator first, InputIterator last, RectangleMap rectangle_map, IdMap id_map)
+  {
+    insert(first, last, rectangle_map, &id_map);
+  }
+
+  std::size_t size() const { return tracer_ ? tracer_->scene().size() : 0; }
+  bool empty() const { return !tracer_; }
+
+  /// Builds the method's structures now (else each is built by the first query that needs it).
+  void build() const
+  {
+    if constexpr (has_build_all<Tracer>::value)
+      if (tracer_) tracer_->build_all();
+  }
+
+  /// The first intersection of the ray from `r.source()` through `r.second_point()`, or none.
+  /// \throws std::invalid_argument for a degenerate ray.
+  std::optional<Intersection> first_intersection(const Ray_2& r) const { return first_intersection(r, internal::No_skip()); }
+  /// The first intersection of the closed segment from `s.source()` to `s.target()` (parameter in [0, 1]).
+  std::optional<Intersection> first_intersection(const Segment_2& s) const { return first_intersection(s, internal::No_skip()); }
+  /// The same, the rectangles whose id `skip(id)` names (true) left out as if absent.
+  template <class Query, class Skip>
+  std::optional<Intersection> first_intersection(const Query& query, const Skip& skip) const
+  {
+    const std::optional<Hit> h = hit_of(query, skip);
+    if (!h) return std::nullopt;
+    return Intersection(Point_2(h->x(), h->y()), id(h->rectangle()));
+  }
+
+  /// The id of the first rectangle the ray or segment meets, or none.
+  template <class Query>
+  std::optional<Id> first_intersected_primitive(const Query& query) const { return first_intersected_primitive(query, internal::No_skip()); }
+  template <class Query, class Skip>
+  std::optional<Id> first_intersected_primitive(const Query& query, const Skip& skip) const
+  {
+    const std::optional<Hit> h = hit_of(query, skip);
+    if (!h) return std::nullopt;
+    return id(h->rectangle());
+  }
+
+  /// Whether the ray or segment meets a rectangle.
+  template <class Query>
+  bool do_intersect(const Query& query) const { return do_intersect(query, internal::No_skip()); }
+  template <class Query, class Skip>
+  bool do_intersect(const Query& query, const Skip& skip) const { return hit_of(query, skip).has_value(); }
+
+  /// The rich answer for a ray: hit, box exit or miss; the rectangle's position (`id(h.rectangle())` is its
+  /// id), the feature met, t in units of |second_point - source| and the point (docs/contract.md).
+  Hit first_hit(const Ray_2& r) const { return first_hit(r, internal::No_skip()); }
+  template <class Skip>
+  Hit first_hit(const Ray_2& r, const Skip& skip) const
+  {
+    const Query_ray_2<FT> q = internal::query_through<FT>(r.source(), r.second_point(), "ray (source equal to second point)");
+    if (!tracer_) return Hit::make_miss();
+    return trace(q, skip);
+  }
+
+  /// The first intersection of every ray or segment of [first, last), in order, to `out` (each a
+  /// `std::optional<Intersection>`). With CGAL::Parallel_tag on every core; answers equal the one-by-one
+  /// queries'. Rays are traced in chunks, so memory does not grow with the range.
+  template <class Concurrency_tag = CGAL::Sequential_tag, class InputIterator, class OutputIterator>
+  OutputIterator first_intersections(InputIterator first, InputIterator last, OutputIterator out) const
+  {
+    using Query = typename std::iterator_traits<InputIterator>::value_type;
+    constexpr bool parallel = std::is_same<Concurrency_tag, CGAL::Parallel_tag>::value;
+    std::vector<Query_ray_2<FT>> rays;
+    std::vector<Point_2> ends;
+    std::vector<Hit> hits;
+    while (first != last) {
+      rays.clear();
+      ends.clear();
+      for (; first != last && rays.size() < batch_chunk; ++first) {
+        rays.push_back(query_of(*first));
+        if constexpr (std::is_same<Query, Segment_2>::value) ends.push_back(first->target());
+      }
+      trace_all(rays, parallel, hits);
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        const bool met = hits[i].is_hit() && (ends.empty() || internal::segment_reaches(hits[i], tracer_->scene(), rays[i], ends[i]));
+        *out++ = met ? std::optional<Intersection>(Intersection(Point_2(hits[i].x(), hits[i].y()), id(hits[i].rectangle())))
+                     : std::optional<Intersection>();
+      }
+    }
+    return out;
+  }
+
+  /// The id of the rectangle at `position` in the input range.
+  Id id(std::size_t position) const
+  {
+    if constexpr (std::is_convertible<std::size_t, Id>::value)
+      if (ids_.empty()) return Id(position);
+    return ids_[position];
+  }
+  /// The method underneath, for what only it offers (statistics, memory, its own queries in its ray type).
+  /// Precondition: !empty().
+  const Tracer& tracer() const { return *tracer_; }
+
+ private:
+  static constexpr std::size_t batch_chunk = 65536;
+  struct Positions_as_ids {};
+
+  template <class T, class = void>
+  struct has_build_all : std::false_type {};
+  template <class T>
+  struct has_build_all<T, std::void_t<decltype(std::declval<const T&>().build_all())>> : std::true_type {};
+
+  template <class InputIterator, class RectangleMap, class IdMap>
+  void insert(InputIterator first, InputIterator last, RectangleMap rectangle_map, const IdMap* id_map)
+  {
+    std::vector<Rectangle_2<FT>> rectangles;
+    if constexpr (std::is_base_of<std::forward_iterator_tag, typename std::iterator_traits<InputIterator>::iterator_category>::value)
+      rectangles.reserve(static_cast<std::size_t>(std::distance(first, last)));
+    for (; first != last; ++first) {
+      rectangles.push_back(internal::rectangle_of<FT>(get(rectangle_map, *first), rectangles.size()));
+      if constexpr (!std::is_same<IdMap, Positions_as_ids>::value) ids_.push_back(get(*id_map, *first));
+    }
+    if (!rectangles.empty()) tracer_.emplace(Scene_2<FT>(std::move(rectangles)));
+  }
+
+  Query_ray_2<FT> query_of(const Ray_2& r) const
+  {
+    return internal::query_through<FT>(r.source(), r.second_point(), "ray (source equal to second point)");
+  }
+  Query_ray_2<FT> query_of(const Segment_2& s) const { return internal::query_through<FT>(s.source(), s.target(), "segment (source equal to target)"); }
+
+  // The first hit of a ray, or of a segment within its end; none for a miss, an exit or an empty set.
+  template <class Skip>
+  std::optional<Hit> hit_of(const Ray_2& r, const Skip& skip) const
+  {
+    const Query_ray_2<FT> q = query_of(r);
+    if (!tracer_) return std::nullopt;
+    Hit h = trace(q, skip);
+    if (!h.is_hit()) return std::nullopt;
+    return h;
+  }
+  template <class Skip>
+  std::optional<Hit> hit_of(const Segment_2& s, const Skip& skip) const
+  {
+    const Query_ray_2<FT> q = query_of(s);
+    if (!tracer_) return std::nullopt;
+    Hit h = trace(q, skip);
+    if (!internal::segment_reaches(h, tracer_->scene(), q, s.target())) return std::nullopt;
+    return h;
+  }
+
+  template <class Skip>
+  Hit trace(const Query_ray_2<FT>& q, const Skip& skip) const
+  {
+    if constexpr (std::is_same<Skip, internal::No_skip>::value) {
+      return tracer_->first_hit(q);
+    } else if constexpr (std::is_same<Id, std::size_t>::value) {
+      if (ids_.empty()) return tracer_->first_hit(q, Origin_mode::closed, skip);
+      return tracer_->first_hit(q, Origin_mode::closed, [&](std::size_t i) { return static_cast<bool>(skip(ids_[i])); });
+    } else {
+      return tracer_->first_hit(q, Origin_mode::closed, [&](std::size_t i) { return static_cast<bool>(skip(id(i))); });
+    }
+  }
+
+  void trace_all(const std::vector<Query_ray_2<FT>>& rays, bool parallel, std::vector<Hit>& hits) const
+  {
+    if (!tracer_) {
+      hits.assign(rays.size(), Hit::make_miss());
+      return;
+    }
+    const unsigned threads = parallel ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+    if constexpr (internal::has_trace_batch<Tracer>::value) {
+      hits = tracer_->trace_batch(rays, Origin_mode::closed, threads);
+    } else {
+      hits.assign(rays.size(), Hit::make_miss());
+      internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) hits[i] = tracer_->first_hit(rays[i]);
+      });
+    }
+  }
+
+  std::optional<Tracer> tracer_;
+  std::vector<Id> ids_;  // empty: the ids are the positions
+};
+
+}  // namespace staircast
+
+#endif

@@ -1,0 +1,304 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Ray_shooting_2 against a brute force made of CGAL's own intersections under Epeck: for every rectangle
+// CGAL::intersection(query, Iso_rectangle_2), the point nearest the source by exact distance, ties by
+// position; skipped ids left out.
+#include <staircast/Ray_shooting_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Brute_force_tracer_2.h>
+#include <staircast/trace/Sorted_list_tracer_2.h>
+
+#include <CGAL/Bbox_2.h>
+#include <CGAL/intersections.h>
+#include <CGAL/property_map.h>
+
+#include <catch2/catch.hpp>
+
+#include <functional>
+#include <iterator>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using namespace staircast;
+using EK = Kernel_epeck;
+
+struct Box {
+  int xmin, ymin, xmax, ymax;
+};
+struct Shot {
+  double px, py, qx, qy;
+};
+
+// The oracle's answer: the id of the first rectangle met and the point, exactly.
+struct Expected {
+  std::size_t id;
+  EK::Point_2 point;
+};
+
+template <class Query>
+std::optional<Expected> oracle(const std::vector<EK::Iso_rectangle_2>& rects, const Query& query, const std::function<bool(std::size_t)>& skip)
+{
+  std::optional<Expected> best;
+  const EK::Point_2 source = query.source();
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    if (skip(i)) continue;
+    const auto x = CGAL::intersection(query, rects[i]);
+    if (!x) continue;
+    EK::Point_2 p;
+    if (const EK::Point_2* pt = boost::get<EK::Point_2>(&*x)) p = *pt;
+    else {
+      const EK::Segment_2& s = boost::get<EK::Segment_2>(*x);
+      p = CGAL::compare_distance_to_point(source, s.source(), s.target()) == CGAL::LARGER ? s.target() : s.source();
+    }
+    if (!best || CGAL::compare_distance_to_point(source, p, best->point) == CGAL::SMALLER) best = Expected{i, p};
+  }
+  return best;
+}
+
+// Degenerate integer scenes: coordinates on a small grid, so sides are shared, boxes abut, overlap, nest
+// and have zero width or height.
+std::vector<Box> integer_scene(std::mt19937& rng, int n, int size)
+{
+  std::uniform_int_distribution<int> coord(0, size), extent(0, 3);
+  std::vector<Box> boxes;
+  for (int i = 0; i < n; ++i) {
+    const int x = coord(rng), y = coord(rng);
+    boxes.push_back({x, y, x + extent(rng), y + extent(rng)});
+  }
+  return boxes;
+}
+
+// Rays and segments from grid points through grid points (corners, along sides) and half-grid points.
+std::vector<Shot> grid_shots(std::mt19937& rng, int count, int size)
+{
+  std::uniform_int_distribution<int> coord(-1, 2 * size + 4);
+  std::vector<Shot> shots;
+  while (static_cast<int>(shots.size()) < count) {
+    const Shot s{coord(rng) / 2.0, coord(rng) / 2.0, coord(rng) / 2.0, coord(rng) / 2.0};
+    if (s.px != s.qx || s.py != s.qy) shots.push_back(s);
+  }
+  return shots;
+}
+
+template <class K>
+std::vector<typename K::Iso_rectangle_2> kernel_rectangles(const std::vector<Box>& boxes)
+{
+  std::vector<typename K::Iso_rectangle_2> out;
+  for (const Box& b : boxes) out.emplace_back(typename K::Point_2(b.xmin, b.ymin), typename K::Point_2(b.xmax, b.ymax));
+  return out;
+}
+
+template <class K>
+double to_d(const typename K::FT& x)
+{
+  return CGAL::to_double(x);
+}
+
+// The facade's answer equals the oracle's: the same id, and the same point (exactly under exact
+// constructions, within rounding under Epick).
+template <class K, class Answer>
+void require_same(const Answer& got, const std::optional<Expected>& want)
+{
+  REQUIRE(got.has_value() == want.has_value());
+  if (!got) return;
+  REQUIRE(got->second == want->id);
+  if constexpr (Ray_shooting_traits_2<K>::has_exact_constructions) {
+    REQUIRE(EK::FT(got->first.x()) == want->point.x());
+    REQUIRE(EK::FT(got->first.y()) == want->point.y());
+  } else {
+    const double scale = 1 + std::abs(CGAL::to_double(want->point.x())) + std::abs(CGAL::to_double(want->point.y()));
+    REQUIRE(std::abs(to_d<K>(got->first.x()) - CGAL::to_double(want->point.x())) <= 1e-12 * scale);
+    REQUIRE(std::abs(to_d<K>(got->first.y()) - CGAL::to_double(want->point.y())) <= 1e-12 * scale);
+  }
+}
+
+template <class K, class Shooter>
+void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rectangle_2>& exact_rects, const std::vector<Shot>& shots,
+                          const std::function<bool(std::size_t)>& skip)
+{
+  using P = typename K::Point_2;
+  const auto skip_id = [&](std::size_t id) { return skip(id); };
+  for (const Shot& s : shots) {
+    const typename K::Ray_2 ray(P(s.px, s.py), P(s.qx, s.qy));
+    const typename K::Segment_2 seg(P(s.px, s.py), P(s.qx, s.qy));
+    const EK::Ray_2 eray(EK::Point_2(s.px, s.py), EK::Point_2(s.qx, s.qy));
+    const EK::Segment_2 eseg(EK::Point_2(s.px, s.py), EK::Point_2(s.qx, s.qy));
+    const std::optional<Expected> want_ray = oracle(exact_rects, eray, skip), want_seg = oracle(exact_rects, eseg, skip);
+    INFO("ray (" << s.px << ", " << s.py << ") through (" << s.qx << ", " << s.qy << ")");
+    require_same<K>(shooter.first_intersection(ray, skip_id), want_ray);
+    require_same<K>(shooter.first_intersection(seg, skip_id), want_seg);
+    REQUIRE(shooter.do_intersect(ray, skip_id) == want_ray.has_value());
+    REQUIRE(shooter.do_intersect(seg, skip_id) == want_seg.has_value());
+    const auto primitive = shooter.first_intersected_primitive(seg, skip_id);
+    REQUIRE(primitive.has_value() == want_seg.has_value());
+    if (primitive) REQUIRE(*primitive == want_seg->id);
+  }
+}
+
+const auto skip_nothing = [](std::size_t) { return false; };
+
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerate integer scenes", "[facade]", Exact_predicates_kernels)
+{
+  using K = TestType;
+  std::mt19937 rng(20261217);
+  for (int scene = 0; scene < 40; ++scene) {
+    const int size = 4 + scene % 5;
+    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, size);
+    const auto rects = kernel_rectangles<K>(boxes);
+    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const std::vector<Shot> shots = grid_shots(rng, 60, size);
+    const Ray_shooting_2<K> tr1(rects.begin(), rects.end());
+    check_against_oracle<K>(tr1, exact_rects, shots, skip_nothing);
+    // Skip every third rectangle (ids are positions), then one that is hit often: the first of the range.
+    check_against_oracle<K>(tr1, exact_rects, shots, [](std::size_t i) { return i % 3 == 1; });
+    check_against_oracle<K>(tr1, exact_rects, shots, [](std::size_t i) { return i == 0; });
+    if (scene % 4 == 0) {
+      using Traits = Ray_shooting_traits_2<K>;
+      const Ray_shooting_2<K, std::size_t, Brute_force_tracer_2<Traits>> tr2(rects.begin(), rects.end());
+      const Ray_shooting_2<K, std::size_t, Sorted_list_tracer_2<Traits>> tr3(rects.begin(), rects.end());
+      check_against_oracle<K>(tr2, exact_rects, shots, [](std::size_t i) { return i % 2 == 0; });
+      check_against_oracle<K>(tr3, exact_rects, shots, [](std::size_t i) { return i % 2 == 0; });
+    }
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 decides on the ray's two points, not a rounded direction", "[facade]", Exact_predicates_kernels)
+{
+  using K = TestType;
+  using P = typename K::Point_2;
+  // 1.1 - 0.1 rounds to 1 in double: the direction (1, 1) would pass just above the corner (1.1, 1.0) of the
+  // rectangle [1.1, 2] x [-1, 1], which the ray from (0.1, 0) through (1.1, 1) meets exactly there.
+  const std::vector<typename K::Iso_rectangle_2> rects = {{P(1.1, -1), P(2, 1)}};
+  REQUIRE(1.1 - 0.1 == 1.0);  // the premise: the rounded direction is (1, 1)
+  const Ray_shooting_2<K> shooter(rects.begin(), rects.end());
+  const typename K::Ray_2 ray(P(0.1, 0), P(1.1, 1));
+  const auto got = shooter.first_intersection(ray);
+  REQUIRE(got.has_value());
+  REQUIRE(got->first.x() == 1.1);
+  REQUIRE(got->first.y() == 1);
+  REQUIRE(shooter.first_hit(ray).feature() == Hit_feature::corner);
+  // The rounded direction misses: the test above could fail.
+  const Brute_force_tracer_2<Ray_shooting_traits_2<K>> tr2(Scene_2<typename K::FT>({{1.1, -1, 2, 1}}));
+  REQUIRE(!tr2.first_hit(Query_ray_2<typename K::FT>(0.1, 0, 1, 1)).is_hit());
+}
+
+TEST_CASE("Ray_shooting_2 under Epick equals the Epeck oracle on double points whose differences round", "[facade]")
+{
+  using K = Kernel_epick;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int scene = 0; scene < 20; ++scene) {
+    std::vector<K::Iso_rectangle_2> rects;
+    std::vector<EK::Iso_rectangle_2> exact_rects;
+    for (int i = 0; i < 30; ++i) {
+      const double x = u(rng), y = u(rng), w = 0.2 * u(rng), h = 0.2 * u(rng);
+      rects.emplace_back(K::Point_2(x, y), K::Point_2(x + w, y + h));
+      exact_rects.emplace_back(EK::Point_2(x, y), EK::Point_2(x + w, y + h));
+    }
+    std::vector<Shot> shots;
+    for (int i = 0; i < 100; ++i) {
+      // Half the rays aim at a corner of a rectangle: the exact ray passes through it.
+      const K::Iso_rectangle_2& r = rects[static_cast<std::size_t>(i) % rects.size()];
+      const double qx = i % 2 ? r.xmin() : u(rng), qy = i % 2 ? r.ymax() : u(rng);
+      shots.push_back({u(rng), u(rng), qx, qy});
+    }
+    const Ray_shooting_2<K> shooter(rects.begin(), rects.end());
+    check_against_oracle<K>(shooter, exact_rects, shots, skip_nothing);
+  }
+}
+
+TEST_CASE("Ray_shooting_2 takes Bbox_2, property maps with ids of the tool's own, and empty ranges", "[facade]")
+{
+  using K = Kernel_epeck;
+  using P = K::Point_2;
+  SECTION("CGAL::Bbox_2 input")
+  {
+    const std::vector<CGAL::Bbox_2> boxes = {{0, 0, 1, 1}, {2, 0, 3, 1}};
+    const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+    REQUIRE(shooter.size() == 2);
+    const auto h = shooter.first_intersection(K::Ray_2(P(5, 0.5), P(4, 0.5)));
+    REQUIRE(h);
+    REQUIRE(h->second == 1);
+    REQUIRE(h->first == P(3, 0.5));
+    const std::vector<CGAL::Bbox_2> bad = {{0, 0, 1, 1}, CGAL::Bbox_2()};
+    REQUIRE_THROWS_AS(Ray_shooting_2<K>(bad.begin(), bad.end()), std::invalid_argument);
+  }
+  SECTION("a property map of rectangles and one of string ids; the skip functor sees the ids")
+  {
+    using Cell = std::pair<K::Iso_rectangle_2, std::string>;
+    const std::vector<Cell> cells = {{{P(1, 0), P(2, 1)}, "near"}, {{P(3, 0), P(4, 1)}, "far"}};
+    const Ray_shooting_2<K, std::string> shooter(cells.begin(), cells.end(), CGAL::First_of_pair_property_map<Cell>(),
+                                                 CGAL::Second_of_pair_property_map<Cell>());
+    const K::Ray_2 ray(P(0, 0.5), P(1, 0.5));
+    REQUIRE(shooter.first_intersected_primitive(ray) == std::optional<std::string>("near"));
+    REQUIRE(shooter.first_intersected_primitive(ray, [](const std::string& id) { return id == "near"; }) == std::optional<std::string>("far"));
+    REQUIRE(!shooter.do_intersect(ray, [](const std::string&) { return true; }));
+    REQUIRE(!shooter.do_intersect(K::Segment_2(P(0, 0.5), P(0.99, 0.5))));
+    REQUIRE(shooter.do_intersect(K::Segment_2(P(0, 0.5), P(1, 0.5))));  // closed: the end touches the side
+  }
+  SECTION("an empty range answers no intersection")
+  {
+    const std::vector<K::Iso_rectangle_2> none;
+    const Ray_shooting_2<K> shooter(none.begin(), none.end());
+    REQUIRE(shooter.empty());
+    REQUIRE(shooter.size() == 0);
+    const K::Ray_2 ray(P(0, 0), P(1, 1));
+    REQUIRE(!shooter.first_intersection(ray));
+    REQUIRE(!shooter.do_intersect(K::Segment_2(P(0, 0), P(1, 1))));
+    REQUIRE(shooter.first_hit(ray).is_miss());
+    std::vector<std::optional<Ray_shooting_2<K>::Intersection>> out;
+    const std::vector<K::Ray_2> rays(3, ray);
+    shooter.first_intersections(rays.begin(), rays.end(), std::back_inserter(out));
+    REQUIRE(out.size() == 3);
+    REQUIRE(!out[0]);
+  }
+  SECTION("degenerate queries raise")
+  {
+    const std::vector<K::Iso_rectangle_2> rects = {{P(0, 0), P(1, 1)}};
+    const Ray_shooting_2<K> shooter(rects.begin(), rects.end());
+    REQUIRE_THROWS_AS(shooter.first_intersection(K::Ray_2(P(2, 2), P(2, 2))), std::invalid_argument);
+    REQUIRE_THROWS_AS(shooter.do_intersect(K::Segment_2(P(2, 2), P(2, 2))), std::invalid_argument);
+    const Ray_shooting_2<K> empty;
+    REQUIRE_THROWS_AS(empty.first_intersection(K::Ray_2(P(2, 2), P(2, 2))), std::invalid_argument);
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("first_intersections equals the one-by-one queries, sequential and parallel", "[facade]", Exact_predicates_kernels)
+{
+  using K = TestType;
+  using P = typename K::Point_2;
+  std::mt19937 rng(3);
+  const std::vector<Box> boxes = integer_scene(rng, 300, 40);
+  const auto rects = kernel_rectangles<K>(boxes);
+  const std::vector<Shot> shots = grid_shots(rng, 3000, 40);
+  std::vector<typename K::Ray_2> rays;
+  std::vector<typename K::Segment_2> segments;
+  for (const Shot& s : shots) {
+    rays.emplace_back(P(s.px, s.py), P(s.qx, s.qy));
+    segments.emplace_back(P(s.px, s.py), P(s.qx, s.qy));
+  }
+  const auto check = [&](const auto& shooter) {
+    using Answer = std::optional<typename std::decay_t<decltype(shooter)>::Intersection>;
+    std::vector<Answer> sequential, parallel, seg_parallel;
+    shooter.first_intersections(rays.begin(), rays.end(), std::back_inserter(sequential));
+    shooter.template first_intersections<CGAL::Parallel_tag>(rays.begin(), rays.end(), std::back_inserter(parallel));
+    shooter.template first_intersections<CGAL::Parallel_tag>(segments.begin(), segments.end(), std::back_inserter(seg_parallel));
+    REQUIRE(sequential.size() == rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Answer one = shooter.first_intersection(rays[i]), seg = shooter.first_intersection(segments[i]);
+      REQUIRE(sequential[i] == one);
+      REQUIRE(parallel[i] == one);
+      REQUIRE(seg_parallel[i] == seg);
+    }
+  };
+  check(Ray_shooting_2<K>(rects.begin(), rects.end()));
+  check(Ray_shooting_2<K, std::size_t, Sorted_list_tracer_2<Ray_shooting_traits_2<K>>>(rects.begin(), rects.end()));
+}
