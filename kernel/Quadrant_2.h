@@ -27,7 +27,7 @@ class Quadrant_2 {
   template <class FT>
   static Quadrant_2 of(const Query_ray_2<FT>& r)
   {
-    return Quadrant_2(CGAL::is_negative(r.dx), CGAL::is_positive(r.dy));
+    return Quadrant_2(CGAL::sign(r.dx) == CGAL::NEGATIVE, CGAL::sign(r.dy) == CGAL::POSITIVE);
   }
   static constexpr std::array<Quadrant_2, 4> all()
   {

@@ -55,24 +55,32 @@ bool is_exact_double(const FT& x, double& value)
   return iv.first == iv.second;
 }
 
+// The side sign on doubles, for the direction (dx + dx_lo, dy + dy_lo).
+inline CGAL::Sign double_side_sign(double dx, double dy, double ox, double oy, double vx, double vy, double dx_lo, double dy_lo)
+{
+  if (dx_lo != 0 || dy_lo != 0) return residual_side_sign(dx, dy, ox, oy, vx, vy, dx_lo, dy_lo);
+  return filtered_side_sign(dx, dy, ox, oy, vx, vy);
+}
+
 template <class FT>
-CGAL::Sign lazy_side_sign(const FT& dx, const FT& dy, const FT& ox, const FT& oy, const FT& vx, const FT& vy)
+CGAL::Sign lazy_side_sign(const FT& dx, const FT& dy, const FT& ox, const FT& oy, const FT& vx, const FT& vy, double dx_lo, double dy_lo)
 {
   double d[6];
   if (is_exact_double(dx, d[0]) && is_exact_double(dy, d[1]) && is_exact_double(ox, d[2]) &&
       is_exact_double(oy, d[3]) && is_exact_double(vx, d[4]) && is_exact_double(vy, d[5]))
-    return filtered_side_sign(d[0], d[1], d[2], d[3], d[4], d[5]);
+    return double_side_sign(d[0], d[1], d[2], d[3], d[4], d[5], dx_lo, dy_lo);
   {
     // Interval filter on the approximations, without growing the lazy DAG.
     CGAL::Protect_FPU_rounding<true> protection;
     using I = CGAL::Interval_nt<false>;
-    const I det = I(CGAL::to_interval(dx)) * (I(CGAL::to_interval(vy)) - I(CGAL::to_interval(oy))) -
-                  I(CGAL::to_interval(dy)) * (I(CGAL::to_interval(vx)) - I(CGAL::to_interval(ox)));
+    const I det = (I(CGAL::to_interval(dx)) + I(dx_lo)) * (I(CGAL::to_interval(vy)) - I(CGAL::to_interval(oy))) -
+                  (I(CGAL::to_interval(dy)) + I(dy_lo)) * (I(CGAL::to_interval(vx)) - I(CGAL::to_interval(ox)));
     if (det.inf() > 0) return CGAL::POSITIVE;
     if (det.sup() < 0) return CGAL::NEGATIVE;
   }
-  return CGAL::sign(CGAL::exact(dx) * (CGAL::exact(vy) - CGAL::exact(oy)) -
-                    CGAL::exact(dy) * (CGAL::exact(vx) - CGAL::exact(ox)));
+  using ET = std::decay_t<decltype(CGAL::exact(dx))>;
+  return CGAL::sign((CGAL::exact(dx) + ET(dx_lo)) * (CGAL::exact(vy) - CGAL::exact(oy)) -
+                    (CGAL::exact(dy) + ET(dy_lo)) * (CGAL::exact(vx) - CGAL::exact(ox)));
 }
 
 // sign(a - b - t*(d + d_lo)) exactly for doubles: interval filter, then exact.
@@ -124,9 +132,11 @@ class Ray_shooting_traits_2 : public K {
         return internal::filtered_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy);
       }
       else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
-        return internal::lazy_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy);
-      else
-        return CGAL::sign(r.dx * (vy - r.oy) - r.dy * (vx - r.ox));
+        return internal::lazy_side_sign(r.dx, r.dy, r.ox, r.oy, vx, vy, r.dx_lo, r.dy_lo);
+      else if constexpr (side_evaluation == Side_evaluation::native_exact) {
+        if (r.has_residual()) return CGAL::sign((r.dx + FT(r.dx_lo)) * (vy - r.oy) - (r.dy + FT(r.dy_lo)) * (vx - r.ox));
+      }
+      return CGAL::sign(r.dx * (vy - r.oy) - r.dy * (vx - r.ox));
     }
   };
   Side_of_ray_2 side_of_ray_2_object() const { return Side_of_ray_2(); }
@@ -147,6 +157,8 @@ class Ray_shooting_traits_2 : public K {
     if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact) {
       p.doubles = internal::is_exact_double(r.dx, p.dx) && internal::is_exact_double(r.dy, p.dy) &&
                   internal::is_exact_double(r.ox, p.ox) && internal::is_exact_double(r.oy, p.oy);
+      p.dx_lo = r.dx_lo;
+      p.dy_lo = r.dy_lo;
     } else {
       p.doubles = true;
       p.dx = r.dx;
@@ -182,7 +194,7 @@ class Ray_shooting_traits_2 : public K {
       if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
         double x, y;
         if (p.doubles && internal::is_exact_double(vx, x) && internal::is_exact_double(vy, y))
-          return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, x, y);
+          return internal::double_side_sign(p.dx, p.dy, p.ox, p.oy, x, y, p.dx_lo, p.dy_lo);
       }
       return Side_of_ray_2()(*p.ray, vx, vy);
     }
@@ -200,8 +212,9 @@ class Ray_shooting_traits_2 : public K {
     {
       if constexpr (side_evaluation == Side_evaluation::lazy_exact || side_evaluation == Side_evaluation::native_exact) {
         if (p.doubles && hx == hx && hy == hy) {
-          if (p.static_bound >= 0) return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, hx, hy);
-          return internal::filtered_side_sign(p.dx, p.dy, p.ox, p.oy, hx, hy);
+          if (p.static_bound >= 0)
+            return internal::static_filtered_side_sign(p.static_bound, p.dx, p.dy, p.ox, p.oy, hx, hy, p.dx_lo, p.dy_lo);
+          return internal::double_side_sign(p.dx, p.dy, p.ox, p.oy, hx, hy, p.dx_lo, p.dy_lo);
         }
       }
       return (*this)(p, vx(), vy());
@@ -250,8 +263,11 @@ class Ray_shooting_traits_2 : public K {
       CGAL::Sign s;
       if constexpr (side_evaluation == Side_evaluation::filtered_double)
         s = internal::filtered_sign_of_difference(c, o, t_max, d, d_lo);
-      else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
-        s = CGAL::sign((CGAL::exact(c) - CGAL::exact(o)) - CGAL::exact(t_max) * CGAL::exact(d));
+      else if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
+        using ET = std::decay_t<decltype(CGAL::exact(d))>;
+        s = CGAL::sign((CGAL::exact(c) - CGAL::exact(o)) - CGAL::exact(t_max) * (CGAL::exact(d) + ET(d_lo)));
+      } else if constexpr (side_evaluation == Side_evaluation::native_exact)
+        s = CGAL::sign((c - o) - t_max * (d + FT(d_lo)));
       else
         s = CGAL::sign((c - o) - t_max * d);
       // (c - o)/d - t_max has the sign of ((c - o) - t_max*d) * sign(d).
@@ -295,11 +311,14 @@ class Ray_shooting_traits_2 : public K {
           along = d_along == 0 ? o_along : static_cast<FT>(Wide(o_along) + wide_t * (Wide(d_along) + Wide(d_along_lo)));
           return;
         }
-      } else {
-        (void)d_lo;
-        (void)d_along_lo;
+      } else if constexpr (side_evaluation != Side_evaluation::rounded) {
+        if (d_lo != 0 || d_along_lo != 0) {
+          t = (c - o) / (d + FT(d_lo));
+          along = CGAL::sign(d_along) == CGAL::ZERO ? o_along : FT(o_along + t * (d_along + FT(d_along_lo)));
+          return;
+        }
       }
-      along = CGAL::is_zero(d_along) ? o_along : FT(o_along + t * d_along);
+      along = CGAL::sign(d_along) == CGAL::ZERO ? o_along : FT(o_along + t * d_along);
     }
   };
   Construct_hit_2 construct_hit_2_object() const { return Construct_hit_2(); }

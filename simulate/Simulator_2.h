@@ -60,9 +60,9 @@ bool refract_direction(FT& dx, FT& dy, bool vertical, const FT& r, bool& exact, 
   FT& normal = vertical ? dx : dy;
   FT& tangential = vertical ? dy : dx;
   const FT radicand = dx * dx + dy * dy - r * r * tangential * tangential;
-  if (!CGAL::is_positive(radicand)) return false;
+  if (CGAL::sign(radicand) != CGAL::POSITIVE) return false;
   const FT magnitude = approximate_sqrt(radicand, exact, rational);
-  normal = CGAL::is_negative(normal) ? FT(-magnitude) : magnitude;
+  normal = CGAL::sign(normal) == CGAL::NEGATIVE ? FT(-magnitude) : magnitude;
   tangential = r * tangential;
   return true;
 }
@@ -257,8 +257,8 @@ class Simulator_2 {
     FT ox = entry.x, oy = entry.y;
     for (;;) {
       // The far boundary along d: the nearer of the two sides ahead.
-      const bool has_x = !CGAL::is_zero(dx), has_y = !CGAL::is_zero(dy);
-      const FT side_x = CGAL::is_positive(dx) ? r.xmax : r.xmin, side_y = CGAL::is_positive(dy) ? r.ymax : r.ymin;
+      const bool has_x = CGAL::sign(dx) != CGAL::ZERO, has_y = CGAL::sign(dy) != CGAL::ZERO;
+      const FT side_x = CGAL::sign(dx) == CGAL::POSITIVE ? r.xmax : r.xmin, side_y = CGAL::sign(dy) == CGAL::POSITIVE ? r.ymax : r.ymin;
       const FT tx = has_x ? (side_x - ox) / dx : FT(0), ty = has_y ? (side_y - oy) / dy : FT(0);
       const bool leave_x = has_x && (!has_y || !(ty < tx));  // a tie (the corner) counts as the vertical side
       Event e;
@@ -268,11 +268,11 @@ class Simulator_2 {
       if (leave_x) {
         e.x = side_x;
         e.y = flattened(oy + tx * dy);
-        e.feature = has_y && ty == tx ? Hit_feature::corner : (CGAL::is_positive(dx) ? Hit_feature::right : Hit_feature::left);
+        e.feature = has_y && ty == tx ? Hit_feature::corner : ((CGAL::sign(dx) == CGAL::POSITIVE) ? Hit_feature::right : Hit_feature::left);
       } else {
         e.x = flattened(ox + ty * dx);
         e.y = side_y;
-        e.feature = CGAL::is_positive(dy) ? Hit_feature::top : Hit_feature::bottom;
+        e.feature = CGAL::sign(dy) == CGAL::POSITIVE ? Hit_feature::top : Hit_feature::bottom;
       }
       if (lights_) e.lit = visible_lights(e, stats);  // the point on the glass's side, seen from outside
       path.events.push_back(e);

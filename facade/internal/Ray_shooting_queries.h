@@ -60,8 +60,9 @@ Rectangle_2<FT> rectangle_of(const CGAL::Bbox_2& b, std::size_t position)
 template <class FT, class Point_2>
 Query_ray_2<FT> query_through(const Point_2& p, const Point_2& q, const char* what)
 {
-  if (p == q) throw std::invalid_argument(std::string("staircast::Ray_shooting_2: a degenerate ") + what);
-  return Query_ray_2<FT>::through(p.x(), p.y(), q.x(), q.y());
+  Query_ray_2<FT> r = Query_ray_2<FT>::through(p.x(), p.y(), q.x(), q.y());
+  if (r.has_zero_direction()) throw std::invalid_argument(std::string("staircast::Ray_shooting_2: a degenerate ") + what);
+  return r;
 }
 
 // Does the segment from the ray's origin to `end` (= origin + d) reach the hit h of that ray (t <= 1)? The
@@ -74,8 +75,9 @@ bool segment_reaches(const Ray_hit_2<FT>& h, const Scene_2<FT>& scene, const Que
   if (!h.is_hit()) return false;
   if (h.feature() == Hit_feature::inside) return true;  // t = 0
   const Rectangle_2<FT>& r = scene.rectangle(h.rectangle());
-  const bool x_reached = CGAL::is_zero(ray.dx) || (CGAL::is_positive(ray.dx) ? !(end.x() < r.xmin) : !(r.xmax < end.x()));
-  const bool y_reached = CGAL::is_zero(ray.dy) || (CGAL::is_positive(ray.dy) ? !(end.y() < r.ymin) : !(r.ymax < end.y()));
+  const CGAL::Sign sx = CGAL::sign(ray.dx), sy = CGAL::sign(ray.dy);
+  const bool x_reached = sx == CGAL::ZERO || (sx == CGAL::POSITIVE ? !(end.x() < r.xmin) : !(r.xmax < end.x()));
+  const bool y_reached = sy == CGAL::ZERO || (sy == CGAL::POSITIVE ? !(end.y() < r.ymin) : !(r.ymax < end.y()));
   return x_reached && y_reached;
 }
 

@@ -45,12 +45,13 @@ class Canonical_query_2 {
   Canonical_query_2(const Traits& traits, const Ray& ray, const Rect* box = nullptr) : Canonical_query_2(traits, ray, Quadrant_2::of(ray), box) {}
 
   // With an explicit quadrant, for axis-parallel rays that belong to two quadrants (dx = 0 or dy = 0).
-  // Precondition: the direction lies in the closed quadrant.
+  // Precondition: the direction lies in the closed quadrant. Zeros are found by CGAL::sign, which filters
+  // a lazy number (CGAL::is_zero computes it exactly).
   Canonical_query_2(const Traits& traits, const Ray& ray, Quadrant_2 quadrant, const Rect* box = nullptr)
       : ray_(ray), quadrant_(quadrant),
         prepared_(box ? traits.prepare_ray(ray, box->xmin, box->xmax, box->ymin, box->ymax) : traits.prepare_ray(ray)),
         side_(traits.side_of_prepared_ray_2_object()), count_negative_(traits.count_negative_sides_2_object()),
-        construct_(traits.construct_hit_2_object()), moves_x_(!CGAL::is_zero(ray.dx)), moves_y_(!CGAL::is_zero(ray.dy))
+        construct_(traits.construct_hit_2_object()), moves_x_(CGAL::sign(ray.dx) != CGAL::ZERO), moves_y_(CGAL::sign(ray.dy) != CGAL::ZERO)
   {
   }
 

@@ -1,0 +1,113 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What the interface in CGAL's types costs: ns per query of Ray_shooting_2::first_intersection(K::Ray_2)
+// against Staircase_tracer_2::first_hit on the same rays, given two ways: as Query_ray_2 made once before
+// timing ("prebuilt"), and made in the loop from the K::Ray_2's points with the K::Point_2 of the hit made
+// from its numbers ("from points": what a tool holding K::Ray_2 pays to call the tracer itself). On the
+// paper's scenes, rays in all quadrants; the three are timed in alternation, repetition after repetition,
+// in one process; medians and the medians of the per-pass ratios.
+//
+//   bench_facade [--max-n N] [--reps R]
+#include <staircast/Ray_shooting_2.h>
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/validate/generators.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <vector>
+
+using namespace staircast;
+
+namespace {
+
+std::size_t sink = 0;
+
+template <class F>
+double ns_per_query(std::size_t count, F f)
+{
+  const auto a = std::chrono::steady_clock::now();
+  f();
+  const auto b = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::nano>(b - a).count() / static_cast<double>(count);
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+template <class K>
+void run(const char* name, const Scene_2<double>& scene, const std::vector<std::pair<double, double>>& points, int reps)
+{
+  using P = typename K::Point_2;
+  std::vector<typename K::Iso_rectangle_2> boxes;
+  for (const auto& r : scene.rectangles()) boxes.emplace_back(P(r.xmin, r.ymin), P(r.xmax, r.ymax));
+  const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+  shooter.build();
+  std::vector<typename K::Ray_2> rays;
+  std::vector<Query_ray_2<typename K::FT>> queries;
+  for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
+    const P p(points[i].first, points[i].second), q(points[i + 1].first, points[i + 1].second);
+    rays.emplace_back(p, q);
+    queries.push_back(Query_ray_2<typename K::FT>::through(p.x(), p.y(), q.x(), q.y()));
+  }
+  const auto& tracer = shooter.tracer();
+  const auto direct = [&] {
+    for (const auto& q : queries) sink += tracer.first_hit(q).is_hit();
+  };
+  const auto from_points = [&] {
+    for (const auto& r : rays) {
+      const P p = r.source(), q = r.second_point();
+      const auto h = tracer.first_hit(Query_ray_2<typename K::FT>::through(p.x(), p.y(), q.x(), q.y()));
+      if (h.is_hit()) sink += P(h.x(), h.y()) == p;
+    }
+  };
+  const auto facade = [&] {
+    for (const auto& r : rays) sink += shooter.first_intersection(r).has_value();
+  };
+  direct();
+  from_points();
+  facade();
+  std::vector<double> a, b, c, over_a, over_b;
+  for (int r = 0; r < reps; ++r) {
+    a.push_back(ns_per_query(queries.size(), direct));
+    b.push_back(ns_per_query(rays.size(), from_points));
+    c.push_back(ns_per_query(rays.size(), facade));
+    over_a.push_back(c.back() / a.back());
+    over_b.push_back(c.back() / b.back());
+  }
+  std::cout << std::left << std::setw(8) << name << std::right << std::setw(9) << scene.size() << std::fixed << std::setprecision(0)
+            << std::setw(11) << median(a) << std::setw(13) << median(b) << std::setw(10) << median(c) << std::setprecision(3)
+            << std::setw(16) << median(over_a) << std::setw(18) << median(over_b) << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::size_t max_n = 1000000;
+  int reps = 11;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--max-n")) max_n = std::strtoull(argv[i + 1], nullptr, 10);
+    if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+  }
+  std::cout << "Ray_shooting_2::first_intersection(K::Ray_2) against Staircase_tracer_2::first_hit(Query_ray_2), the same\n"
+            << "20000 rays (two random points of the box each, all quadrants); ns per query, median of " << reps
+            << " alternating passes.\nprebuilt: queries made before timing; from points: made in the loop from the K::Ray_2, the\n"
+            << "hit's K::Point_2 made too; ratios: medians of the per-pass ratios\n\n";
+  std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(11) << "prebuilt" << std::setw(13)
+            << "from points" << std::setw(10) << "facade" << std::setw(16) << "facade/prebuilt" << std::setw(18) << "facade/from pts" << '\n';
+  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+    const Scene_2<double> scene = generate_paper_scene(n, 1);
+    Random_source rng(5);
+    std::vector<std::pair<double, double>> points;
+    for (int i = 0; i < 40000; ++i) points.emplace_back(rng.uniform(), rng.uniform());
+    run<Kernel_epick>("epick", scene, points, reps);
+    run<Kernel_epeck>("epeck", scene, points, reps);
+  }
+  return sink == 42 ? 1 : 0;
+}
