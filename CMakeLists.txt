@@ -11,6 +11,7 @@ option(STAIRCAST_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVE
 option(STAIRCAST_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(STAIRCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STAIRCAST_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(STAIRCAST_BUILD_EXAMPLES "Build the examples of docs/manual.md and run them as tests" ${STAIRCAST_BUILD_TESTS})
 
 # include(CTest) must come before find_package(CGAL): CGAL 5.5 otherwise switches testing off silently.
 if(STAIRCAST_BUILD_TESTS)
@@ -98,6 +99,9 @@ endif()
 if(STAIRCAST_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+if(STAIRCAST_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 # ---- installation: headers under include/staircast/, a package config for find_package(staircast) -------
 include(GNUInstallDirs)
@@ -117,4 +121,13 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/staircastConfig.cmake" "${CMAKE_CURRE
 
 if(STAIRCAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# Reference documentation from the public headers (Doxygen; docs/Doxyfile.in fails on any warning).
+find_program(DOXYGEN_EXECUTABLE doxygen)
+if(DOXYGEN_EXECUTABLE)
+  configure_file(docs/Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
+  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/doc"
+                        COMMAND ${DOXYGEN_EXECUTABLE} "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
+                        WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" COMMENT "Doxygen: the public headers" VERBATIM)
 endif()

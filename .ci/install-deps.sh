@@ -10,8 +10,14 @@ packages=(
   gnuplot-nox                  # the report's figures (SVG)
   libembree-dev                # Intel Embree 3: a comparison peer in the report
 )
-# --fuzz: also clang-14 with its libFuzzer runtime (CI's fuzzing step).
-if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
+# --fuzz: also clang-14 with its libFuzzer runtime (CI's fuzzing step); --docs: doxygen (the doc target).
+for option in "$@"; do
+  case "$option" in
+    --fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+    --docs) packages+=(doxygen) ;;
+    *) echo "install-deps.sh: unknown option $option" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <thread>
 #include <type_traits>
@@ -183,7 +184,7 @@ class Ray_shooting_2 {
       rectangles.push_back(internal::rectangle_of<FT>(get(rectangle_map, *first), rectangles.size()));
       if constexpr (!std::is_same<IdMap, Positions_as_ids>::value) ids_.push_back(get(*id_map, *first));
     }
-    if (!rectangles.empty()) tracer_.emplace(Scene_2<FT>(std::move(rectangles)));
+    if (!rectangles.empty()) tracer_ = std::make_unique<const Tracer>(Scene_2<FT>(std::move(rectangles)));
   }
 
   Query_ray_2<FT> query_of(const Ray_2& r) const
@@ -242,7 +243,7 @@ class Ray_shooting_2 {
     }
   }
 
-  std::optional<Tracer> tracer_;
+  std::unique_ptr<const Tracer> tracer_;  // null: the empty set
   std::vector<Id> ids_;  // empty: the ids are the positions
 };
 

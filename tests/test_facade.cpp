@@ -195,6 +195,7 @@ TEST_CASE("Ray_shooting_2 under Epick equals the Epeck oracle on double points w
   using K = Kernel_epick;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::size_t rounded_directions = 0;
   for (int scene = 0; scene < 20; ++scene) {
     std::vector<K::Iso_rectangle_2> rects;
     std::vector<EK::Iso_rectangle_2> exact_rects;
@@ -212,7 +213,9 @@ TEST_CASE("Ray_shooting_2 under Epick equals the Epeck oracle on double points w
     }
     const Ray_shooting_2<K> shooter(rects.begin(), rects.end());
     check_against_oracle<K>(shooter, exact_rects, shots, skip_nothing);
+    for (const Shot& s : shots) rounded_directions += Query_ray_2<double>::through(s.px, s.py, s.qx, s.qy).has_residual();
   }
+  CHECK(rounded_directions > 500);  // the premise: most of these directions are not doubles
 }
 
 TEST_CASE("Ray_shooting_2 takes Bbox_2, property maps with ids of the tool's own, and empty ranges", "[facade]")

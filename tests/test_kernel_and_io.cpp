@@ -257,6 +257,56 @@ TEMPLATE_LIST_TEST_CASE("Compare_ray_parameter_2 is exact", "[kernel]", Exact_pr
   }
 }
 
+TEMPLATE_TEST_CASE("a ray through two double points is decided on the points, its direction's residual included", "[kernel]", Kernel_epick,
+                   Kernel_epeck)
+{
+  // o and q random doubles, so q - o is rarely a double; v on, near and off the exact line o + s (q - o).
+  // Every side test (plain, prepared, prepared for a box, from hints, counted) and every parameter
+  // comparison must equal the rational answer for the points themselves.
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  const Traits traits;
+  Random_source rng(11);
+  std::size_t with_residual = 0, ties = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Scaled and shifted: the generator's doubles lie on a grid of 2^-53, on which differences are exact.
+    const auto coordinate = [&] { return 0.1 + 0.7 * rng.uniform(); };
+    const double ox = coordinate(), oy = coordinate(), qx = coordinate(), qy = coordinate();
+    if (ox == qx && oy == qy) continue;
+    const Query_ray_2<FT> ray = Query_ray_2<FT>::through(FT(ox), FT(oy), FT(qx), FT(qy));
+    with_residual += ray.has_residual();
+    REQUIRE(Q(CGAL::exact(ray.dx)) + Q(ray.dx_lo) == Q(qx) - Q(ox));
+    REQUIRE(Q(CGAL::exact(ray.dy)) + Q(ray.dy_lo) == Q(qy) - Q(oy));
+    // A point of the exact line when s (q - o) is exact in doubles (s a power of two), else the rounded one.
+    const double s = std::ldexp(1.0, int(rng.integer(-3, 3)));
+    double vx = ox + s * (qx - ox), vy = oy + s * (qy - oy);
+    if (k % 4 == 1) vx = qx, vy = qy;  // the second point itself: exactly on the line
+    if (k % 4 == 2) vy = std::nextafter(vy, 2.0);
+    if (!(vx >= -1 && vx <= 2 && vy >= -1 && vy <= 2)) continue;
+    const CGAL::Sign want = CGAL::sign((Q(qx) - Q(ox)) * (Q(vy) - Q(oy)) - (Q(qy) - Q(oy)) * (Q(vx) - Q(ox)));
+    ties += want == CGAL::ZERO;
+    REQUIRE(traits.side_of_ray_2_object()(ray, FT(vx), FT(vy)) == want);
+    const auto plain = traits.prepare_ray(ray);
+    const auto boxed = traits.prepare_ray(ray, FT(-1), FT(2), FT(-1), FT(2));
+    const auto side = traits.side_of_prepared_ray_2_object();
+    REQUIRE(side(plain, FT(vx), FT(vy)) == want);
+    REQUIRE(side(boxed, FT(vx), FT(vy)) == want);
+    REQUIRE(side(boxed, FT(vx), FT(vy), vx, vy) == want);
+    const int counted = traits.count_negative_sides_2_object()(boxed, 1, 1, [&](int) { return vx; }, [&](int) { return vy; });
+    if (counted >= 0) REQUIRE(counted == (want == CGAL::NEGATIVE ? 1 : 0));
+    // The parameter at which x reaches vx, against t = s and its neighbours.
+    if (qx != ox) {
+      const auto compare = traits.compare_ray_parameter_2_object();
+      for (const double t : {s, std::nextafter(s, 0.0), std::nextafter(s, 10.0)}) {
+        const CGAL::Comparison_result c = CGAL::compare((Q(vx) - Q(ox)) / (Q(qx) - Q(ox)), Q(t));
+        REQUIRE(compare(FT(vx), FT(ox), ray.dx, ray.dx_lo, FT(t)) == c);
+      }
+    }
+  }
+  CHECK(with_residual > 3000);
+  CHECK(ties > 3000);
+}
+
 TEST_CASE("Quadrant_2 maps every direction to the canonical quadrant", "[kernel]")
 {
   const auto q = [](double dx, double dy) { return Quadrant_2::of(Query_ray_2<double>(0, 0, dx, dy)); };
