@@ -4,8 +4,9 @@
 // Arrangement_2 (counts, faces, sides; docs/partition.md section 4) and the formulas m_p, m_e, m_b, on
 // thousands of generated degenerate scenes in all four quadrants, under every kernel's number type, and on
 // the real VLSI scenes.
-#include "naive_al1.h"
 #include "test_support.h"
+
+#include <staircast/validate/naive_al1.h>
 
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/kernel/number_conversions.h>
@@ -21,7 +22,7 @@
 
 using namespace staircast;
 using Q = CGAL::Exact_rational;
-using Point = staircast_test::Al1_lists::Point;
+using Point = staircast::Al1_lists::Point;
 
 namespace {
 const Partition_options keep_graph{true};
@@ -31,10 +32,10 @@ namespace {
 
 // Lh(i), Lv(i) and the box-side lists read back from the partition's graph.
 template <class FT>
-staircast_test::Al1_lists lists_of(const Staircase_partition_2<FT>& part)
+staircast::Al1_lists lists_of(const Staircase_partition_2<FT>& part)
 {
   using Part = Staircase_partition_2<FT>;
-  staircast_test::Al1_lists out;
+  staircast::Al1_lists out;
   const std::size_t n = part.counters().n;
   out.horizontal.resize(n);
   out.vertical.resize(n);
@@ -60,7 +61,7 @@ staircast_test::Al1_lists lists_of(const Staircase_partition_2<FT>& part)
   return out;
 }
 
-void require_same_lists(const staircast_test::Al1_lists& naive, const staircast_test::Al1_lists& sweep)
+void require_same_lists(const staircast::Al1_lists& naive, const staircast::Al1_lists& sweep)
 {
   REQUIRE(naive.n1 == sweep.n1);
   REQUIRE(naive.n2 == sweep.n2);
@@ -93,7 +94,7 @@ TEST_CASE("the sweep gives the naive AL1's lists, list for list", "[partition][a
       for (Quadrant_2 q : Quadrant_2::all()) {
         INFO(name << " seed " << seed << " quadrant " << q.name());
         const Staircase_partition_2<double> part(scene, q, keep_graph);
-        require_same_lists(staircast_test::naive_al1(part.keys(), scene.size()), lists_of(part));
+        require_same_lists(staircast::naive_al1(part.keys(), scene.size()), lists_of(part));
       }
     }
 }
@@ -298,7 +299,7 @@ TEST_CASE("the real VLSI scenes give consistent partitions in all quadrants", "[
         INFO((r.problems.empty() ? "" : r.problems.front()));
         CHECK(r.consistent());
       }
-      if (scene.size() < 2000) require_same_lists(staircast_test::naive_al1(part.keys(), scene.size()), lists_of(part));
+      if (scene.size() < 2000) require_same_lists(staircast::naive_al1(part.keys(), scene.size()), lists_of(part));
     }
   }
 }

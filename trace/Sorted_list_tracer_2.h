@@ -64,6 +64,18 @@ class Sorted_list_tracer_2 {
     return q.make_hit(best.valid() ? best : exit);
   }
 
+  // How many rectangles first_hit examines for the ray (entry tests after the binary searches of the
+  // sorted lists), for reports: the paper's comparison of TR3 with TR2, which examines all n.
+  std::size_t rectangles_examined(const Ray& ray) const
+  {
+    const internal::Canonical_query_2<Traits> q(traits_, ray, &scene_.box());
+    const internal::Entry<FT> exit = q.box_exit(scene_.box());
+    if (!exit.valid()) return 0;
+    std::size_t examined = 0;
+    first_entry(q, exit, internal::No_skip(), &examined);
+    return examined;
+  }
+
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
   {
     if (mode == Origin_mode::closed && least_rectangle_containing_origin(ray, internal::No_skip()) != Hit::no_rectangle) return true;
@@ -102,7 +114,8 @@ class Sorted_list_tracer_2 {
   // box exit, or nothing). Only rectangles whose near x side is strictly ahead of the origin can be entered
   // through it, and likewise for y, so neither scan ever sees a rectangle that contains the origin.
   template <class Skip>
-  internal::Entry<FT> first_entry(const internal::Canonical_query_2<Traits>& q, internal::Entry<FT> best, const Skip& skip) const
+  internal::Entry<FT> first_entry(const internal::Canonical_query_2<Traits>& q, internal::Entry<FT> best, const Skip& skip,
+                                  std::size_t* examined = nullptr) const
   {
     const auto& rects = scene_.rectangles();
     const Quadrant_2 quad = q.quadrant();
@@ -116,6 +129,7 @@ class Sorted_list_tracer_2 {
         const FT& near_x = Sides::near_x(rects[*it], quad);
         if (best.valid() && !q.vertical_line_not_after(near_x, best)) break;  // early exit: t only grows
         if (skip(*it)) continue;
+        if (examined) ++*examined;
         const internal::Entry<FT> e = q.entry(rects[*it], *it);
         if (q.before(e, best)) best = e;
       }
@@ -129,6 +143,7 @@ class Sorted_list_tracer_2 {
         const FT& near_y = Sides::near_y(rects[*it], quad);
         if (best.valid() && !q.horizontal_line_not_after(near_y, best)) break;
         if (skip(*it)) continue;
+        if (examined) ++*examined;
         const internal::Entry<FT> e = q.entry(rects[*it], *it);
         if (q.before(e, best)) best = e;
       }

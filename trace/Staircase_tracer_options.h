@@ -29,12 +29,15 @@ struct Trace_statistics {
   std::size_t location_regions = 0;   // regions walked before the origin (point location)
   std::size_t traversal_regions = 0;  // regions from the origin to the answer
   std::size_t candidate_edges = 0;    // sum of the candidate ranges searched after the origin
+  std::size_t chain_edges = 0;        // sum of the lower chains' lengths of those regions (what a search of
+                                      // the whole chain would take, without narrowing)
 
   Trace_statistics& operator+=(const Trace_statistics& o)
   {
     location_regions += o.location_regions;
     traversal_regions += o.traversal_regions;
     candidate_edges += o.candidate_edges;
+    chain_edges += o.chain_edges;
     return *this;
   }
 };

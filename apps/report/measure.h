@@ -21,6 +21,7 @@ struct Measure_options {
   std::size_t max_rays = std::numeric_limits<std::size_t>::max();  // trace a prefix only (slow methods)
   bool tr1_details = false;             // TR1: time point location alone, count regions
   bool tr1_batch = false;               // TR1: timed as trace_batch on one thread (how a user traces many rays)
+  bool paper_narrowing = false;         // TR1: the paper's steps 5-6 (Narrowing::mf_pieces) instead of the edge span
 };
 
 struct Method_result {
@@ -31,6 +32,10 @@ struct Method_result {
   double ns_per_ray = 0;
   double locate_ns_per_ray = 0;         // TR1 with tr1_details
   double regions_per_ray = 0, location_regions_per_ray = 0, candidate_range = 0;  // TR1 with tr1_details
+  double chain_length = 0;              // TR1 with tr1_details: mean lower-chain length of the regions crossed
+  double examined_per_ray = 0;          // TR3 with tr1_details: rectangles examined per ray
+  std::size_t m_p = 0, m_e = 0;         // TR1: the vertices and edges of the first quadrant built
+  std::size_t page_faults = 0;          // TR1: minor page faults during the build (memory first touched)
   std::size_t bytes = 0;                // heap growth across the build
   std::size_t crossings = 0;            // TR1: n1 of the first quadrant built (the partition has Theta(n + n1) size)
   int passes = 0;
@@ -69,6 +74,9 @@ std::pair<double, double> absorber_overhead(const staircast::Scene_2<double>& sc
 Method_result measure_peer(const std::string& peer, const staircast::Scene_2<double>& scene,
                            const std::vector<staircast::Query_ray_2<double>>& rays, const Measure_options& options);
 bool peer_available(const std::string& peer);
+
+// Minor page faults of this process so far (getrusage).
+std::size_t minor_page_faults();
 
 // Heap bytes in use (glibc mallinfo2: arena plus mmapped blocks).
 std::size_t heap_in_use();

@@ -70,6 +70,7 @@ void tr1_details(Method_result& m, const Tracer& tr1, const std::vector<Ray>& ra
   m.regions_per_ray = static_cast<double>(stats.traversal_regions) / count;
   m.location_regions_per_ray = static_cast<double>(stats.location_regions) / count;
   m.candidate_range = static_cast<double>(stats.candidate_edges) / static_cast<double>(std::max<std::size_t>(1, stats.traversal_regions));
+  m.chain_length = static_cast<double>(stats.chain_edges) / static_cast<double>(std::max<std::size_t>(1, stats.traversal_regions));
   volatile std::size_t sink = 0;
   const auto pass = [&] {
     for (const auto& r : rays) sink = sink + static_cast<std::size_t>(tr1.locate_origin(r) + 1);
@@ -99,8 +100,11 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
   if (method == "tr1") {
     using Tracer = staircast::Staircase_tracer_2<Traits>;
     std::unique_ptr<Tracer> tr1;
+    const std::size_t faults_before = minor_page_faults();
     m.build_seconds = time_once([&] {
-      tr1 = std::make_unique<Tracer>(scene);
+      staircast::Tracer_options options;
+      if (o.paper_narrowing) options.narrowing = staircast::Narrowing::mf_pieces;
+      tr1 = std::make_unique<Tracer>(scene, options);
       tr1->build_stabbing_grid();  // what the first closed-mode query would build
       std::set<int> quadrants;  // build what the rays need, one quadrant after the other (one thread)
       for (const auto& r : rays)
@@ -108,9 +112,15 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
       for (int q : quadrants) tr1->partition(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]);
     });
     m.bytes = heap_growth(heap_before);
-    for (int q = 0; q < 4 && m.crossings == 0; ++q)
-      if (tr1->is_built(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]))
-        m.crossings = tr1->partition(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]).counters().n1;
+    m.page_faults = minor_page_faults() - faults_before;
+    for (int q = 0; q < 4; ++q)
+      if (tr1->is_built(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)])) {
+        const auto& counters = tr1->partition(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]).counters();
+        m.crossings = counters.n1;
+        m.m_p = counters.m_p;
+        m.m_e = counters.m_e;
+        break;
+      }
     const staircast::Build_statistics b = tr1->build_statistics();
     m.keys_seconds = b.keys;
     m.stabbing_seconds = b.stabbing;
@@ -131,6 +141,11 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
     m.build_seconds = time_once([&] { tr3 = std::make_unique<staircast::Sorted_list_tracer_2<Traits>>(scene); });
     m.bytes = heap_growth(heap_before);
     measure_detail::time_tracing(m, *tr3, rays, o);
+    if (o.tr1_details) {
+      std::size_t examined = 0;
+      for (const auto& r : rays) examined += tr3->rectangles_examined(r);
+      m.examined_per_ray = static_cast<double>(examined) / static_cast<double>(std::max<std::size_t>(1, rays.size()));
+    }
   } else {
     throw std::invalid_argument("unknown method '" + method + "'");
   }

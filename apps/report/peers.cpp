@@ -10,6 +10,7 @@
 #include "../peers/Rtree_tracer.h"
 
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <memory>
 #include <stdexcept>
@@ -20,6 +21,13 @@ std::size_t heap_in_use()
 {
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
+}
+
+std::size_t minor_page_faults()
+{
+  struct rusage u {};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<std::size_t>(u.ru_minflt);
 }
 
 bool peer_available(const std::string& peer)

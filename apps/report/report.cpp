@@ -5,6 +5,7 @@
 #include "../commands.h"
 #include "../robustness_instances.h"
 #include "document.h"
+#include "claims.h"
 #include "judge.h"
 #include "measure.h"
 #include "picture.h"
@@ -17,11 +18,13 @@
 #include <staircast/simulate/Optical_scene_2.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
+#include <staircast/validate/naive_al1.h>
 #include <staircast/validate/robustness.h>
 
 #include <CGAL/version.h>
 #include <boost/version.hpp>
 
+#include <malloc.h>
 #include <sched.h>
 #include <unistd.h>
 
@@ -140,11 +143,34 @@ double fitted_exponent(const std::vector<std::pair<double, double>>& points)
 
 struct Sweep_point {
   std::size_t n;
-  std::vector<double> tr1_ms, tr2_ms, tr3_ms;  // total tracing time of the 45 x 45 rays, per scene
-  std::vector<double> tr1_ns, locate_ns, regions, location_regions, range, hit_fraction;
-  std::vector<double> keys_ms, partition_ms, location_ms, stabbing_ms, megabytes;
+  std::vector<double> tr1_ms, tr2_ms, tr3_ms;  // total tracing time of the 45 x 45 rays, per scene (epick)
+  std::vector<double> tr1_double_ms, tr2_double_ms, tr3_double_ms;  // the same under plain doubles (the paper's arithmetic)
+  std::vector<double> rng_ms;                  // generating the 2025 rays (the paper's TR1 time includes it)
+  std::vector<double> tr3_examined;            // rectangles TR3 examines per ray
+  std::vector<double> paper_tr2_tests;         // intersections the paper's TR2 computes per ray (its filter's passes)
+  std::vector<double> tr1_ns, locate_ns, regions, location_regions, range, chain_length, hit_fraction;
+  std::vector<double> tr1_mf_ns;               // TR1 with the paper's narrowing (steps 5-6), ns per ray
+  std::vector<double> keys_ms, partition_ms, location_ms, stabbing_ms, megabytes, m_p, m_e, page_faults;
   std::size_t disagreements = 0, rays_checked = 0;
 };
+
+// The intersections the paper's TR2 computes for a ray of the canonical quadrant (x+, y-): every rectangle
+// whose left side passes its filter (x1 < P.x < x2, P.y > y2, V.y < y1, with (x2, y2) where the ray leaves
+// the box), and likewise for top sides. Counted in doubles: a count, not an answer.
+double paper_tr2_tests(const Scene_2<double>& scene, const Query_ray_2<double>& r)
+{
+  const auto& box = scene.box();
+  double t = std::numeric_limits<double>::infinity();
+  if (r.dx > 0) t = std::min(t, (box.xmax - r.ox) / r.dx);
+  if (r.dy < 0) t = std::min(t, (box.ymin - r.oy) / r.dy);
+  const double x1 = r.ox, y1 = r.oy, x2 = r.ox + t * r.dx, y2 = r.oy + t * r.dy;
+  std::size_t tests = 0;
+  for (const auto& q : scene.rectangles()) {
+    tests += x1 < q.xmin && q.xmin < x2 && q.ymax > y2 && q.ymin < y1;  // left side P V
+    tests += y2 < q.ymax && q.ymax < y1 && q.xmin < x2 && q.xmax > x1;  // top side P H
+  }
+  return double(tests);
+}
 
 // The fitted exponent (fitted_exponent) of the medians of one measurement of a sweep against n.
 double fig6_exponent(const std::vector<Sweep_point>& sweep, std::vector<double> Sweep_point::*values)
@@ -168,6 +194,7 @@ Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines, b
     const auto seed = static_cast<std::uint64_t>(1000 * n + s);
     const Scene_2<double> scene = staircast::generate_paper_scene(n, seed);
     const Rays rays = staircast::generate_paper_rays(scene.box(), 45, seed + 7, staircast::Ray_quadrants::canonical);
+    p.rng_ms.push_back(time_once([&] { staircast::generate_paper_rays(scene.box(), 45, seed + 7, staircast::Ray_quadrants::canonical); }) * 1e3);
     const Method_result tr1 = measure("epick", "tr1", scene, rays, o);
     const double to_ms = double(rays.size()) / 1e6;
     p.tr1_ms.push_back(tr1.ns_per_ray * to_ms);
@@ -176,6 +203,10 @@ Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines, b
     p.regions.push_back(tr1.regions_per_ray);
     p.location_regions.push_back(tr1.location_regions_per_ray);
     p.range.push_back(tr1.candidate_range);
+    p.chain_length.push_back(tr1.chain_length);
+    p.m_p.push_back(double(tr1.m_p));
+    p.m_e.push_back(double(tr1.m_e));
+    p.page_faults.push_back(double(tr1.page_faults));
     p.hit_fraction.push_back(double(std::count_if(tr1.answers.begin(), tr1.answers.end(),
                                                   [](const Answer& a) { return a.kind == staircast::Hit_kind::hit; })) /
                              double(rays.size()));
@@ -184,11 +215,27 @@ Sweep_point sweep_point(Context& c, std::size_t n, int scenes, bool baselines, b
     p.location_ms.push_back(tr1.location_seconds * 1e3);
     p.stabbing_ms.push_back(tr1.stabbing_seconds * 1e3);
     p.megabytes.push_back(double(tr1.bytes) / 1048576.0);
+    if (!baselines && s == 0) {  // the paper's narrowing, timed on one scene of each n
+      Measure_options paper_steps = o;
+      paper_steps.reps = std::max(1, c.level.reps);
+      paper_steps.tr1_details = false;
+      paper_steps.paper_narrowing = true;
+      p.tr1_mf_ns.push_back(measure("epick", "tr1", scene, rays, paper_steps).ns_per_ray);
+    }
     if (baselines) {
       const Method_result tr2 = measure("epick", "tr2", scene, rays, o);
       const Method_result tr3 = measure("epick", "tr3", scene, rays, o);
       p.tr2_ms.push_back(tr2.ns_per_ray * to_ms);
       p.tr3_ms.push_back(tr3.ns_per_ray * to_ms);
+      p.tr3_examined.push_back(tr3.examined_per_ray);
+      double tests = 0;
+      for (const auto& r : rays) tests += paper_tr2_tests(scene, r);
+      p.paper_tr2_tests.push_back(tests / double(rays.size()));
+      Measure_options plain = o;
+      plain.tr1_details = false;
+      p.tr1_double_ms.push_back(measure("double", "tr1", scene, rays, plain).ns_per_ray * to_ms);
+      p.tr2_double_ms.push_back(measure("double", "tr2", scene, rays, plain).ns_per_ray * to_ms);
+      p.tr3_double_ms.push_back(measure("double", "tr3", scene, rays, plain).ns_per_ray * to_ms);
       for (std::size_t i = 0; i < rays.size(); ++i) {
         p.disagreements += !(tr1.answers[i] == tr2.answers[i]) + !(tr3.answers[i] == tr2.answers[i]);
         p.rays_checked += 2;
@@ -230,7 +277,28 @@ void interleave_tr1_times(Context& c, std::vector<Sweep_point>& sweep, int scene
   }
 }
 
-// The n where TR1's time crosses the baseline's, interpolated in log-log between the measured points.
+// The n where TR1's time (tr1 + extra) first falls below the baseline's (baseline + extra), interpolated in
+// log-log between the measured points: the smallest n measured when TR1 is faster there already, infinity
+// when it never is.
+double crossover_n(const std::vector<Sweep_point>& pts, std::vector<double> Sweep_point::*tr1, std::vector<double> Sweep_point::*baseline,
+                   std::vector<double> Sweep_point::*extra = nullptr)
+{
+  const auto ratio = [&](const Sweep_point& p) {
+    const double e = extra ? median(p.*extra) : 0.0;
+    return (median(p.*tr1) + e) / (median(p.*baseline) + e);
+  };
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double r = ratio(pts[i]);
+    if (r >= 1) continue;
+    if (i == 0) return double(pts[0].n);
+    const double r0 = ratio(pts[i - 1]);
+    const double f = std::log(r0) / (std::log(r0) - std::log(r));
+    return std::exp(std::log(double(pts[i - 1].n)) + f * (std::log(double(pts[i].n)) - std::log(double(pts[i - 1].n))));
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// The same in words, for the sections' text.
 std::string crossover(const std::vector<Sweep_point>& pts, std::vector<double> Sweep_point::*baseline)
 {
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -247,6 +315,7 @@ std::string crossover(const std::vector<Sweep_point>& pts, std::vector<double> S
 
 struct Paper_results {
   std::vector<Sweep_point> fig5, fig6;
+  std::size_t fig7_text_at = 0;  // where section 3's explanation of its step goes (measured last)
 };
 
 Paper_results section_paper(Context& c)
@@ -258,13 +327,17 @@ Paper_results section_paper(Context& c)
 
   // ---- Fig. 5 ----
   {
-    Csv_file csv(c.dir + "/fig5.csv", {"n", "tr1_ms", "tr2_ms", "tr3_ms", "scenes"});
-    Markdown_table t({"n", "TR1 ms", "TR2 ms", "TR3 ms", "TR2/TR1", "TR3/TR1", "scenes"});
+    Csv_file csv(c.dir + "/fig5.csv", {"n", "tr1_ms", "tr2_ms", "tr3_ms", "scenes", "tr1_double_ms", "tr2_double_ms", "tr3_double_ms",
+                                       "rng_ms", "tr1_regions", "tr3_examined", "paper_tr2_tests"});
+    Markdown_table t({"n", "TR1 ms", "TR2 ms", "TR3 ms", "TR2/TR1", "TR3/TR1", "double: TR1", "TR2", "TR3", "rays' generation ms",
+                      "TR3 examined/ray", "scenes"});
     std::size_t disagree = 0, checked = 0;
     for (const auto& p : r.fig5) {
       const double a = median(p.tr1_ms), b = median(p.tr2_ms), d = median(p.tr3_ms);
-      csv.row(p.n, a, b, d, p.tr1_ms.size());
-      t.row({std::to_string(p.n), sig(a), sig(b), sig(d), num(b / a, 1), num(d / a, 1), std::to_string(p.tr1_ms.size())});
+      csv.row(p.n, a, b, d, p.tr1_ms.size(), median(p.tr1_double_ms), median(p.tr2_double_ms), median(p.tr3_double_ms), median(p.rng_ms),
+              median(p.regions), median(p.tr3_examined), median(p.paper_tr2_tests));
+      t.row({std::to_string(p.n), sig(a), sig(b), sig(d), num(b / a, 1), num(d / a, 1), sig(median(p.tr1_double_ms)), sig(median(p.tr2_double_ms)),
+             sig(median(p.tr3_double_ms)), sig(median(p.rng_ms)), num(median(p.tr3_examined), 1), std::to_string(p.tr1_ms.size())});
       disagree += p.disagreements;
       checked += p.rays_checked;
     }
@@ -275,21 +348,24 @@ Paper_results section_paper(Context& c)
                 "'' using 1:3 with linespoints lw 2 title 'TR2 (brute force)', "
                 "'' using 1:4 with linespoints lw 2 title 'TR3 (sorted lists)'\n");
     c.md << "## 1. The paper's Fig. 5: TR1, TR2, TR3 versus n\n\n"
-         << "The paper's workload (corners uniform in (0,1)^2, sides U(0, 2.5/n); 45 x 45 origins at cell centres, "
-            "directions dx ~ U[0,1), dy ~ U[-1,0)), " << c.level.fig5_scenes
-         << " scenes per n (the paper: 50), kernel `epick` (exact answers). Time to trace all 2025 rays, structures "
-            "built beforehand, median over the scenes of the median of timed passes.\n\n"
+         << "The paper's workload (corners uniform in (0,1)^2, sides U(0, 2.5/n); 45 x 45 evenly spaced origins, taken at "
+            "the cells' centres, directions dx ~ U[0,1), dy ~ U[-1,0)), " << c.level.fig5_scenes
+         << " scenes per n (the paper: 50), kernel `epick` (exact answers), and under `double` (the paper's plain "
+            "floating point) beside it. Time to trace all 2025 rays, structures built beforehand, median over the scenes "
+            "of the median of timed passes; the rays' generation timed apart (the paper's TR1 time includes it).\n\n"
          << t.str() << "\n![Fig. 5](fig5.svg)\n\n"
-         << "- TR1 overtakes TR2 at " << crossover(r.fig5, &Sweep_point::tr2_ms) << "; the paper: about n = 80.\n"
-         << "- TR1 overtakes TR3 at " << crossover(r.fig5, &Sweep_point::tr3_ms) << ".\n"
+         << "- Under `epick` TR1 overtakes TR2 at " << crossover(r.fig5, &Sweep_point::tr2_ms) << " and TR3 at "
+         << crossover(r.fig5, &Sweep_point::tr3_ms) << "; the paper, having compared all three: TR1 is better from about "
+            "n = 80 (judged under `double` in section 4, `crossover_tr1_tr2` and `crossover_tr1_tr3`).\n"
          << "- Answers: TR1 and TR3 against TR2, " << disagree << " disagreements in " << checked << " comparisons.\n\n";
   }
 
   // ---- Fig. 6 ----
   {
-    Csv_file csv(c.dir + "/fig6.csv", {"n", "sqrt_n", "tr1_ns", "locate_ns", "traversal_ns", "regions", "regions_per_sqrt_n"});
+    Csv_file csv(c.dir + "/fig6.csv", {"n", "sqrt_n", "tr1_ns", "locate_ns", "traversal_ns", "regions", "regions_per_sqrt_n", "location_regions",
+                                       "range", "chain_length", "tr1_paper_steps_ns", "hit_fraction"});
     Markdown_table t({"n", "sqrt(n)", "TR1 ns/ray", "growth/decade", "location ns", "traversal ns", "regions/ray", "growth/decade",
-                      "regions/sqrt(n)", "location regions", "range t-s+1", "hit %"});
+                      "regions/sqrt(n)", "location regions", "range t-s+1", "chain edges", "TR1 ns, steps 5-6", "hit %"});
     for (std::size_t i = 0; i < r.fig6.size(); ++i) {
       const auto& p = r.fig6[i];
       const double sq = std::sqrt(double(p.n)), total = median(p.tr1_ns), loc = median(p.locate_ns), reg = median(p.regions);
@@ -300,9 +376,11 @@ Paper_results section_paper(Context& c)
         time_growth = decade_growth(median(q.tr1_ns), total, decades);
         region_growth = decade_growth(median(q.regions), reg, decades);
       }
-      csv.row(p.n, sq, total, loc, total - loc, reg, reg / sq);
+      csv.row(p.n, sq, total, loc, total - loc, reg, reg / sq, median(p.location_regions), median(p.range), median(p.chain_length),
+              median(p.tr1_mf_ns), median(p.hit_fraction));
       t.row({std::to_string(p.n), num(sq, 1), sig(total), time_growth, sig(loc), sig(total - loc), num(reg, 1), region_growth, num(reg / sq, 3),
-             num(median(p.location_regions), 2), num(median(p.range), 2), num(100 * median(p.hit_fraction), 1)});
+             num(median(p.location_regions), 2), num(median(p.range), 2), num(median(p.chain_length), 1), sig(median(p.tr1_mf_ns)),
+             num(100 * median(p.hit_fraction), 1)});
     }
     run_gnuplot(c.dir, "fig6.gp",
                 "set output 'fig6.svg'\nset title 'Fig. 6: TR1 time per ray versus sqrt(n) (epick)'\n"
@@ -316,8 +394,12 @@ Paper_results section_paper(Context& c)
     c.md << "## 2. Fig. 6: TR1 time versus sqrt(n), point location and traversal\n\n"
          << "Same workload, " << c.level.fig6_scenes << " scenes per n; times: one scene of every n built at a time and "
             "their timed passes interleaved (a round traces each once; median of " << std::max(3, c.level.reps) << " rounds), so that "
-            "the machine's drift does not enter the growth from one n to the next. Point location: the anchor grid (docs/tr1.md); "
-            "its time measured alone, the traversal is the rest. Regions: crossed from the origin's region to the answer.\n\n"
+            "the machine's drift does not enter the growth from one n to the next. Point location: the anchor grid (docs/tr1.md; "
+            "the paper used Asano's bucketing); its time measured alone, the traversal is the rest. Regions: crossed from the "
+            "origin's region to the answer; range: candidates searched per region (the crossed edge's span), chain edges: the "
+            "region's whole lower chain. Steps 5-6: TR1 with the paper's narrowing (a binary search of the crossed edge's Mf "
+            "pieces, then [Ms, Mt]), one scene per n, not interleaved. The paper's Fig. 6 also shows the rays' generation "
+            "(section 1 times it).\n\n"
          << t.str() << "\n![Fig. 6](fig6.svg)\n\n"
          << "- Regions per ray / sqrt(n): " << num(median(a.regions) / std::sqrt(double(a.n)), 3) << " at n = " << a.n << ", "
          << num(median(b.regions) / std::sqrt(double(b.n)), 3) << " at n = " << b.n << ".\n"
@@ -332,7 +414,7 @@ Paper_results section_paper(Context& c)
   {
     Csv_file csv(c.dir + "/fig7.csv", {"n", "partition_ms", "location_ms", "stabbing_ms", "nlogn_ref_ms"});
     Markdown_table t({"n", "keys ms", "partition ms (incl. keys)", "point location ms", "stabbing grid ms", "total ms",
-                      "growth/decade", "n log n growth/decade"});
+                      "growth/decade", "n log n growth/decade", "page faults"});
     const auto& first = r.fig6.front();
     const double ref0 = median(first.partition_ms) / (double(first.n) * std::log(double(first.n)));
     for (std::size_t i = 0; i < r.fig6.size(); ++i) {
@@ -347,7 +429,8 @@ Paper_results section_paper(Context& c)
         growth = decade_growth(median(q.partition_ms) + median(q.location_ms), part + loc, decades);
         nlogn_growth = decade_growth(double(q.n) * std::log(double(q.n)), nlogn, decades);
       }
-      t.row({std::to_string(p.n), sig(median(p.keys_ms)), sig(part), sig(loc), sig(stab), sig(part + loc + stab), growth, nlogn_growth});
+      t.row({std::to_string(p.n), sig(median(p.keys_ms)), sig(part), sig(loc), sig(stab), sig(part + loc + stab), growth, nlogn_growth,
+             num(median(p.page_faults), 0)});
     }
     run_gnuplot(c.dir, "fig7.gp",
                 "set output 'fig7.svg'\nset title 'Fig. 7: preprocessing time of one quadrant (epick)'\nset logscale xy\n"
@@ -361,6 +444,7 @@ Paper_results section_paper(Context& c)
             "Mf/Ms/Mt; then the anchor grid of point location; the stabbing grid answers origins on or in rectangles. "
             "Growth per decade of partition + location against that of n log n.\n\n"
          << t.str() << "\n![Fig. 7](fig7.svg)\n\n";
+    r.fig7_text_at = c.md.str().size();
   }
   return r;
 }
@@ -383,13 +467,19 @@ std::size_t longest_decreasing_corners(const Scene_2<double>& s)
   return tails.size();
 }
 
-struct Claim {
-  std::string claim, measured;
-  bool confirmed;
+// What section 4 measured for the claims.
+struct Formula_results {
+  std::size_t partitions = 0, inconsistent = 0;
+  struct Chains {
+    std::size_t n;
+    double chains_points, sqrt_2n, bdj, regions_paper;  // chains at c = 0 (the appendix's points), m_b at c = 2.5
+  };
+  std::vector<Chains> chains;
 };
 
-void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>& claims)
+Formula_results section_formulas(Context& c)
 {
+  Formula_results out;
   c.md << "## 4. Formula verification\n\n"
        << "Every scene's partition in all four quadrants: the counts by the paper's formulas m_p = 3n + n1 - n2 + 4, "
           "m_e = 4n + 2n1 - 2n2 + 4, m_b = n + n1 - n2 + 1, by the partition itself, and by CGAL's `Arrangement_2` "
@@ -447,18 +537,14 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
               tri(k0.formula_m_b(), k0.m_b, a0.arr_faces), ok ? "yes" : "**NO**"});
   }
   c.md << fam.str() << '\n' << real.str() << "\n(counts of the real scenes for the canonical quadrant x+y-)\n\n";
-  claims.push_back({"m_p = 3n + n1 - n2 + 4, m_e = 4n + 2n1 - 2n2 + 4, m_b = n + n1 - n2 + 1 (section 2)",
-                    std::to_string(partitions) + " quadrant partitions (random, degenerate, real): formula = partition = arrangement in " +
-                        std::to_string(partitions - inconsistent),
-                    inconsistent == 0});
+  out.partitions = partitions;
+  out.inconsistent = inconsistent;
 
   // ---- chains and regions versus n and the side scale ----
   const std::vector<double> scales = {0, 0.5, 2.5, 10};
   Csv_file csv(c.dir + "/chains.csv", {"n", "sqrt2n", "two_sqrt_n", "bdj", "chains_c0", "chains_c05", "chains_c25", "chains_c10", "lds", "m_b_c25"});
   Markdown_table t({"n", "sqrt(2n)", "2 sqrt(n)", "BDJ", "chains c=0", "c=0.5", "c=2.5", "c=10", "LDS(P) c=2.5", "m_b c=2.5",
                     "m_b/sqrt(n)"});
-  double last_chains25 = 0, last_bdj = 0, last_sqrt2n = 0, last_lds = 0, last_mb = 0;
-  std::size_t last_n = 0;
   for (std::size_t n : c.level.chain_n) {
     std::vector<double> chains[4], lds, mb;
     for (int s = 0; s < c.level.chain_seeds; ++s) {
@@ -478,12 +564,7 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
     t.row({std::to_string(n), num(std::sqrt(2 * dn), 1), num(2 * std::sqrt(dn), 1), num(bdj, 1), num(mean(chains[0]), 1),
            num(mean(chains[1]), 1), num(mean(chains[2]), 1), num(mean(chains[3]), 1), num(mean(lds), 1), num(mean(mb), 1),
            num(mean(mb) / std::sqrt(dn), 2)});
-    last_n = n;
-    last_chains25 = mean(chains[2]);
-    last_bdj = bdj;
-    last_sqrt2n = std::sqrt(2 * dn);
-    last_lds = mean(lds);
-    last_mb = mean(mb);
+    out.chains.push_back({n, mean(chains[0]), std::sqrt(2 * dn), bdj, mean(mb)});
   }
   run_gnuplot(c.dir, "chains.gp",
               "set output 'chains.svg'\nset title 'Chains reaching the bottom side, by side-length scale c (sides U(0, c/n))'\n"
@@ -499,87 +580,7 @@ void section_formulas(Context& c, const Paper_results& paper, std::vector<Claim>
           "the exact chain count of the paper's point model (c = 0, docs/algorithm.md section 9). BDJ: Baik-Deift-Johansson's "
           "mean 2 sqrt(n) - 1.7711 n^(1/6).\n\n"
        << t.str() << "\n![chains](chains.svg)\n\n";
-  claims.push_back({"the number of regions is about sqrt(2n) for small uniformly spread rectangles (appendix)",
-                    "m_b = " + num(last_mb, 1) + " at n = " + std::to_string(last_n) + " against sqrt(2n) = " + num(last_sqrt2n, 1) +
-                        ": regions are about " + num(last_mb / std::sqrt(double(last_n)), 2) +
-                        " sqrt(n); the appendix's model (patience sorting of points) counts chains, whose mean is BDJ's " +
-                        num(last_bdj, 1) + " (LDS(P) measured " + num(last_lds, 1) + "); the paper's chains (c = 2.5) are " +
-                        num(last_chains25, 1) + ", close to sqrt(2n) only by the coincidence of the scale 2.5 (the table's other c)",
-                    false});
-
-  // ---- the other claims, from the measurements of sections 1-3 ----
-  const auto& f6 = paper.fig6;
-  double rmin = 1e300, rmax = 0;
-  for (const auto& p : f6) {
-    const double r = median(p.regions) / std::sqrt(double(p.n));
-    rmin = std::min(rmin, r);
-    rmax = std::max(rmax, r);
-  }
-  claims.push_back({"the number of regions a ray crosses is proportional to sqrt(n) (section 3, Fig. 6)",
-                    "regions/ray / sqrt(n) between " + num(rmin, 3) + " and " + num(rmax, 3) + " for n = " + std::to_string(f6.front().n) +
-                        " ... " + std::to_string(f6.back().n),
-                    rmax / rmin < 1.5});
-  const double loc_a = median(f6.front().location_regions), loc_b = median(f6.back().location_regions);
-  claims.push_back({"point location takes about constant time whatever n (Fig. 6)",
-                    "regions walked per location " + num(loc_a, 2) + " at n = " + std::to_string(f6.front().n) + ", " + num(loc_b, 2) +
-                        " at n = " + std::to_string(f6.back().n) + "; time " + sig(median(f6.front().locate_ns)) + " ns and " +
-                        sig(median(f6.back().locate_ns)) + " ns (memory latency grows with n)",
-                    loc_b < 2 * loc_a + 1});
-  // TR1 time ~ sqrt(n): compare the growth of ns/ray with sqrt(n) over the measured span.
-  const double growth = median(f6.back().tr1_ns) / median(f6.front().tr1_ns);
-  const double sqrt_growth = std::sqrt(double(f6.back().n) / double(f6.front().n));
-  std::size_t sqrt_until = f6.front().n;
-  for (std::size_t i = 1; i < f6.size(); ++i) {
-    const double g = median(f6[i].tr1_ns) / median(f6[0].tr1_ns), sg = std::sqrt(double(f6[i].n) / double(f6[0].n));
-    if (g <= 1.25 * sg) sqrt_until = f6[i].n;
-  }
-  claims.push_back({"TR1's tracing time is about proportional to sqrt(n) (Fig. 6)",
-                    "ns/ray grew " + num(growth, 1) + "x from n = " + std::to_string(f6.front().n) + " to " + std::to_string(f6.back().n) +
-                        " where sqrt(n) grew " + num(sqrt_growth, 1) + "x; within 1.25x of the sqrt(n) law up to n = " +
-                        std::to_string(sqrt_until) + "; fitted n^" + num(fig6_exponent(f6, &Sweep_point::tr1_ns), 3) + " (regions n^" +
-                        num(fig6_exponent(f6, &Sweep_point::regions), 3) + ")",
-                    growth <= 1.25 * sqrt_growth});
-  const auto& f5 = paper.fig5;
-  const double tr2_growth = std::pow(median(f5.back().tr2_ms) / median(f5.front().tr2_ms), 1.0 / std::log10(double(f5.back().n) / double(f5.front().n)));
-  claims.push_back({"TR2's time is proportional to n (Fig. 5)", "growth " + num(tr2_growth, 1) + "x per decade of n (10x is linear)",
-                    tr2_growth > 6 && tr2_growth < 14});
-  bool tr3_faster = true;  // from n = 100: below, TR3's binary searches cost more than TR2's few tests
-  std::string tr3_slower_at;
-  for (const auto& p : f5) {
-    if (median(p.tr3_ms) > median(p.tr2_ms)) tr3_slower_at += (tr3_slower_at.empty() ? "" : ", ") + std::to_string(p.n);
-    if (p.n >= 100) tr3_faster = tr3_faster && median(p.tr3_ms) <= median(p.tr2_ms);
-  }
-  const double tr3_growth = std::pow(median(f5.back().tr3_ms) / median(f5.front().tr3_ms), 1.0 / std::log10(double(f5.back().n) / double(f5.front().n)));
-  claims.push_back({"TR3 examines fewer rectangles than TR2 and is faster (Fig. 5)",
-                    std::string(tr3_faster ? "faster at every n >= 100 measured" : "not faster at every n >= 100") +
-                        (tr3_slower_at.empty() ? std::string() : " (slower at n = " + tr3_slower_at + ")") + "; growth " + num(tr3_growth, 1) +
-                        "x per decade",
-                    tr3_faster});
-  claims.push_back({"TR1 is faster than TR2 from about n = 80 (Fig. 5)", "crossover " + crossover(f5, &Sweep_point::tr2_ms),
-                    median(f5.back().tr1_ms) < median(f5.back().tr2_ms)});
-  double hmin = 1, hmax = 0;
-  for (const auto& p : f6) {
-    hmin = std::min(hmin, median(p.hit_fraction));
-    hmax = std::max(hmax, median(p.hit_fraction));
-  }
-  claims.push_back({"sides U(0, 2.5/n) keep a ray's free path independent of n (section 4)",
-                    "fraction of rays that hit a rectangle between " + num(100 * hmin, 1) + "% and " + num(100 * hmax, 1) + "% over n",
-                    hmax - hmin < 0.1});
-  double range_max = 0;
-  for (const auto& p : f6) range_max = std::max(range_max, median(p.range));
-  claims.push_back({"the Mf/Ms/Mt division narrows the next binary search below log(edges) (section 3)",
-                    "mean candidates per region crossed (the crossed edge's span: its Mf pieces' ranges together) at most " +
-                        num(range_max, 2) + " edges for every n measured",
-                    range_max < 8});
-  claims.push_back({"AL1 takes O(n^2) time (section 2)",
-                    "superseded: the sweep (docs/algorithm.md section 11) is O(n log n + n1); measured growth per decade in section 3", true});
-}
-
-void write_claims(Context& c, const std::vector<Claim>& claims)
-{
-  Markdown_table t({"the paper says", "measured", "verdict"});
-  for (const auto& k : claims) t.row({k.claim, k.measured, k.confirmed ? "confirmed" : "**refuted**"});
-  c.md << "### The paper's claims\n\n" << t.str() << '\n';
+  return out;
 }
 
 // ------------------------------------------------------------------------------------------------------
@@ -734,7 +735,14 @@ std::string peer_cell(const Method_result& m, const Judgement& j)
   return s;
 }
 
-void section_peers(Context& c, const Paper_results& paper)
+// W1 at its largest n: TR1 under epick against the fastest peer (section 6), for the claims.
+struct Peer_summary {
+  std::size_t n = 0;
+  double tr1_ns = std::nan(""), best_peer_ns = std::nan("");
+  std::string best_peer;
+};
+
+Peer_summary section_peers(Context& c, const Paper_results& paper)
 {
   std::vector<Peer_row> rows;
   for (std::size_t n : c.level.peer_n) {
@@ -869,6 +877,272 @@ void section_peers(Context& c, const Paper_results& paper)
           "their waits overlap; docs/tr1.md). A grid cell step touches one cell list and a rectangle or "
           "two. docs/benchmarks.md has the profile and the memory latency.\n\n"
        << "### Batch throughput (TR1, epick, 40000 random rays, all cores)\n\n" << bt.str() << '\n';
+  Peer_summary summary;
+  for (const auto& r : rows) {
+    if (r.workload != "W1 paper" || r.n < summary.n) continue;
+    summary = Peer_summary{r.n, find(r, "tr1-epick").ns_per_ray, std::nan(""), ""};
+    for (const std::string peer : {"grid-dda", "boost-rtree", "embree3"}) {
+      const Method_result& m = find(r, peer);
+      if (m.rays && !(m.ns_per_ray >= summary.best_peer_ns)) {
+        summary.best_peer_ns = m.ns_per_ray;
+        summary.best_peer = peer;
+      }
+    }
+  }
+  return summary;
+}
+
+// ------------------------------------------------------------------------------------------------------
+// The paper's claims (end of section 4): each judged on the paper's own quantity, by a printed rule.
+
+// The claims' subsection of section 4: verdicts, the project's own choices, the table.
+std::string claims_section(const std::vector<Claim>& claims)
+{
+  std::ostringstream s;
+  s << "### The paper's claims\n\n"
+    << "Each statement of the paper, in English, judged on the paper's own quantity by the rule printed beside it, from "
+       "the numbers of this report (claims.csv has the deciding value and the rule's bounds of every row): `confirmed` "
+       "when the value lies in the rule's first interval, `differs` when only in its second (the statement's kind "
+       "holds, its number does not), `refuted` outside both, `not tested` when nothing was measured. Where work and "
+       "time could disagree (beyond the caches a region step waits for memory), the work has a row of its own.\n\n"
+    << "The project's choices, not the paper's: n2 read as the drops that end in free space; point location by an "
+       "anchor grid (the paper used Asano's bucketing); the narrowing timed by default is the crossed edge's span "
+       "(the paper's steps 5-6, Mf pieces then [Ms, Mt], are timed beside it in `narrowing_below_log`); the 45 x 45 "
+       "evenly spaced origins taken at the cells' centres of the box; widths and heights drawn independently; exact "
+       "predicates (`epick`) in sections 1-2, where the paper used plain floating point, so Fig. 5's claims are "
+       "judged under `double` with the rays' generation in every time, as the paper measured.\n\n"
+    << claims_table(claims) << '\n';
+  return s.str();
+}
+
+// What the claims measure beyond sections 1-6: the paper's AL1 as written against the sweep, and the cost of
+// one structure per direction quadrant.
+struct Claim_measurements {
+  std::vector<std::pair<double, double>> naive_al1_ms, sweep_ms;  // (n, ms)
+  std::size_t quadrants_n = 0;
+  double one_quadrant_mb = 0, four_quadrants_mb = 0, one_quadrant_ms = 0, four_quadrants_ms = 0;
+};
+
+Claim_measurements measure_for_claims(Context& c)
+{
+  Claim_measurements m;
+  const std::vector<std::size_t> al1_n = c.level.name == "quick" ? std::vector<std::size_t>{100, 300, 1000}
+                                                                 : std::vector<std::size_t>{100, 300, 1000, 3000};
+  for (std::size_t n : al1_n) {
+    c.progress("claims: the paper's AL1 as written, n = " + std::to_string(n));
+    const Scene_2<double> scene = staircast::generate_paper_scene(n, 5000 + n);
+    std::unique_ptr<staircast::Staircase_partition_2<double>> part;
+    const double sweep = time_once([&] { part = std::make_unique<staircast::Staircase_partition_2<double>>(scene, staircast::Quadrant_2::all()[0]); });
+    volatile std::size_t sink = 0;
+    const double naive = time_once([&] { sink = sink + staircast::naive_al1(part->keys(), n).n1; });
+    m.naive_al1_ms.emplace_back(double(n), naive * 1e3);
+    m.sweep_ms.emplace_back(double(n), sweep * 1e3);
+  }
+  m.quadrants_n = c.level.name == "quick" ? 10000 : 100000;
+  c.progress("claims: one structure per direction, n = " + std::to_string(m.quadrants_n));
+  const Scene_2<double> scene = staircast::generate_paper_scene(m.quadrants_n, 31);
+  for (int quadrants : {1, 4}) {
+    const std::size_t before = heap_in_use();
+    std::unique_ptr<staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<staircast::Kernel_epick>>> tr1;
+    const double seconds = time_once([&] {
+      tr1 = std::make_unique<staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<staircast::Kernel_epick>>>(scene);
+      for (int q = 0; q < quadrants; ++q) tr1->partition(staircast::Quadrant_2::all()[static_cast<std::size_t>(q)]);
+    });
+    const double mb = double(heap_growth(before)) / 1048576.0;
+    (quadrants == 1 ? m.one_quadrant_mb : m.four_quadrants_mb) = mb;
+    (quadrants == 1 ? m.one_quadrant_ms : m.four_quadrants_ms) = seconds * 1e3;
+  }
+  return m;
+}
+
+// The least-squares exponent b of y = a x^b over the medians of two measurements of a sweep.
+double sweep_exponent(const std::vector<Sweep_point>& sweep, const std::function<double(const Sweep_point&)>& x,
+                      const std::function<double(const Sweep_point&)>& y)
+{
+  std::vector<std::pair<double, double>> points;
+  for (const auto& p : sweep) points.emplace_back(x(p), y(p));
+  return fitted_exponent(points);
+}
+
+std::vector<Claim> paper_claims(const Paper_results& paper, const Formula_results& f, const Peer_summary& peers, const Claim_measurements& m)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto& f5 = paper.fig5;
+  const auto& f6 = paper.fig6;
+  const Sweep_point& big5 = f5.back();
+  const Sweep_point& big6 = f6.back();
+  const auto n_of = [](const Sweep_point& p) { return double(p.n); };
+  const auto med = [](std::vector<double> Sweep_point::*v) { return [v](const Sweep_point& p) { return median(p.*v); }; };
+  const std::string span6 = "n = " + std::to_string(f6.front().n) + " ... " + std::to_string(big6.n);
+  const std::string span5 = "n = " + std::to_string(f5.front().n) + " ... " + std::to_string(big5.n);
+  std::vector<Claim> claims;
+  const auto add = [&](Claim c) { claims.push_back(std::move(c)); };
+
+  add({"formulas", "2",
+       "the vertices, edges and regions number m_p = 3n + n1 - n2 + 4, m_e = 4n + 2n1 - 2n2 + 4, m_b = n + n1 - n2 + 1",
+       std::to_string(f.partitions) + " quadrant partitions (random, degenerate, real): formula = partition = CGAL arrangement in " +
+           std::to_string(f.partitions - f.inconsistent) + "; n2 read as the drops that end in free space (the project's reading: "
+           "the paper's definition says points on the sides, its count 2(n - n2) forces this one)",
+       "partitions that disagree", double(f.inconsistent), {0, 0}, {0, 0}});
+
+  const auto& ch = f.chains.back();
+  const auto& ch0 = f.chains.front();
+  add({"regions_sqrt_2n", "2, appendix",
+       "for very small, uniformly spread rectangles the number of regions is sqrt(2n) on average (the appendix's model: n points)",
+       "the point model (c = 0): " + num(ch.chains_points, 1) + " chains at n = " + std::to_string(ch.n) + " against sqrt(2n) = " +
+           num(ch.sqrt_2n, 1) + " (BDJ's mean " + num(ch.bdj, 1) + "); " + num(ch0.chains_points, 1) + " against " + num(ch0.sqrt_2n, 1) +
+           " at n = " + std::to_string(ch0.n) + "; the paper's rectangles (c = 2.5) have m_b = " + num(ch.regions_paper, 1) + " regions",
+       "chains / sqrt(2n) at the largest n", ch.chains_points / ch.sqrt_2n, {0.9, 1.1}, {0.5, 2}});
+
+  add({"regions_crossed_sqrt_n", "3",
+       "with the ray's path length fixed, the regions a ray crosses are proportional to all regions, so to sqrt(n)",
+       "regions crossed per ray ~ n^" + num(fig6_exponent(f6, &Sweep_point::regions), 3) + " (least squares, " + span6 + ")",
+       "exponent of regions crossed", fig6_exponent(f6, &Sweep_point::regions), {0.4, 0.6}, {0.25, 0.75}});
+
+  const auto traversal = [](const Sweep_point& p) { return median(p.tr1_ns) - median(p.locate_ns); };
+  const double trav_exp = sweep_exponent(f6, n_of, traversal);
+  add({"tr1_tracing_time_sqrt_n", "4, Fig. 6", "the time spent tracing (point location apart) is about proportional to sqrt(n)",
+       "TR1 traversal ns per ray ~ n^" + num(trav_exp, 3) + " (" + sig(traversal(f6.front())) + " ns to " + sig(traversal(big6)) +
+           " ns, " + span6 + ", epick; beyond the caches each region waits for memory)",
+       "exponent of traversal time", trav_exp, {0.4, 0.6}, {0.25, 0.75}});
+
+  const auto searched = [](const Sweep_point& p) { return median(p.regions) * median(p.range); };
+  const double work_exp = sweep_exponent(f6, n_of, searched);
+  add({"tr1_tracing_work_sqrt_n", "4, Fig. 6", "the same statement read as work: what tracing does grows about as sqrt(n)",
+       "candidate edges searched per ray (regions x range) ~ n^" + num(work_exp, 3) + " (" + span6 + ")", "exponent of edges searched",
+       work_exp, {0.4, 0.6}, {0.25, 0.75}});
+
+  const double loc_ratio = median(big6.locate_ns) / median(f6.front().locate_ns);
+  add({"location_time_constant", "4, Fig. 6", "the time of point location is almost constant whatever n",
+       "point location " + sig(median(f6.front().locate_ns)) + " ns at n = " + std::to_string(f6.front().n) + ", " + sig(median(big6.locate_ns)) +
+           " ns at n = " + std::to_string(big6.n) + " (the project's anchor grid, not Asano's bucketing)",
+       "location time, largest n / smallest n", loc_ratio, {0, 2}, {0, 2}});
+  const double loc_work = (median(big6.location_regions) + 1) / (median(f6.front().location_regions) + 1);
+  add({"location_work_constant", "4, Fig. 6", "the same statement read as work: point location does about the same whatever n",
+       "regions walked by point location " + num(median(f6.front().location_regions), 2) + " and " + num(median(big6.location_regions), 2) +
+           " (one anchor lookup each)",
+       "(regions walked + 1), largest n / smallest n", loc_work, {0, 2}, {0, 2}});
+
+  const double tr2_exp = sweep_exponent(f5, n_of, med(&Sweep_point::tr2_double_ms));
+  add({"tr2_linear", "4, Fig. 5", "TR2's time is proportional to the number of rectangles (it examines every one)",
+       "TR2 time ~ n^" + num(tr2_exp, 3) + " under double (" + span5 + ")", "exponent of TR2 time", tr2_exp, {0.9, 1.1}, {0.7, 1.3}});
+
+  add({"tr3_fewer_rectangles", "4, Fig. 5", "TR3 examines fewer rectangles than TR2",
+       "TR3 examines " + num(median(big5.tr3_examined), 1) + " rectangles per ray at n = " + std::to_string(big5.n) + " (TR2: all " +
+           std::to_string(big5.n) + "); " + num(median(f5.front().tr3_examined), 1) + " of " + std::to_string(f5.front().n) + " at n = " +
+           std::to_string(f5.front().n),
+       "TR3 rectangles examined / n at the largest n", median(big5.tr3_examined) / double(big5.n), {0, 0.5}, {0, 1}});
+
+  // TR3 ns per ray = a * examined + b * log2(n): the binary searches' share at the smallest n.
+  double sxx = 0, sxy = 0, syy = 0, sxt = 0, syt = 0;
+  for (const auto& p : f5) {
+    const double x = median(p.tr3_examined), y = std::log2(double(p.n)), t = median(p.tr3_double_ms) * 1e6 / 2025.0;
+    sxx += x * x, sxy += x * y, syy += y * y, sxt += x * t, syt += y * t;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  const double a = det > 0 ? (sxt * syy - syt * sxy) / det : std::nan(""), b = det > 0 ? (sxx * syt - sxy * sxt) / det : std::nan("");
+  const double t0 = median(f5.front().tr3_double_ms) * 1e6 / 2025.0;
+  const double log_share = b * std::log2(double(f5.front().n)) / t0;
+  add({"tr3_log_term", "4, Fig. 5", "TR3's time is not proportional to n: the log(n) term of its binary search appears",
+       "least squares TR3 ns per ray = " + num(a, 2) + " x examined + " + num(b, 2) + " x log2(n) (double, " + span5 +
+           "); the log term is " + num(100 * log_share, 0) + "% of TR3's time at n = " + std::to_string(f5.front().n),
+       "log term's share at the smallest n", log_share, {0.1, 1}, {0, 1}});
+
+  const double x12 = crossover_n(f5, &Sweep_point::tr1_double_ms, &Sweep_point::tr2_double_ms, &Sweep_point::rng_ms);
+  const double x13 = crossover_n(f5, &Sweep_point::tr1_double_ms, &Sweep_point::tr3_double_ms, &Sweep_point::rng_ms);
+  const auto crossing = [&](double x) { return std::isfinite(x) ? "n = " + num(x, 0) : std::string("never up to n = ") + std::to_string(big5.n); };
+  add({"crossover_tr1_tr2", "4, Fig. 5", "TR1 is better from about n = 80 (after comparing all three methods)",
+       "TR1 overtakes TR2 at " + crossing(x12) + " under double with the rays' generation in every time (the paper's setting); " +
+           crossing(crossover_n(f5, &Sweep_point::tr1_double_ms, &Sweep_point::tr2_double_ms)) + " without it; " +
+           crossing(crossover_n(f5, &Sweep_point::tr1_ms, &Sweep_point::tr2_ms)) + " under epick",
+       "crossover n", x12, {40, 160}, {0, double(big5.n)}});
+  add({"crossover_tr1_tr3", "4, Fig. 5", "TR1 is better from about n = 80 (after comparing all three methods)",
+       "TR1 overtakes TR3 at " + crossing(x13) + " under double with the rays' generation; " +
+           crossing(crossover_n(f5, &Sweep_point::tr1_double_ms, &Sweep_point::tr3_double_ms)) + " without it; " +
+           crossing(crossover_n(f5, &Sweep_point::tr1_ms, &Sweep_point::tr3_ms)) + " under epick",
+       "crossover n", x13, {40, 160}, {0, double(big5.n)}});
+
+  double hmin = 1, hmax = 0;
+  for (const auto& p : f6) {
+    hmin = std::min(hmin, median(p.hit_fraction));
+    hmax = std::max(hmax, median(p.hit_fraction));
+  }
+  add({"free_path_constant", "4", "sides drawn from (0, 2.5/n) keep the ray's path length independent of n on average",
+       "the fraction of rays that hit a rectangle is between " + num(100 * hmin, 1) + "% and " + num(100 * hmax, 1) + "% (" + span6 + ")",
+       "spread of the hit fraction", hmax - hmin, {0, 0.1}, {0, 0.2}});
+
+  const double steps = (std::log2(median(big6.range)) + 1) / (std::log2(median(big6.chain_length)) + 1);
+  add({"narrowing_below_log", "3",
+       "passing one region takes at most O(log(edges on its boundary)), and less, since the range of the next edges is limited",
+       "at n = " + std::to_string(big6.n) + " a region's lower chain has " + num(median(big6.chain_length), 1) + " edges, the search " +
+           num(median(big6.range), 2) + " candidates (the project's edge span); TR1 " + sig(median(big6.tr1_ns)) + " ns per ray, " +
+           sig(median(big6.tr1_mf_ns)) + " ns with the paper's steps 5-6 (Mf pieces, then [Ms, Mt])",
+       "search steps narrowed / over the whole chain", steps, {0, 0.9}, {0, 1}});
+
+  const double naive_exp = fitted_exponent(m.naive_al1_ms), sweep_exp = fitted_exponent(m.sweep_ms);
+  add({"al1_quadratic", "2", "the computing time of AL1 is O(n^2)",
+       "the paper's AL1 as written: time ~ n^" + num(naive_exp, 2) + " (n = " + num(m.naive_al1_ms.front().first, 0) + " ... " +
+           num(m.naive_al1_ms.back().first, 0) + ", " + sig(m.naive_al1_ms.back().second) + " ms at the largest); the project's sweep "
+           "(docs/algorithm.md section 11, with keys, AL2 and Mf): n^" + num(sweep_exp, 2) + ", " + sig(m.sweep_ms.back().second) + " ms",
+       "exponent of the paper's AL1", naive_exp, {1.7, 2.3}, {0, 2.3}});
+
+  const auto after_keys = [](const Sweep_point& p) { return median(p.partition_ms) - median(p.keys_ms); };
+  const double al2_exp = sweep_exponent(f6, med(&Sweep_point::m_e), after_keys);
+  add({"al2_linear", "2", "the computing time of AL2 is O(m_e)",
+       "AL2 is not timed apart: the build after the keys (AL1 sweep, AL2, Mf/Ms/Mt) ~ m_e^" + num(al2_exp, 3) + " (" + span6 + ")",
+       "exponent in m_e of the build after the keys", al2_exp, {0.8, 1.2}, {0.8, 1.5}});
+
+  const double loc_build_exp = sweep_exponent(f6, med(&Sweep_point::m_p), med(&Sweep_point::location_ms));
+  add({"location_preprocessing_linear", "2", "the preprocessing of point location takes O(m_p) time on average (Asano's bucketing)",
+       "the project's anchor grid: build time ~ m_p^" + num(loc_build_exp, 3) + " (" + span6 + ")", "exponent in m_p of the location build",
+       loc_build_exp, {0.8, 1.2}, {0.8, 1.5}});
+
+  const double tr1_tests = median(big5.regions) + 1, tr2_tests = median(big5.paper_tr2_tests);
+  add({"few_intersection_tests", "5", "the number of intersection computations is small",
+       "per ray at n = " + std::to_string(big5.n) + ": TR1 " + num(tr1_tests, 1) + " (one crossing per region crossed, the answer's "
+           "included), the paper's TR2 " + num(tr2_tests, 1) + " (every rectangle its filter passes), TR3 " + num(median(big5.tr3_examined), 1),
+       "TR1 / TR2 intersection computations", tr1_tests / tr2_tests, {0, 0.5}, {0, 1}});
+
+  add({"separate_data_per_direction", "5", "a drawback: separate data must be prepared for each direction of the rays",
+       "at n = " + std::to_string(m.quadrants_n) + ": one quadrant's structure " + sig(m.one_quadrant_mb) + " MB in " + sig(m.one_quadrant_ms) +
+           " ms, all four " + sig(m.four_quadrants_mb) + " MB in " + sig(m.four_quadrants_ms) + " ms (the keys' sort shared)",
+       "memory of four structures / one", m.four_quadrants_mb / m.one_quadrant_mb, {3, 5}, {1.5, inf}});
+
+  const double best_baseline = std::min(median(big5.tr2_double_ms), median(big5.tr3_double_ms));
+  add({"effective_method", "5", "the numerical experiments confirm it is an effective method (against TR2 and TR3)",
+       "at n = " + std::to_string(big5.n) + " TR1 takes " + sig(median(big5.tr1_double_ms)) + " ms for the 2025 rays, TR2 " +
+           sig(median(big5.tr2_double_ms)) + ", TR3 " + sig(median(big5.tr3_double_ms)) + " (double)",
+       "TR1 / the faster of TR2, TR3 at the largest n", median(big5.tr1_double_ms) / best_baseline, {0, 1}, {0, 1}});
+  add({"effective_against_peers", "5, set against section 6",
+       "the same conclusion against what a user would choose today (not the paper's comparison)",
+       "W1 at n = " + std::to_string(peers.n) + ": TR1 (epick) " + sig(peers.tr1_ns) + " ns per ray, the fastest peer (" + peers.best_peer +
+           ") " + sig(peers.best_peer_ns) + " ns",
+       "TR1 / the fastest peer", peers.tr1_ns / peers.best_peer_ns, {0, 1}, {0, 2}});
+  return claims;
+}
+
+// Fig. 7's builds again, at the end of the run, one quadrant per scene as in section 3 (median of 5 scenes),
+// with their page faults: by then the allocator reuses memory this process has touched before, where each
+// build of section 3 was the first of its size and faulted in memory fresh from the kernel.
+std::string fig7_rebuilt(Context& c, const std::vector<Sweep_point>& sweep)
+{
+  Markdown_table t({"n", "section 3: build ms", "page faults", "rebuilt at the end: build ms", "page faults"});
+  for (const Sweep_point& p : sweep) {
+    if (p.n > 100000) break;
+    c.progress("Fig. 7: rebuilt at the end, n = " + std::to_string(p.n));
+    std::vector<double> ms, faults;
+    for (int rep = 0; rep < 5; ++rep) {
+      const Scene_2<double> scene = staircast::generate_paper_scene(p.n, 7000 + static_cast<std::uint64_t>(rep));
+      const std::size_t before = minor_page_faults();
+      ms.push_back(time_once([&] { staircast::Staircase_partition_2<double> part(scene, staircast::Quadrant_2::all()[0]); }) * 1e3);
+      faults.push_back(double(minor_page_faults() - before));
+    }
+    t.row({std::to_string(p.n), sig(median(p.partition_ms)), num(median(p.page_faults), 0), sig(median(ms)), num(median(faults), 0)});
+  }
+  return "The same partitions built again at the end of the run, when the allocator hands out memory this process has "
+         "touched before (each build of the table above was the first of its size: its arrays came fresh from the "
+         "kernel, a page fault for each page first touched; glibc maps blocks above its mmap threshold, 128 KiB at "
+         "first, anew):\n\n" + t.str() + "\n";
 }
 
 // ------------------------------------------------------------------------------------------------------
@@ -962,15 +1236,26 @@ int run_report(const Report_args& args)
   sched_setaffinity(0, sizeof(one), &one);
 
   const Stopwatch clock;
-  std::vector<Claim> claims;
   const Paper_results paper = section_paper(c);
-  section_formulas(c, paper, claims);
-  write_claims(c, claims);
+  const Formula_results formulas = section_formulas(c);
+  const std::size_t claims_at = c.md.str().size();  // the claims close section 4, judged once section 6 is measured
   section_accuracy(c);
-  section_peers(c, paper);
+  const Peer_summary peers = section_peers(c, paper);
+  const std::vector<Claim> claims = paper_claims(paper, formulas, peers, measure_for_claims(c));
+  write_claims_csv(c.dir + "/claims.csv", claims);
+  std::string body = c.md.str();
+  body.insert(claims_at, claims_section(claims));
+  c.md.str(body);
+  c.md.seekp(0, std::ios_base::end);
   c.progress("pictures");
   c.md << "## 7. Pictures\n\n" << write_partition_pictures(c.dir) << '\n';
   section_bounces(c, args.optical_scenes);
+  {
+    std::string text = c.md.str();
+    text.insert(paper.fig7_text_at, fig7_rebuilt(c, paper.fig6));
+    c.md.str(text);
+    c.md.seekp(0, std::ios_base::end);
+  }
 
   std::ofstream out(c.dir + "/report.md");
   out << "# staircast report\n\n"

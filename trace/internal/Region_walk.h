@@ -83,7 +83,10 @@ struct Region_walk {
     const Index pos = Search::template crossing_position<ask_ahead>(q, sp, w.first, w.last);
     if (stats) {
       (w.past_origin ? stats->traversal_regions : stats->location_regions) += 1;
-      if (w.past_origin) stats->candidate_edges += static_cast<std::size_t>(w.last - w.first + 1);
+      if (w.past_origin) {
+        stats->candidate_edges += static_cast<std::size_t>(w.last - w.first + 1);
+        stats->chain_edges += static_cast<std::size_t>(Search::last_candidate(p, w.region) - Search::first_candidate(p, w.region) + 1);
+      }
     }
     if (!w.past_origin && origin_before(q, p, pos)) w.past_origin = true;
     const Index owner = p.lower_edge_owner(pos);

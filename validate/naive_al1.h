@@ -1,10 +1,10 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The paper's AL1 (docs/algorithm.md section 4) as written, O(n^2), on the same symbolic keys: used only by the
-// tests, as an independent check of the sweep. Step 2 (crossings), step 3 (end of each extension), step 4
+// The paper's AL1 (docs/algorithm.md section 4) as written, O(n^2), on the same symbolic keys: the tests'
+// independent check of the sweep, and the report's timing of the paper's AL1. Step 2 (crossings), step 3 (end of each extension), step 4
 // (drops in x order with flags), step 5 (open lines end at Qbar); then the lists are sorted.
-#ifndef STAIRCAST_TESTS_NAIVE_AL1_H
-#define STAIRCAST_TESTS_NAIVE_AL1_H
+#ifndef STAIRCAST_VALIDATE_NAIVE_AL1_H
+#define STAIRCAST_VALIDATE_NAIVE_AL1_H
 
 #include <staircast/partition/Symbolic_keys_2.h>
 
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace staircast_test {
+namespace staircast {
 
 struct Al1_lists {
   using Point = std::pair<int, int>;  // (x rank, y rank)
@@ -23,7 +23,7 @@ struct Al1_lists {
 };
 
 template <class FT>
-Al1_lists naive_al1(const staircast::Symbolic_keys_2<FT>& k, std::size_t n)
+Al1_lists naive_al1(const Symbolic_keys_2<FT>& k, std::size_t n)
 {
   Al1_lists out;
   out.horizontal.resize(n);
@@ -92,6 +92,6 @@ Al1_lists naive_al1(const staircast::Symbolic_keys_2<FT>& k, std::size_t n)
   return out;
 }
 
-}  // namespace staircast_test
+}  // namespace staircast
 
 #endif
