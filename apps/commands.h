@@ -11,9 +11,12 @@
 #include <staircast/kernel/Scene_2.h>
 #include <staircast/validate/Arrangement_check_report.h>
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,7 +27,25 @@ struct Trace_args {
   std::string kernel = "epick", method = "tr1", mode = "closed";
   bool exact_input = false;
   unsigned threads = 0;  // tr1 batches: 0 = all cores
+  double memory_budget_gb = 0;  // tr1: refuse a scene whose structures would need more (0: half the physical memory)
 };
+
+// The memory budget in bytes: `gb` GiB, or half of the physical memory when gb is 0.
+inline std::size_t memory_budget_bytes(double gb)
+{
+  if (gb > 0) return static_cast<std::size_t>(gb * 1073741824.0);
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2 : std::size_t(8) << 30;
+}
+// Bytes as GiB with one decimal, for messages.
+inline std::string gibibytes(std::size_t bytes)
+{
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  s << static_cast<double>(bytes) / 1073741824.0;
+  return s.str();
+}
 
 // The kernel-independent part of an answer, to compare kernels and methods with each other.
 struct Answer {

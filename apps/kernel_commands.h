@@ -162,7 +162,24 @@ int run_trace(const Trace_args& a)
     return 0;
   };
   if (a.method == "tr1") {
-    const staircast::Staircase_tracer_2<Traits> tracer(std::move(scene));
+    // Before anything is built: the four quadrant structures (rays may come in every direction) against the
+    // budget, so that a scene of too many crossings gets one line instead of an out-of-memory death.
+    using Tracer = staircast::Staircase_tracer_2<Traits>;
+    std::size_t need = 0, largest = 0;
+    for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) {
+      const std::size_t one = Tracer::estimated_bytes(scene, q);  // built, and while building
+      need += one / 2;
+      largest = std::max(largest, one / 2);
+    }
+    need += largest;  // the last build in progress
+    const std::size_t budget = memory_budget_bytes(a.memory_budget_gb);
+    if (need > budget)
+      throw staircast::Input_error(a.scene, 0, "the staircase structures would need about " + gibibytes(need) + " GiB for " +
+                                                   std::to_string(scene.size()) + " rectangles and their crossings (up to " +
+                                                   std::to_string(staircast::crossing_bound(scene, staircast::Quadrant_2::all()[0])) +
+                                                   " per direction), beyond the memory budget of " + gibibytes(budget) +
+                                                   " GiB: use --method sorted-lists (O(n) memory) or raise --memory-budget");
+    const Tracer tracer(std::move(scene));
     return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
   }
   if (a.method == "tr2") {

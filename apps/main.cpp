@@ -18,6 +18,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <new>
 #include <sstream>
 
 namespace {
@@ -154,6 +155,10 @@ int main(int argc, char** argv)
   trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores, at most 1024); answers do not depend on it")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
+  trace->add_option("--memory-budget", targs.memory_budget_gb,
+                    "GiB the tr1 structures may take, estimated before they are built (0: half the physical memory)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   trace->add_option("--mode", targs.mode, "closed | exclude-origin")
       ->check(CLI::IsMember({"closed", "exclude-origin"}))
       ->capture_default_str();
@@ -270,6 +275,10 @@ int main(int argc, char** argv)
     }
   } catch (const staircast::Input_error& e) {
     std::cerr << e.what() << '\n';
+    return input_error_status;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "staircast: out of memory: the structures of this scene do not fit (TR1 needs O(n + n1) per direction "
+                 "quadrant, n1 the crossings of overlapping rectangles); --method tr3 needs O(n)\n";
     return input_error_status;
   } catch (const std::exception& e) {
     std::cerr << "staircast: " << e.what() << '\n';

@@ -93,5 +93,18 @@ sim_case rect_key.json '{"rectangles": [\n {"box": [0,0,1,1], "matrial": "mirror
 [ -s "$dir/good.csv" ] || { echo "FAIL good run wrote nothing"; failures=$((failures+1)); }
 if ls "$dir"/good.csv.tmp* > /dev/null 2>&1; then echo "FAIL temporary left"; failures=$((failures+1)); fi
 
+# Running out of memory is bad input too. A mesh of 1500 + 1500 thin bars (2.25 million crossings per
+# direction): its structures, estimated before they are built, exceed a budget of 0.1 GiB.
+awk 'BEGIN { print "xmin,ymin,xmax,ymax"; for (i = 0; i < 1500; i++) { print 0 "," i ",1500," i + 0.25; print i ",0," i + 0.25 ",1500" } }' \
+  > "$dir/mesh.csv"
+expect memory_budget "$dir/mesh.csv: the staircase structures would need about" -- \
+  "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --memory-budget 0.1
+# An allocation that fails anyway (an address-space limit below the estimate's reach) gets one line too, from
+# any thread. Not under AddressSanitizer, which reserves more address space than any such limit.
+if ! ldd "$cli" 2> /dev/null | grep -q libasan; then
+  expect out_of_memory "staircast: out of memory" -- \
+    bash -c 'ulimit -v 600000 && exec "$0" trace "$1" --rays "$2" --out "$3" --memory-budget 100' "$cli" "$dir/mesh.csv" "$dir/rays.csv" "$dir/out.csv"
+fi
+
 if [ "$failures" -ne 0 ]; then echo "$failures failures"; exit 1; fi
 echo "all bad-input cases rejected cleanly"

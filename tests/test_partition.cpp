@@ -7,6 +7,7 @@
 #include "test_support.h"
 
 #include <staircast/validate/naive_al1.h>
+#include <staircast/partition/Crossing_count_2.h>
 
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/kernel/number_conversions.h>
@@ -97,6 +98,26 @@ TEST_CASE("the sweep gives the naive AL1's lists, list for list", "[partition][a
         require_same_lists(staircast::naive_al1(part.keys(), scene.size()), lists_of(part));
       }
     }
+}
+
+TEST_CASE("crossing_bound bounds n1 from above, and equals it on scenes in general position", "[partition][al1]")
+{
+  // The bound a memory budget is checked against before any structure is built: never below the
+  // partition's n1 (degenerate scenes: shared coordinates, touching sides, nesting), n1 itself when no two
+  // coordinates coincide (the paper's scenes).
+  std::size_t strict = 0;
+  for (std::uint64_t s = 0; s < 300; ++s) {
+    const Scene_2<double> degenerate = s % 2 ? generate_grid_scene(1 + s % 40, 1 + static_cast<std::int64_t>(s % 9), s)
+                                             : generate_nested_scene(1 + s % 30, 2 + static_cast<std::int64_t>(s % 10), s);
+    const Scene_2<double> general = generate_paper_scene(1 + s % 200, s, 2.5 * double(1 + s % 40));
+    for (Quadrant_2 q : Quadrant_2::all()) {
+      const std::size_t n1 = Staircase_partition_2<double>(degenerate, q).counters().n1;
+      REQUIRE(crossing_bound(degenerate, q) >= n1);
+      strict += crossing_bound(degenerate, q) > n1;
+      REQUIRE(crossing_bound(general, q) == Staircase_partition_2<double>(general, q).counters().n1);
+    }
+  }
+  CHECK(strict > 0);  // ties were met, where the bound counts touching sides too
 }
 
 TEST_CASE("the partition agrees with Arrangement_2 and the formulas on 1000 scenes per generator", "[partition][arrangement]")

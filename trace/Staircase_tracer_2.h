@@ -13,6 +13,7 @@
 #ifndef STAIRCAST_TRACE_STAIRCASE_TRACER_2_H
 #define STAIRCAST_TRACE_STAIRCASE_TRACER_2_H
 
+#include <staircast/partition/Crossing_count_2.h>
 #include <staircast/trace/Anchor_grid_point_location_2.h>
 #include <staircast/trace/Ray_tracer_concept.h>
 #include <staircast/trace/Staircase_tracer_options.h>
@@ -24,6 +25,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <system_error>
@@ -60,6 +63,15 @@ class Staircase_tracer_2 {
 
   const Scene& scene() const { return s_->scene(); }
   static constexpr const char* name() { return "tr1"; }
+
+  // An estimate of the memory one quadrant's structure needs, known before it is built: its records take
+  // about 180 bytes per rectangle and 170 per crossing of overlapping rectangles (crossing_bound, an upper
+  // bound on n1), and its build about as much again while it runs. Bytes, for a memory budget.
+  static std::size_t estimated_bytes(const Scene& scene, Quadrant_2 q)
+  {
+    const double n = static_cast<double>(scene.size()), n1 = static_cast<double>(crossing_bound(scene, q));
+    return static_cast<std::size_t>(2 * (180 * n + 170 * n1));
+  }
 
   // Builds the four quadrant structures and the stabbing grid now; with `parallel`, on two threads.
   void build_all(bool parallel = false) const
@@ -124,7 +136,8 @@ class Staircase_tracer_2 {
 
   // Traces every ray, on `threads` threads (0: all cores); the answers are in input order and identical to
   // tracing one by one. Builds the quadrant structures the rays need first; their sizes together decide how
-  // the walks meet memory.
+  // the walks meet memory. An exception on any thread (std::bad_alloc of a lazy build) stops the others and
+  // is rethrown here.
   std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
     constexpr std::size_t chunk = internal::Tr1_tuning::batch_chunk;
@@ -134,14 +147,21 @@ class Staircase_tracer_2 {
     const bool interleaved = scene().size() >= s_->tuning().interleave_from;
     std::vector<Hit> out(rays.size(), Hit::make_miss());
     std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::once_flag failed;
     const auto work = [&] {
-      for (;;) {
-        const std::size_t begin = next.fetch_add(chunk);
-        if (begin >= rays.size()) return;
-        const std::size_t end = std::min(rays.size(), begin + chunk);
-        if (interleaved) trace_lanes(rays, begin, end, mode, out);
-        else
-          for (std::size_t i = begin; i < end; ++i) out[i] = first_hit_with_scheme(rays[i], mode, scheme);
+      try {
+        for (;;) {
+          const std::size_t begin = next.fetch_add(chunk);
+          if (begin >= rays.size()) return;
+          const std::size_t end = std::min(rays.size(), begin + chunk);
+          if (interleaved) trace_lanes(rays, begin, end, mode, out);
+          else
+            for (std::size_t i = begin; i < end; ++i) out[i] = first_hit_with_scheme(rays[i], mode, scheme);
+        }
+      } catch (...) {
+        std::call_once(failed, [&] { failure = std::current_exception(); });
+        next.store(rays.size());  // the other threads stop at their next chunk
       }
     };
     std::vector<std::thread> pool;
@@ -152,6 +172,7 @@ class Staircase_tracer_2 {
     }
     work();
     for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
     return out;
   }
 

@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -81,7 +83,8 @@ bool segment_reaches(const Ray_hit_2<FT>& h, const Scene_2<FT>& scene, const Que
   return x_reached && y_reached;
 }
 
-// Runs work(begin, end) over [0, n) in chunks on `threads` threads (1: this one alone).
+// Runs work(begin, end) over [0, n) in chunks on `threads` threads (1: this one alone). An exception on any
+// thread is rethrown here once all have stopped.
 template <class Work>
 void for_chunks(std::size_t n, unsigned threads, std::size_t chunk, Work work)
 {
@@ -91,8 +94,14 @@ void for_chunks(std::size_t n, unsigned threads, std::size_t chunk, Work work)
     return;
   }
   const std::size_t per = (n + threads - 1) / threads;
+  std::exception_ptr failure;
+  std::once_flag failed;
   const auto part = [&](unsigned t) {
-    if (t * per < n) work(t * per, std::min(n, (t + 1) * per));
+    try {
+      if (t * per < n) work(t * per, std::min(n, (t + 1) * per));
+    } catch (...) {
+      std::call_once(failed, [&] { failure = std::current_exception(); });
+    }
   };
   std::vector<std::thread> pool;
   unsigned started = 1;
@@ -104,6 +113,7 @@ void for_chunks(std::size_t n, unsigned threads, std::size_t chunk, Work work)
   part(0);
   for (unsigned t = started; t < threads; ++t) part(t);
   for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 // Whether a tracer traces batches itself (Staircase_tracer_2::trace_batch).
