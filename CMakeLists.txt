@@ -28,6 +28,8 @@ if(STAIRCAST_SANITIZE)
   # one only handed to a prefetch, must stop the suite. _GLIBCXX_ASSERTIONS bounds-checks std::vector's [].
   add_compile_options(-fsanitize=address,undefined,pointer-overflow -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=all -D_GLIBCXX_ASSERTIONS)
+  # The library's own index checks (kernel/internal/Checks.h) stay on under NDEBUG.
+  add_compile_definitions(STAIRCAST_CHECKED)
   add_link_options(-fsanitize=address,undefined,pointer-overflow)
 endif()
 

@@ -44,6 +44,22 @@ inline long long json_integer(const std::string& path, const Json_value& v, cons
   return static_cast<long long>(d);
 }
 
+// Calls f(item, what) for every element of root's array `key`, when root has one; every element must be an
+// object; `what` names it ("emitter 3") for messages.
+template <class F>
+void for_each_object(const std::string& path, const Json_value& root, const char* key, const char* noun, F f)
+{
+  const Json_value* array = root.find(key);
+  if (!array) return;
+  if (array->type != Json_value::Type::array) throw Input_error(path, array->line, std::string("'") + key + "' must be an array");
+  for (std::size_t i = 0; i < array->items.size(); ++i) {
+    const Json_value& item = array->items[i];
+    const std::string what = std::string(noun) + " " + std::to_string(i);
+    if (item.type != Json_value::Type::object) throw Input_error(path, item.line, what + " must be an object");
+    f(item, what);
+  }
+}
+
 }  // namespace internal
 
 // A scene JSON with materials held in memory, `path` standing for the file in messages.
@@ -101,44 +117,32 @@ Optical_scene_2<FT> read_optical_scene_json_text(const std::string& path, std::s
       s.material_of[i] = it->second;
     }
   }
-  if (const Json_value* ems = root.find("emitters")) {
-    if (ems->type != T::array) throw Input_error(path, ems->line, "'emitters' must be an array");
-    for (std::size_t i = 0; i < ems->items.size(); ++i) {
-      const Json_value& e = ems->items[i];
-      const std::string what = "emitter " + std::to_string(i);
-      if (e.type != T::object) throw Input_error(path, e.line, what + " must be an object");
-      const Json_value& type = internal::required(path, e, "type", what);
-      if (type.type != T::string || (type.text != "ray" && type.text != "fan"))
-        throw Input_error(path, type.line, what + ": 'type' must be \"ray\" or \"fan\"");
-      Emitter_2<FT> em;
-      const auto origin = internal::json_numbers<FT>(path, internal::required(path, e, "origin", what), 2, reading, what + " origin");
-      if (type.text == "ray") {
-        internal::check_keys(path, e, {"type", "origin", "direction"}, what);
-        const Json_value& dv = internal::required(path, e, "direction", what);
-        const auto d = internal::json_numbers<FT>(path, dv, 2, reading, what + " direction");
-        em.ray = Query_ray_2<FT>(origin[0], origin[1], d[0], d[1]);
-        if (em.ray.has_zero_direction()) throw Input_error(path, dv.line, what + ": zero direction");
-      } else {
-        internal::check_keys(path, e, {"type", "origin", "count"}, what);
-        const Json_value& cv = internal::required(path, e, "count", what);
-        const long long c = internal::json_integer(path, cv, what + ": count", 1, 10000000, "between 1 and 10^7");
-        em.ray = Query_ray_2<FT>(origin[0], origin[1], FT(1), FT(0));
-        em.fan_count = static_cast<std::size_t>(c);
-      }
-      s.emitters.push_back(em);
+  internal::for_each_object(path, root, "emitters", "emitter", [&](const Json_value& e, const std::string& what) {
+    const Json_value& type = internal::required(path, e, "type", what);
+    if (type.type != T::string || (type.text != "ray" && type.text != "fan"))
+      throw Input_error(path, type.line, what + ": 'type' must be \"ray\" or \"fan\"");
+    Emitter_2<FT> em;
+    const auto origin = internal::json_numbers<FT>(path, internal::required(path, e, "origin", what), 2, reading, what + " origin");
+    if (type.text == "ray") {
+      internal::check_keys(path, e, {"type", "origin", "direction"}, what);
+      const Json_value& dv = internal::required(path, e, "direction", what);
+      const auto d = internal::json_numbers<FT>(path, dv, 2, reading, what + " direction");
+      em.ray = Query_ray_2<FT>(origin[0], origin[1], d[0], d[1]);
+      if (em.ray.has_zero_direction()) throw Input_error(path, dv.line, what + ": zero direction");
+    } else {
+      internal::check_keys(path, e, {"type", "origin", "count"}, what);
+      const Json_value& cv = internal::required(path, e, "count", what);
+      const long long c = internal::json_integer(path, cv, what + ": count", 1, 10000000, "between 1 and 10^7");
+      em.ray = Query_ray_2<FT>(origin[0], origin[1], FT(1), FT(0));
+      em.fan_count = static_cast<std::size_t>(c);
     }
-  }
-  if (const Json_value* ls = root.find("lights")) {
-    if (ls->type != T::array) throw Input_error(path, ls->line, "'lights' must be an array");
-    for (std::size_t i = 0; i < ls->items.size(); ++i) {
-      const Json_value& l = ls->items[i];
-      const std::string what = "light " + std::to_string(i);
-      if (l.type != T::object) throw Input_error(path, l.line, what + " must be an object");
-      internal::check_keys(path, l, {"position"}, what);
-      const auto p = internal::json_numbers<FT>(path, internal::required(path, l, "position", what), 2, reading, what + " position");
-      s.lights.push_back({p[0], p[1]});
-    }
-  }
+    s.emitters.push_back(em);
+  });
+  internal::for_each_object(path, root, "lights", "light", [&](const Json_value& l, const std::string& what) {
+    internal::check_keys(path, l, {"position"}, what);
+    const auto p = internal::json_numbers<FT>(path, internal::required(path, l, "position", what), 2, reading, what + " position");
+    s.lights.push_back({p[0], p[1]});
+  });
   if (const Json_value* md = root.find("max_depth")) {
     const long long d = internal::json_integer(path, *md, "'max_depth'", 0, 100000000, "between 0 and 10^8");
     s.max_depth = static_cast<int>(d);

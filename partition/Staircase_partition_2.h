@@ -12,6 +12,7 @@
 #define STAIRCAST_PARTITION_STAIRCASE_PARTITION_2_H
 
 #include <staircast/partition/Symbolic_keys_2.h>
+#include <staircast/kernel/internal/Checks.h>
 #include <staircast/kernel/internal/Large_array.h>
 #include <staircast/partition/internal/Partition_records.h>
 
@@ -288,7 +289,7 @@ class Staircase_partition_2 {
   // to a prefetch).
   const Lower_position& position(Index pos) const
   {
-    assert(pos >= 0 && static_cast<std::size_t>(pos) < positions_.size());
+    STAIRCAST_CHECK(pos >= 0 && static_cast<std::size_t>(pos) < positions_.size());
     return positions_[static_cast<std::size_t>(pos)];
   }
 

@@ -20,7 +20,11 @@ using namespace staircast::internal;
 void request(const staircast::Staircase_partition_2<double>& p, int a, int b) { (void)b; $call; }
 CPP
   "$cxx" -std=c++17 -O2 -DNDEBUG -I "$work/include" -c "$work/t.cpp" -o "$work/t.o"
-  if objdump -d --no-show-raw-insn "$work/t.o" | awk '/<_Z7request/ {on = 1} on && /^$/ {exit} on' | grep -q prefetch; then
+  # Through files, not a pipeline: with pipefail, a reader that stops early (awk's exit, grep -q) fails the
+  # pipeline whenever its writer is still writing (SIGPIPE), a failure that depends on the machine's load.
+  objdump -d --no-show-raw-insn "$work/t.o" > "$work/t.s"
+  awk '/<_Z7request/ {on = 1} on && /^$/ {exit} on' "$work/t.s" > "$work/request.s"
+  if grep -q prefetch "$work/request.s"; then
     echo "ok: $call emits a prefetch"
   else
     echo "FAILED: $call compiles to no prefetch instruction"

@@ -1046,7 +1046,7 @@ std::vector<Claim> paper_claims(const Paper_results& paper, const Formula_result
   add({"tr3_log_term", "4, Fig. 5", "TR3's time is not proportional to n: the log(n) term of its binary search appears",
        "least squares TR3 ns per ray = " + num(a, 2) + " x examined + " + num(b, 2) + " x log2(n) (double, " + span5 +
            "); at n = " + std::to_string(f5.front().n) + " the log term is " + sig(b * std::log2(double(f5.front().n))) + " ns of TR3's " +
-           sig(t0) + " ns (a share above 1: the fit has no constant term)",
+           sig(t0) + " ns" + (log_share > 1 ? std::string(" (a share above 1: the fit has no constant term)") : std::string()),
        "log term / TR3's time at the smallest n", log_share, {0.1, inf}, {0, inf}});
 
   const double x12 = crossover_n(f5, &Sweep_point::tr1_double_ms, &Sweep_point::tr2_double_ms, &Sweep_point::rng_ms);

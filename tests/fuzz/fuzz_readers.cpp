@@ -6,6 +6,8 @@
 // that satisfies its contract (rectangles with xmin <= xmax and ymin <= ymax inside the box, finite numbers,
 // rays with a non-zero direction) or throw Input_error; any other exception, a crash, a hang or a sanitizer
 // report is a finding.
+#include "fuzz_hooks.h"
+
 #include <staircast/io/optical_scene_io.h>
 #include <staircast/io/scene_io.h>
 
@@ -19,14 +21,6 @@
 
 using namespace staircast;
 
-extern "C" void staircast_fuzz_failure();
-extern "C" int staircast_fuzz_verbose;
-#ifdef STAIRCAST_LIBFUZZER
-extern "C" void staircast_fuzz_failure() { std::abort(); }
-extern "C" {
-int staircast_fuzz_verbose = 0;
-}
-#endif
 
 namespace {
 

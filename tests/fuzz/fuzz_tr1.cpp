@@ -13,6 +13,8 @@
 // ray (table indices). Bytes after that extend the case without changing it: a second scene with more
 // rectangles and rays from a table with negatives, and an explicit box.
 //   clang++-14 -fsanitize=fuzzer,address,undefined ... ; ./fuzz_tr1 -max_total_time=60 tests/fuzz/corpus
+#include "fuzz_hooks.h"
+
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/kernel/number_conversions.h>
@@ -31,16 +33,6 @@
 
 using namespace staircast;
 
-// A difference from the oracle: aborts under libFuzzer, is counted by the corpus replay (regression_main.cpp).
-// With staircast_fuzz_verbose set (the replay's --print), every decoded case is printed.
-extern "C" void staircast_fuzz_failure();
-extern "C" int staircast_fuzz_verbose;
-#ifdef STAIRCAST_LIBFUZZER
-extern "C" void staircast_fuzz_failure() { std::abort(); }
-extern "C" {
-int staircast_fuzz_verbose = 0;
-}
-#endif
 
 namespace {
 

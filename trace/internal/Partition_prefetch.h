@@ -5,6 +5,7 @@
 #ifndef STAIRCAST_TRACE_INTERNAL_PARTITION_PREFETCH_H
 #define STAIRCAST_TRACE_INTERNAL_PARTITION_PREFETCH_H
 
+#include <staircast/kernel/internal/Checks.h>
 #include <staircast/kernel/internal/Large_array.h>
 #include <staircast/partition/Staircase_partition_2.h>
 
@@ -20,7 +21,7 @@ template <class FT>
 void prefetch_records(const Staircase_partition_2<FT>& p, std::size_t first, std::size_t last)
 {
   using Record = typename Staircase_partition_2<FT>::Lower_position;
-  assert(first <= last && last < p.lower_record_count());
+  STAIRCAST_CHECK(first <= last && last < p.lower_record_count());
   // Addresses as integers: a pointer stepped past the array's end would be undefined even unread.
   const std::uintptr_t from = reinterpret_cast<std::uintptr_t>(p.lower_records() + first);
   const std::uintptr_t to = reinterpret_cast<std::uintptr_t>(p.lower_records() + last) + sizeof(Record) - 1;
@@ -35,6 +36,7 @@ void prefetch_records(const Staircase_partition_2<FT>& p, std::size_t first, std
 template <class FT>
 void prefetch_search(const Staircase_partition_2<FT>& p, int lo, int hi)
 {
+  STAIRCAST_CHECK(0 <= lo && lo <= hi + 1 && static_cast<std::size_t>(hi) < p.lower_record_count());
   if (p.has_pieces()) {
     prefetch(p.first_piece_indices() + lo);
     prefetch(p.first_piece_indices() + hi);
@@ -55,7 +57,9 @@ void prefetch_first_probe_below(const Staircase_partition_2<FT>& p, int pos)
 {
   const int first = p.lower_edge_span_first(pos);
   if (first == Staircase_partition_2<FT>::none) return;  // a box side: no region below, no next search
-  prefetch(p.lower_records() + first + (p.lower_edge_span_last(pos) + 1 - first) / 2);
+  const int probe = first + (p.lower_edge_span_last(pos) + 1 - first) / 2;
+  STAIRCAST_CHECK(0 <= probe && static_cast<std::size_t>(probe) < p.lower_record_count());
+  prefetch(p.lower_records() + probe);
 }
 
 // The records around pos (pos - 1 .. pos + 3, within the array): where a walk is guessed to cross a chain
@@ -72,7 +76,10 @@ void prefetch_around(const Staircase_partition_2<FT>& p, int pos)
 template <class FT>
 void prefetch_pieces(const Staircase_partition_2<FT>& p, int pos)
 {
-  if (p.has_pieces()) prefetch(p.mf_pieces() + p.lower_edge_piece_begin(pos));
+  if (!p.has_pieces()) return;
+  const auto piece = p.lower_edge_piece_begin(pos);
+  STAIRCAST_CHECK(0 <= piece && static_cast<std::size_t>(piece) <= p.mf_piece_count());
+  prefetch(p.mf_pieces() + piece);
 }
 
 }  // namespace internal
