@@ -165,20 +165,21 @@ int run_trace(const Trace_args& a)
     // Before anything is built: the four quadrant structures (rays may come in every direction) against the
     // budget, so that a scene of too many crossings gets one line instead of an out-of-memory death.
     using Tracer = staircast::Staircase_tracer_2<Traits>;
-    std::size_t need = 0, largest = 0;
+    std::size_t need = 0, largest = 0, crossings = 0;
     for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) {
-      const std::size_t one = Tracer::estimated_bytes(scene, q);  // built, and while building
-      need += one / 2;
-      largest = std::max(largest, one / 2);
+      const std::size_t one = Tracer::estimated_bytes(scene, q);
+      need += one;
+      largest = std::max(largest, one);
     }
-    need += largest;  // the last build in progress
+    need += largest;  // the last build in progress needs about its size again
     const std::size_t budget = memory_budget_bytes(a.memory_budget_gb);
-    if (need > budget)
+    if (need > budget) {
+      for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) crossings = std::max(crossings, staircast::crossing_bound(scene, q));
       throw staircast::Input_error(a.scene, 0, "the staircase structures would need about " + gibibytes(need) + " GiB for " +
                                                    std::to_string(scene.size()) + " rectangles and their crossings (up to " +
-                                                   std::to_string(staircast::crossing_bound(scene, staircast::Quadrant_2::all()[0])) +
-                                                   " per direction), beyond the memory budget of " + gibibytes(budget) +
+                                                   std::to_string(crossings) + " per direction), beyond the memory budget of " + gibibytes(budget) +
                                                    " GiB: use --method sorted-lists (O(n) memory) or raise --memory-budget");
+    }
     const Tracer tracer(std::move(scene));
     return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
   }

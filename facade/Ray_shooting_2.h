@@ -121,7 +121,7 @@ class Ray_shooting_2 {
   template <class Skip>
   Hit first_hit(const Ray_2& r, const Skip& skip) const
   {
-    const Query_ray_2<FT> q = internal::query_through<FT>(r.source(), r.second_point(), "ray (source equal to second point)");
+    const Query_ray_2<FT> q = query_of(r);
     if (!tracer_) return Hit::make_miss();
     return trace(q, skip);
   }
@@ -218,11 +218,13 @@ class Ray_shooting_2 {
   {
     if constexpr (std::is_same<Skip, internal::No_skip>::value) {
       return tracer_->first_hit(q);
-    } else if constexpr (std::is_same<Id, std::size_t>::value) {
-      if (ids_.empty()) return tracer_->first_hit(q, Origin_mode::closed, skip);
-      return tracer_->first_hit(q, Origin_mode::closed, [&](std::size_t i) { return static_cast<bool>(skip(ids_[i])); });
     } else {
-      return tracer_->first_hit(q, Origin_mode::closed, [&](std::size_t i) { return static_cast<bool>(skip(id(i))); });
+      // The tracer asks by position; the functor sees the ids (stored ones by reference, not copied).
+      return tracer_->first_hit(q, Origin_mode::closed, [&](std::size_t i) -> bool {
+        if (!ids_.empty()) return skip(ids_[i]);
+        if constexpr (std::is_convertible<std::size_t, Id>::value) return skip(Id(i));
+        else return false;  // not reached: without an id map the ids are positions, so Id converts
+      });
     }
   }
 

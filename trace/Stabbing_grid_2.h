@@ -12,6 +12,7 @@
 #include <staircast/kernel/internal/Large_array.h>
 #include <staircast/kernel/internal/Radix_sort.h>
 #include <staircast/kernel/Scene_2.h>
+#include <staircast/trace/Ray_tracer_concept.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,12 +54,14 @@ class Stabbing_grid_2 {
       for_each_cell(i, [&](std::size_t cell) { entries_[count[cell]++] = static_cast<std::uint32_t>(i); });
   }
 
-  // The least i with (x, y) in rectangle i (closed), or none. `scene` is the one the grid was built on.
-  std::size_t least_containing(const Scene_2<FT>& scene, const FT& x, const FT& y) const
+  // The least i with (x, y) in rectangle i (closed) and skip(i) false, or none. `scene` is the one the grid
+  // was built on.
+  template <class Skip = internal::No_skip>
+  std::size_t least_containing(const Scene_2<FT>& scene, const FT& x, const FT& y, const Skip& skip = Skip()) const
   {
     const std::size_t cell = row(y) * (columns_.size() + 1) + column(x);
     for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k)
-      if (scene.rectangle(entries_[k]).contains(x, y)) return entries_[k];
+      if (!skip(entries_[k]) && scene.rectangle(entries_[k]).contains(x, y)) return entries_[k];
     return none;
   }
 

@@ -64,13 +64,13 @@ class Staircase_tracer_2 {
   const Scene& scene() const { return s_->scene(); }
   static constexpr const char* name() { return "tr1"; }
 
-  // An estimate of the memory one quadrant's structure needs, known before it is built: its records take
-  // about 180 bytes per rectangle and 170 per crossing of overlapping rectangles (crossing_bound, an upper
-  // bound on n1), and its build about as much again while it runs. Bytes, for a memory budget.
+  // An estimate of the memory one quadrant's structure keeps, known before it is built: about 180 bytes per
+  // rectangle and 170 per crossing of overlapping rectangles (crossing_bound: an upper bound on n1). Its
+  // build needs about as much again while it runs. Bytes, for a memory budget.
   static std::size_t estimated_bytes(const Scene& scene, Quadrant_2 q)
   {
     const double n = static_cast<double>(scene.size()), n1 = static_cast<double>(crossing_bound(scene, q));
-    return static_cast<std::size_t>(2 * (180 * n + 170 * n1));
+    return static_cast<std::size_t>(180 * n + 170 * n1);
   }
 
   // Builds the four quadrant structures and the stabbing grid now; with `parallel`, on two threads.
@@ -92,32 +92,16 @@ class Staircase_tracer_2 {
   // Whether a quadrant's structure exists.
   bool is_built(Quadrant_2 q) const { return s_->is_built(q); }
 
-  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
-  {
-    const Query q = s_->context().query(ray, Quadrant_2::of(ray));
-    const internal::Entry<FT> exit = q.box_exit(scene().box());
-    if (const std::optional<Hit> h = answer_without_walk(q, exit, mode)) return *h;
-    const Structure& st = s_->structure(q.quadrant());
-    const internal::Entry<FT> e = trace(q, st, st.scheme, mode);
-    return q.make_hit(e.valid() ? e : exit);
-  }
+  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
 
   // The first hit among the rectangles i for which skip(i) is false (skip: a callable bool(std::size_t));
-  // a skipped rectangle is as if it were absent. The same walk as first_hit, through the walls of skipped
-  // rectangles.
+  // a skipped rectangle is as if it were absent. The same walk, through the walls of skipped rectangles.
   template <class Skip>
   Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
   {
     const Query q = s_->context().query(ray, Quadrant_2::of(ray));
     const internal::Entry<FT> exit = q.box_exit(scene().box());
-    if (!exit.valid()) return Hit::make_miss();
-    if (mode == Origin_mode::closed) {
-      std::size_t stabbed = Hit::no_rectangle;
-      s_->stabbing().for_each_containing(scene(), ray.ox, ray.oy, [&](std::size_t i) {
-        if (stabbed == Hit::no_rectangle && !skip(i)) stabbed = i;
-      });
-      if (stabbed != Hit::no_rectangle) return q.make_inside(stabbed);
-    }
+    if (const std::optional<Hit> h = answer_without_walk(q, exit, mode, skip)) return *h;
     const Structure& st = s_->structure(q.quadrant());
     const internal::Entry<FT> e = trace(q, st, st.scheme, mode, skip);
     return q.make_hit(e.valid() ? e : exit);
@@ -222,12 +206,14 @@ class Staircase_tracer_2 {
     return q.make_hit(e.valid() ? e : exit);
   }
 
-  // The answers that need no walk: a ray that misses the box, an origin on or in a rectangle (mode closed).
-  std::optional<Hit> answer_without_walk(const Query& q, const internal::Entry<FT>& exit, Origin_mode mode) const
+  // The answers that need no walk: a ray that misses the box, an origin on or in a rectangle that is not
+  // skipped (mode closed).
+  template <class Skip = internal::No_skip>
+  std::optional<Hit> answer_without_walk(const Query& q, const internal::Entry<FT>& exit, Origin_mode mode, const Skip& skip = Skip()) const
   {
     if (!exit.valid()) return Hit::make_miss();
     if (mode == Origin_mode::closed) {
-      const std::size_t stabbed = s_->stabbing().least_containing(scene(), q.ray().ox, q.ray().oy);
+      const std::size_t stabbed = s_->stabbing().least_containing(scene(), q.ray().ox, q.ray().oy, skip);
       if (stabbed != Stabbing_grid_2<FT>::none) return q.make_inside(stabbed);
     }
     return std::nullopt;

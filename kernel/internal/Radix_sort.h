@@ -3,8 +3,8 @@
 // A stable least-significant-digit radix sort of records by a 64-bit key: 8 passes of one byte, the
 // histograms of all passes in one read, and every pass whose byte is the same in all records skipped (the
 // exponent bytes of coordinates of one scale). The sort of the symbolic keys is the first step of every
-// build; written here because it measured faster than Boost's spreadsort and std::sort on the keys
-// (docs/benchmarks.md, "Sorting the keys").
+// build. Why not Boost.Sort's spreadsort or std::sort: the README's dependency notes and docs/benchmarks.md,
+// "Sorting the keys".
 #ifndef STAIRCAST_KERNEL_INTERNAL_RADIX_SORT_H
 #define STAIRCAST_KERNEL_INTERNAL_RADIX_SORT_H
 
