@@ -14,8 +14,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -182,8 +184,9 @@ TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 decides on the ray's two points, not a r
   const typename K::Ray_2 ray(P(0.1, 0), P(1.1, 1));
   const auto got = shooter.first_intersection(ray);
   REQUIRE(got.has_value());
-  REQUIRE(got->first.x() == 1.1);
-  REQUIRE(got->first.y() == 1);
+  REQUIRE(got->first.x() == 1.1);  // the side's own coordinate, exact in every kernel (docs/contract.md)
+  if constexpr (Ray_shooting_traits_2<K>::has_exact_constructions) REQUIRE(got->first.y() == 1);
+  else REQUIRE(std::abs(CGAL::to_double(got->first.y()) - 1) <= 4 * std::numeric_limits<double>::epsilon());  // constructed: rounded
   REQUIRE(shooter.first_hit(ray).feature() == Hit_feature::corner);
   // The rounded direction misses: the test above could fail.
   const Brute_force_tracer_2<Ray_shooting_traits_2<K>> tr2(Scene_2<typename K::FT>({{1.1, -1, 2, 1}}));
