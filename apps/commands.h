@@ -24,10 +24,10 @@ namespace staircast_app {
 
 struct Trace_args {
   std::string scene, rays, out;
-  std::string kernel = "epick", method = "tr1", mode = "closed";
+  std::string kernel = "epick", method = "auto", mode = "closed";
   bool exact_input = false;
-  unsigned threads = 0;  // tr1 batches: 0 = all cores
-  double memory_budget_gb = 0;  // tr1: refuse a scene whose structures would need more (0: half the physical memory)
+  unsigned threads = 0;  // batches: 0 = all cores
+  double memory_budget_gb = 0;  // refuse (tr1, grid) or avoid (auto) a structure that would need more (0: half the physical memory)
 };
 
 // The memory budget in bytes: `gb` GiB, or half of the physical memory when gb is 0.
@@ -102,7 +102,7 @@ struct Report_args {
 int run_report(const Report_args& args);  // apps/report/report.cpp
 
 struct Simulate_args {
-  std::string scene, kernel = "epeck", method = "tr1", out, svg;
+  std::string scene, kernel = "epeck", method = "auto", out, svg;
   bool compare = false;     // also under the exact kernel: where the path leaves the exact one
   bool exact_input = false;
 };

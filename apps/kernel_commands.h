@@ -15,6 +15,7 @@
 #include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Auto_tracer_2.h>
 #include <staircast/simulate/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/io/scene_io.h>
@@ -161,26 +162,33 @@ int run_trace(const Trace_args& a)
     out.commit();
     return 0;
   };
+  const std::size_t budget = memory_budget_bytes(a.memory_budget_gb);
+  const auto over_budget = [&](const std::string& structure, std::size_t need, const std::string& instead) {
+    return staircast::Input_error(a.scene, 0, structure + " would need about " + gibibytes(need) + " GiB for " + std::to_string(scene.size()) +
+                                                  " rectangles, beyond the memory budget of " + gibibytes(budget) + " GiB: use " + instead +
+                                                  " or raise --memory-budget");
+  };
   if (a.method == "tr1") {
     // Before anything is built: the four quadrant structures (rays may come in every direction) against the
     // budget, so that a scene of too many crossings gets one line instead of an out-of-memory death.
     using Tracer = staircast::Staircase_tracer_2<Traits>;
-    std::size_t need = 0, largest = 0, crossings = 0;
-    for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) {
-      const std::size_t one = Tracer::estimated_bytes(scene, q);
-      need += one;
-      largest = std::max(largest, one);
-    }
-    need += largest;  // the last build in progress needs about its size again
-    const std::size_t budget = memory_budget_bytes(a.memory_budget_gb);
-    if (need > budget) {
-      for (staircast::Quadrant_2 q : staircast::Quadrant_2::all()) crossings = std::max(crossings, staircast::crossing_bound(scene, q));
-      throw staircast::Input_error(a.scene, 0, "the staircase structures would need about " + gibibytes(need) + " GiB for " +
-                                                   std::to_string(scene.size()) + " rectangles and their crossings (up to " +
-                                                   std::to_string(crossings) + " per direction), beyond the memory budget of " + gibibytes(budget) +
-                                                   " GiB: use --method sorted-lists (O(n) memory) or raise --memory-budget");
-    }
+    std::size_t crossings = 0;
+    const std::size_t need = Tracer::estimated_build_bytes(scene, &crossings);
+    if (need > budget)
+      throw over_budget("the staircase structures (up to " + std::to_string(crossings) + " crossings per direction)", need,
+                        "--method auto (it picks a method that fits) or --method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
+    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+  }
+  if (a.method == "grid") {
+    using Tracer = staircast::Uniform_grid_tracer_2<Traits>;
+    const std::size_t need = Tracer::estimated_build_bytes(scene);
+    if (need > budget) throw over_budget("the grid's cell lists", need, "--method auto or --method sorted-lists (O(n) memory)");
+    const Tracer tracer(std::move(scene));
+    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+  }
+  if (a.method == "auto") {
+    const staircast::Auto_tracer_2<Traits> tracer(std::move(scene), Traits(), budget);
     return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
   }
   if (a.method == "tr2") {
@@ -313,7 +321,9 @@ Sim_result simulate_scene(const Simulate_args& a, const Path_sink& sink)
   const staircast::Optical_scene_2<FT> scene = staircast::read_optical_scene<FT>(a.scene, number_reading(a.exact_input));
   const bool picture = !a.svg.empty();
   if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene, picture, sink);
-  if (a.method != "tr1") throw std::invalid_argument("simulate: method must be tr1 or tr2");
+  if (a.method == "grid") return simulate_with<staircast::Simulator_2<Traits, staircast::Uniform_grid_tracer_2<Traits>>>(scene, picture, sink);
+  if (a.method == "auto") return simulate_with<staircast::Simulator_2<Traits, staircast::Auto_tracer_2<Traits>>>(scene, picture, sink);
+  if (a.method != "tr1") throw std::invalid_argument("simulate: method must be auto, tr1, grid or tr2");
   return simulate_with<staircast::Simulator_2<Traits>>(scene, picture, sink);
 }
 

@@ -87,7 +87,8 @@ void find_optical_scenes(const std::string& real_dir, std::vector<std::string>& 
 // The paper's names of the methods and the descriptive ones, each mapped to the paper's (tr3 only for trace).
 std::map<std::string, std::string> method_aliases(bool with_sorted_lists = true)
 {
-  std::map<std::string, std::string> m = {{"tr1", "tr1"}, {"staircase", "tr1"}, {"tr2", "tr2"}, {"brute-force", "tr2"}};
+  std::map<std::string, std::string> m = {{"auto", "auto"},         {"tr1", "tr1"}, {"staircase", "tr1"}, {"tr2", "tr2"},
+                                          {"brute-force", "tr2"},    {"grid", "grid"}, {"uniform-grid", "grid"}};
   if (with_sorted_lists) {
     m["tr3"] = "tr3";
     m["sorted-lists"] = "tr3";
@@ -149,14 +150,15 @@ int main(int argc, char** argv)
   trace->add_option("--kernel", targs.kernel, "double|epick|epeck|exact")
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
-  trace->add_option("--method", targs.method, "tr1 or staircase (the staircase partition) | tr2 or brute-force | tr3 or sorted-lists")
+  trace->add_option("--method", targs.method, "auto (the exact method chosen for the scene: docs/manual.md) | tr1 or staircase (the staircase partition) | grid or "
+                    "uniform-grid (the exact uniform grid) | tr2 or brute-force | tr3 or sorted-lists")
       ->transform(CLI::CheckedTransformer(method_aliases()))
       ->capture_default_str();
-  trace->add_option("--threads", targs.threads, "threads for tr1 (0: all cores, at most 1024); answers do not depend on it")
+  trace->add_option("--threads", targs.threads, "threads (0: all cores, at most 1024); answers do not depend on it")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
   trace->add_option("--memory-budget", targs.memory_budget_gb,
-                    "GiB the tr1 structures may take, estimated before they are built (0: half the physical memory)")
+                    "GiB a structure may take, estimated before it is built: tr1 and grid refuse, auto avoids a larger one (0: half the physical memory)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   trace->add_option("--mode", targs.mode, "closed | exclude-origin")
@@ -217,7 +219,7 @@ int main(int argc, char** argv)
   simulate->add_option("--kernel", sargs.kernel, "double|epick|epeck|exact")
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
-  simulate->add_option("--method", sargs.method, "tr1 or staircase | tr2 or brute-force (for checking)")
+  simulate->add_option("--method", sargs.method, "auto | tr1 or staircase | grid or uniform-grid | tr2 or brute-force (for checking)")
       ->transform(CLI::CheckedTransformer(method_aliases(false)))
       ->capture_default_str();
   simulate->add_option("--out", sargs.out, "PATHS.csv (default: stdout, the summary then goes to stderr)");
@@ -278,7 +280,7 @@ int main(int argc, char** argv)
     return input_error_status;
   } catch (const std::bad_alloc&) {
     std::cerr << "staircast: out of memory: the structures of this scene do not fit (TR1 needs O(n + n1) per direction "
-                 "quadrant, n1 the crossings of overlapping rectangles); --method tr3 needs O(n)\n";
+                 "quadrant, n1 the crossings of overlapping rectangles; the grid O(n + listings)); --method tr3 needs O(n)\n";
     return input_error_status;
   } catch (const std::exception& e) {
     std::cerr << "staircast: " << e.what() << '\n';

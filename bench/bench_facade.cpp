@@ -46,7 +46,7 @@ void run(const char* name, const Scene_2<double>& scene, const std::vector<std::
   using P = typename K::Point_2;
   std::vector<typename K::Iso_rectangle_2> boxes;
   for (const auto& r : scene.rectangles()) boxes.emplace_back(P(r.xmin, r.ymin), P(r.xmax, r.ymax));
-  const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+  const Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Ray_shooting_traits_2<K>>> shooter(boxes.begin(), boxes.end());
   shooter.build();
   std::vector<typename K::Ray_2> rays;
   std::vector<Query_ray_2<typename K::FT>> queries;

@@ -8,7 +8,7 @@
 
 #include <staircast/facade/internal/Ray_shooting_queries.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
-#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Auto_tracer_2.h>
 
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
@@ -31,13 +31,15 @@ namespace staircast {
 /// \tparam K a CGAL 2D kernel: `Epick` and `Epeck` and `Simple_cartesian<Exact_rational>` decide exactly;
 ///         `Simple_cartesian<double>` rounds (docs/contract.md).
 /// \tparam Id what a query names a rectangle by: positions 0 .. n-1 by default, else what `id_map` gives.
-/// \tparam Tracer the method, a model of RayTracer_2 over `Ray_shooting_traits_2<K>`: the staircase tracer
-///         (TR1) by default; `Brute_force_tracer_2` (TR2) and `Sorted_list_tracer_2` (TR3) plug in the same way.
+/// \tparam Tracer the method, a model of RayTracer_2 over `Ray_shooting_traits_2<K>`: by default `Auto_tracer_2`,
+///         which picks the exact uniform grid or the staircase tracer (TR1) for the rectangles by their sizes
+///         estimated before building (docs/manual.md, "Choosing a method"); `Staircase_tracer_2`,
+///         `Uniform_grid_tracer_2`, `Brute_force_tracer_2` (TR2) and `Sorted_list_tracer_2` (TR3) plug in the same way.
 ///
 /// The first intersection of a ray is the least parameter at which it meets a rectangle, ties going to the
 /// rectangle of least position in the range; an origin on or inside a rectangle meets it at the origin.
 /// Every decision is exact under an exact-predicates kernel, made on the points the kernel stores.
-template <class K, class Id = std::size_t, class Tracer = Staircase_tracer_2<Ray_shooting_traits_2<K>>>
+template <class K, class Id = std::size_t, class Tracer = Auto_tracer_2<Ray_shooting_traits_2<K>>>
 class Ray_shooting_2 {
  public:
   using Kernel = K;
@@ -56,7 +58,8 @@ class Ray_shooting_2 {
   Ray_shooting_2() = default;
 
   /// The rectangles of [first, last) (K::Iso_rectangle_2 or CGAL::Bbox_2), their ids their positions.
-  /// O(n) here; the method's structures are built on first use (`build()` builds them now).
+  /// The method's structures are built here (the grid: O(n + listings)) or on first use (TR1's, per direction
+  /// quadrant; `build()` builds them now).
   /// \throws std::invalid_argument for a CGAL::Bbox_2 with min > max or a coordinate that is not finite.
   template <class InputIterator>
   Ray_shooting_2(InputIterator first, InputIterator last)

@@ -97,13 +97,22 @@ if ls "$dir"/good.csv.tmp* > /dev/null 2>&1; then echo "FAIL temporary left"; fa
 # direction): its structures, estimated before they are built, exceed a budget of 0.1 GiB.
 awk 'BEGIN { print "xmin,ymin,xmax,ymax"; for (i = 0; i < 1500; i++) { print 0 "," i ",1500," i + 0.25; print i ",0," i + 0.25 ",1500" } }' \
   > "$dir/mesh.csv"
-expect memory_budget "$dir/mesh.csv: the staircase structures would need about" -- \
-  "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --memory-budget 0.1
+expect memory_budget "$dir/mesh.csv: the staircase structures (up to " -- \
+  "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method tr1 --memory-budget 0.1
+# The grid lists each bar in the cells of its row or column only: --method auto takes it within the same
+# budget, and answers as TR2 does. The grid alone, under a budget below its lists, is refused the same way.
+awk 'BEGIN { print "ox,oy,dx,dy"; for (i = 0; i < 200; i++) dx = (i % 7) - 3; dy = (i % 5) - 2; if (dx == 0 && dy == 0) dy = 1; print (i * 37) % 1500 + 0.125 "," (i * 91) % 1500 "," dx "," dy }' \
+  > "$dir/mesh_rays.csv"
+"$cli" trace "$dir/mesh.csv" --rays "$dir/mesh_rays.csv" --out "$dir/auto.csv" --memory-budget 0.1 \
+  && "$cli" trace "$dir/mesh.csv" --rays "$dir/mesh_rays.csv" --out "$dir/tr2.csv" --method tr2 \
+  && cmp -s "$dir/auto.csv" "$dir/tr2.csv" || { echo "FAIL auto on the mesh within the budget"; failures=$((failures+1)); }
+expect grid_budget "$dir/mesh.csv: the grid's cell lists would need about" -- \
+  "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method grid --memory-budget 0.0001
 # An allocation that fails anyway (an address-space limit below the estimate's reach) gets one line too, from
 # any thread. Not under AddressSanitizer, which reserves more address space than any such limit.
 if ! ldd "$cli" 2> /dev/null | grep -q libasan; then
   expect out_of_memory "staircast: out of memory" -- \
-    bash -c 'ulimit -v 600000 && exec "$0" trace "$1" --rays "$2" --out "$3" --memory-budget 100' "$cli" "$dir/mesh.csv" "$dir/rays.csv" "$dir/out.csv"
+    bash -c 'ulimit -v 600000 && exec "$0" trace "$1" --rays "$2" --out "$3" --method tr1 --memory-budget 100' "$cli" "$dir/mesh.csv" "$dir/rays.csv" "$dir/out.csv"
 fi
 
 if [ "$failures" -ne 0 ]; then echo "$failures failures"; exit 1; fi

@@ -7,6 +7,8 @@
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Uniform_grid_tracer_2.h>
 
 #include <CGAL/Bbox_2.h>
 #include <CGAL/intersections.h>
@@ -157,13 +159,18 @@ TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerat
     const auto rects = kernel_rectangles<K>(boxes);
     const auto exact_rects = kernel_rectangles<EK>(boxes);
     const std::vector<Shot> shots = grid_shots(rng, 60, size);
-    const Ray_shooting_2<K> tr1(rects.begin(), rects.end());
-    check_against_oracle<K>(tr1, exact_rects, shots, skip_nothing);
-    // Skip every third rectangle (ids are positions), then one that is hit often: the first of the range.
-    check_against_oracle<K>(tr1, exact_rects, shots, [](std::size_t i) { return i % 3 == 1; });
-    check_against_oracle<K>(tr1, exact_rects, shots, [](std::size_t i) { return i == 0; });
+    using Traits = Ray_shooting_traits_2<K>;
+    const Ray_shooting_2<K> shooter(rects.begin(), rects.end());  // Auto_tracer_2
+    const Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Traits>> tr1(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
+    for (const auto& skip : std::vector<std::function<bool(std::size_t)>>{skip_nothing, [](std::size_t i) { return i % 3 == 1; },
+                                                                          [](std::size_t i) { return i == 0; }}) {
+      // Nothing skipped, every third rectangle (ids are positions), one that is hit often: the first.
+      check_against_oracle<K>(shooter, exact_rects, shots, skip);
+      check_against_oracle<K>(tr1, exact_rects, shots, skip);
+      check_against_oracle<K>(grid, exact_rects, shots, skip);
+    }
     if (scene % 4 == 0) {
-      using Traits = Ray_shooting_traits_2<K>;
       const Ray_shooting_2<K, std::size_t, Brute_force_tracer_2<Traits>> tr2(rects.begin(), rects.end());
       const Ray_shooting_2<K, std::size_t, Sorted_list_tracer_2<Traits>> tr3(rects.begin(), rects.end());
       check_against_oracle<K>(tr2, exact_rects, shots, [](std::size_t i) { return i % 2 == 0; });

@@ -11,6 +11,8 @@
 #include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Uniform_grid_tracer_2.h>
+#include <staircast/trace/Auto_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
@@ -103,6 +105,7 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
     const Brute_force_tracer_2<Traits> tr2(scene);
     const Sorted_list_tracer_2<Traits> tr3(scene);
     const Staircase_tracer_2<Traits> tr1(scene);
+    const Uniform_grid_tracer_2<Traits> grid(scene);
     std::ifstream in(path);
     const nlohmann::json doc = nlohmann::json::parse(in);
     REQUIRE(doc.contains("rays"));
@@ -116,6 +119,7 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
       check_fixture_ray<Traits>(tr2, ray, mode, item.at("expect"));
       check_fixture_ray<Traits>(tr3, ray, mode, item.at("expect"));
       check_fixture_ray<Traits>(tr1, ray, mode, item.at("expect"));
+      check_fixture_ray<Traits>(grid, ray, mode, item.at("expect"));
     }
   }
 }
@@ -126,7 +130,7 @@ struct Three_tracers {
   using Traits = Ray_shooting_traits_2<K>;
   using FT = typename Traits::FT;
   explicit Three_tracers(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0)
-      : scene(convert_scene<FT>(scene0)), rays(convert_rays<FT>(rays0)), tr2(scene), tr3(scene), tr1(scene)
+      : scene(convert_scene<FT>(scene0)), rays(convert_rays<FT>(rays0)), tr2(scene), tr3(scene), tr1(scene), grid(scene)
   {
   }
   const Scene_2<FT> scene;
@@ -134,9 +138,10 @@ struct Three_tracers {
   const Brute_force_tracer_2<Traits> tr2;
   const Sorted_list_tracer_2<Traits> tr3;
   const Staircase_tracer_2<Traits> tr1;
+  const Uniform_grid_tracer_2<Traits> grid;
 };
 
-// The slab oracle is computed once per ray and compared with TR1, TR2 and TR3 under every exact-predicates kernel:
+// The slab oracle is computed once per ray and compared with TR1, TR2, TR3 and the grid under every exact-predicates kernel:
 // kind, rectangle, feature, and t (exactly for the exact-construction kernels).
 template <class K>
 void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0,
@@ -150,8 +155,9 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
       const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
       const auto& want = oracle[i][m];
       int method = 0;
-      for (const auto& h : {tracers.tr2.first_hit(rays[i], mode), tracers.tr3.first_hit(rays[i], mode), tracers.tr1.first_hit(rays[i], mode)}) {
-        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : "tr1";
+      for (const auto& h : {tracers.tr2.first_hit(rays[i], mode), tracers.tr3.first_hit(rays[i], mode), tracers.tr1.first_hit(rays[i], mode),
+                            tracers.grid.first_hit(rays[i], mode)}) {
+        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : method == 2 ? "tr1" : "grid";
         ++method;
         const bool same = h.kind() == want.kind && h.feature() == want.feature &&
                           (!h.is_hit() || h.rectangle() == want.rect);
@@ -209,6 +215,7 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
         CHECK(tracers.tr2.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.tr3.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.tr1.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tracers.grid.any_hit(rays[i], FT(b), mode) == expected);
       }
     }
   }
@@ -236,7 +243,7 @@ void check_all_exact_kernels(const Scene_2<double>& scene, const std::vector<Que
 
 }  // namespace
 
-TEST_CASE("TR1, TR2 and TR3 equal the exact slab oracle on degenerate grid scenes", "[oracle]")
+TEST_CASE("TR1, TR2, TR3 and the grid equal the exact slab oracle on degenerate grid scenes", "[oracle]")
 {
   for (std::uint64_t seed = 0; seed < 300 * staircast_test::test_scale(); ++seed) {
     const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 9);
@@ -245,7 +252,7 @@ TEST_CASE("TR1, TR2 and TR3 equal the exact slab oracle on degenerate grid scene
   }
 }
 
-TEST_CASE("TR1, TR2 and TR3 equal the exact slab oracle on paper scenes", "[oracle]")
+TEST_CASE("TR1, TR2, TR3 and the grid equal the exact slab oracle on paper scenes", "[oracle]")
 {
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Scene_2<double> scene = generate_paper_scene(1 + seed * 3, seed);
@@ -267,7 +274,7 @@ TEST_CASE("any_hit agrees with the exact first-hit parameter", "[oracle][any_hit
 }
 
 // TR3 == TR2 ray by ray, on thousands of scenes, in both modes; cheaper than the oracle, so many more.
-TEMPLATE_LIST_TEST_CASE("TR1 and TR3 equal TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
+TEMPLATE_LIST_TEST_CASE("TR1, TR3 and the grid equal TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
 {
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename Traits::FT;
@@ -283,10 +290,21 @@ TEMPLATE_LIST_TEST_CASE("TR1 and TR3 equal TR2 on thousands of generated scenes"
     Tracer_options paper_steps;
     paper_steps.narrowing = Narrowing::mf_pieces;  // the paper's step 5 (Mf pieces) instead of the edge spans
     const Staircase_tracer_2<Traits> tr1_pieces(scene, paper_steps);
+    // The default grid, and a fine one whose rays cross many cell boundaries through corners and sides.
+    const Uniform_grid_tracer_2<Traits> grid(scene), fine_grid(scene, Traits(), 16.0);
     for (const auto& ray : convert_rays<FT>(r0))
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode), c = tr1.first_hit(ray, mode);
         const auto d = tr1_pieces.first_hit(ray, mode);
+        for (const auto* g : {&grid, &fine_grid}) {
+          const auto e = g->first_hit(ray, mode);
+          if (!a.same_answer(e))
+            FAIL_CHECK("the grid (" << g->columns() << " x " << g->rows() << ") differs from TR2: ray (" << ray.ox << "," << ray.oy << ") d ("
+                                    << ray.dx << "," << ray.dy << ") mode " << int(mode) << ": " << to_string(a.feature()) << " rect "
+                                    << (a.is_hit() ? (long long)a.rectangle() : -1LL) << " vs " << to_string(e.feature()) << " rect "
+                                    << (e.is_hit() ? (long long)e.rectangle() : -1LL));
+          else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == e.t());
+        }
         if (!a.same_answer(d)) FAIL_CHECK("TR1 (Mf pieces) differs from TR2: " << to_string(a.feature()) << " vs " << to_string(d.feature()));
         else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == d.t());
         ++compared;
@@ -328,6 +346,56 @@ TEST_CASE("the double kernel gives well-formed answers on degenerate scenes", "[
         REQUIRE(h.t() >= 0);
         REQUIRE(scene.box().contains(h.x(), h.y()));
         if (h.is_hit()) REQUIRE(h.rectangle() < scene.size());
+      }
+  }
+}
+
+// The rule of Auto_tracer_2 (docs/manual.md, "Choosing a method") on scenes whose sizes are worked out by
+// hand, and its answers equal TR2's whichever method it picks.
+TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[auto]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  std::vector<std::pair<std::string, Scene_2<double>>> scenes;
+  scenes.emplace_back("paper", generate_paper_scene(1000, 3));
+  // 2000 nested squares about the centre: the grid lists square k in about (45 (k + 1) / 2000)^2 of its
+  // 45 x 45 cells, 1.35 million listings in all (5.4 MB), while nested squares never cross (TR1: 1.8 MB).
+  std::vector<Rectangle_2<double>> nested;
+  for (int k = 0; k < 2000; ++k) nested.push_back({-(k + 1.0), -(k + 1.0), k + 1.0, k + 1.0});
+  scenes.emplace_back("nested", Scene_2<double>(nested));
+  // 300 + 300 thin bars: 90,000 crossings for TR1, each bar in one row or column of the 25 x 24 cells.
+  std::vector<Rectangle_2<double>> mesh;
+  for (int i = 0; i < 300; ++i) {
+    mesh.push_back({0, double(i), 300, i + 0.25});
+    mesh.push_back({double(i), 0, i + 0.25, 300});
+  }
+  scenes.emplace_back("mesh", Scene_2<double>(mesh));
+  for (const auto& [name, scene] : scenes) {
+    INFO(name);
+    const Method_choice c = choose_method<Traits>(scene);
+    const std::size_t grid_bytes = Uniform_grid_tracer_2<Traits>(scene).bytes();
+    CHECK(c.grid_bytes >= grid_bytes);  // the estimate covers the structure (and the build's cursors)
+    if (name == "nested") {
+      CHECK(c.method == Method_choice::tr1);
+      CHECK(c.tr1_crossings == 0);
+      CHECK(c.grid_bytes > 5000000);
+      CHECK(c.tr1_bytes < c.grid_bytes);
+    } else {
+      CHECK(c.method == Method_choice::grid);
+      CHECK(c.tr1_bytes == 0);  // decided without counting crossings
+    }
+    CHECK(choose_method<Traits>(scene, 1000).method == Method_choice::tr3);  // nothing fits 1000 bytes
+    const Auto_tracer_2<Traits> chosen(scene);
+    CHECK(std::string(chosen.method()) == c.name());
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    const Auto_tracer_2<Traits> small(scene, Traits(), 1000);
+    const auto rays = generate_paper_rays(scene.box(), 12, 5, Ray_quadrants::all);
+    const auto batch = chosen.trace_batch(rays, Origin_mode::exclude_origin, 2);
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+        const auto want = tr2.first_hit(rays[i], mode);
+        CHECK(want.same_answer(chosen.first_hit(rays[i], mode)));
+        CHECK(want.same_answer(small.first_hit(rays[i], mode)));
+        if (mode == Origin_mode::exclude_origin) CHECK(want.same_answer(batch[i]));
       }
   }
 }

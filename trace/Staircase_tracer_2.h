@@ -69,8 +69,28 @@ class Staircase_tracer_2 {
   // build needs about as much again while it runs. Bytes, for a memory budget.
   static std::size_t estimated_bytes(const Scene& scene, Quadrant_2 q)
   {
-    const double n = static_cast<double>(scene.size()), n1 = static_cast<double>(crossing_bound(scene, q));
-    return static_cast<std::size_t>(180 * n + 170 * n1);
+    return quadrant_bytes(scene.size(), crossing_bound(scene, q));
+  }
+  // What building all four quadrant structures one after another needs at its peak: their sizes and the
+  // largest once more (the last build in progress). `crossings`, when given, receives the largest bound.
+  static std::size_t estimated_build_bytes(const Scene& scene, std::size_t* crossings = nullptr)
+  {
+    std::size_t need = 0, largest = 0;
+    for (Quadrant_2 q : Quadrant_2::all()) {
+      const std::size_t bound = crossing_bound(scene, q);
+      const std::size_t one = quadrant_bytes(scene.size(), bound);
+      need += one;
+      largest = std::max(largest, one);
+      if (crossings) *crossings = std::max(*crossings, bound);
+    }
+    return need + largest;
+  }
+  // A floor of estimated_build_bytes for n rectangles (no crossings), known without counting.
+  static std::size_t least_build_bytes(std::size_t n) { return 5 * quadrant_bytes(n, 0); }
+  // One quadrant's structure for n rectangles and n1 crossings.
+  static std::size_t quadrant_bytes(std::size_t n, std::size_t n1)
+  {
+    return static_cast<std::size_t>(180 * static_cast<double>(n) + 170 * static_cast<double>(n1));
   }
 
   // Builds the four quadrant structures and the stabbing grid now; with `parallel`, on two threads.

@@ -75,6 +75,11 @@ class Csv_file {
     ((out_ << (first ? "" : ",") << values, first = false), ...);
     out_ << '\n' << std::flush;  // gnuplot reads the file while this object is alive
   }
+  void row_of(const std::vector<std::string>& values)
+  {
+    for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
+    out_ << '\n' << std::flush;
+  }
 
  private:
   std::ofstream out_;

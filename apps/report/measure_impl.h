@@ -12,6 +12,7 @@
 #include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Auto_tracer_2.h>
 #include <staircast/simulate/Simulator_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 
@@ -146,6 +147,23 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
       for (const auto& r : rays) examined += tr3->rectangles_examined(r);
       m.examined_per_ray = static_cast<double>(examined) / static_cast<double>(std::max<std::size_t>(1, rays.size()));
     }
+  } else if (method == "grid") {
+    std::unique_ptr<staircast::Uniform_grid_tracer_2<Traits>> grid;
+    m.build_seconds = time_once([&] { grid = std::make_unique<staircast::Uniform_grid_tracer_2<Traits>>(scene); });
+    m.bytes = heap_growth(heap_before);
+    m.chosen = "grid";
+    measure_detail::time_tracing(m, *grid, rays, o);
+  } else if (method == "auto") {
+    std::unique_ptr<staircast::Auto_tracer_2<Traits>> tracer;
+    m.build_seconds = time_once([&] {
+      tracer = std::make_unique<staircast::Auto_tracer_2<Traits>>(scene);
+      tracer->visit([](const auto& t) {
+        if constexpr (std::is_same<std::decay_t<decltype(t)>, staircast::Staircase_tracer_2<Traits>>::value) t.build_all();
+      });
+    });
+    m.bytes = heap_growth(heap_before);
+    m.chosen = tracer->method();
+    measure_detail::time_tracing(m, *tracer, rays, o);
   } else {
     throw std::invalid_argument("unknown method '" + method + "'");
   }

@@ -697,8 +697,15 @@ struct Peer_row {
 
 const std::vector<std::string>& peer_methods()
 {
-  static const std::vector<std::string> m = {"tr1-epick", "tr1-double", "grid-dda", "boost-rtree", "embree3"};
+  static const std::vector<std::string> m = {"tr1-epick", "tr1-double", "grid-epick", "auto-epick", "auto-double", "grid-dda", "boost-rtree", "embree3"};
   return m;
+}
+// staircast's own columns are METHOD-KERNEL; the rest are peers.
+bool own_method(const std::string& m) { return m.rfind("tr1-", 0) == 0 || m.rfind("grid-epick", 0) == 0 || m.rfind("auto-", 0) == 0; }
+const std::vector<std::string>& float_peers()
+{
+  static const std::vector<std::string> p = {"grid-dda", "boost-rtree", "embree3"};
+  return p;
 }
 
 Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>& scene, const Rays& rays)
@@ -713,7 +720,10 @@ Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>
   o.tr1_batch = true;
   for (const auto& m : peer_methods()) {
     c.progress("peers: " + m + " on " + workload + " n = " + std::to_string(scene.size()));
-    if (m.rfind("tr1-", 0) == 0) row.methods.push_back(measure(m.substr(4), "tr1", scene, rays, o));
+    if (own_method(m)) {
+      const std::size_t dash = m.find('-');
+      row.methods.push_back(measure(m.substr(dash + 1), m.substr(0, dash), scene, rays, o));
+    }
     else if (peer_available(m)) row.methods.push_back(measure_peer(m, scene, rays, o));
     else {
       row.methods.push_back(Method_result{});
@@ -731,6 +741,7 @@ std::string peer_cell(const Method_result& m, const Judgement& j)
   if (m.rays == 0) return "not built";
   std::string s = sig(m.ns_per_ray) + " ns, " + sig(m.build_seconds * 1e3) + " ms, " + sig(double(m.bytes) / 1048576.0) + " MB, " +
                   std::to_string(j.wrong) + " wrong";
+  if (m.method == "auto") s += " (" + m.chosen + ")";
   if (j.wrong_origin_in_rectangle) s += " (" + std::to_string(j.wrong_origin_in_rectangle) + " at t = 0)";
   return s;
 }
@@ -762,33 +773,42 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
   std::vector<std::string> header = {"workload", "n", "n1"};
   for (const auto& m : peer_methods()) header.push_back(m);
   Markdown_table t(header);
-  Csv_file csv(c.dir + "/peers.csv", {"workload", "n", "method", "ns_per_ray", "build_ms", "bytes", "wrong", "rays"});
+  Csv_file csv(c.dir + "/peers.csv", {"workload", "n", "method", "ns_per_ray", "build_ms", "bytes", "wrong", "rays", "chosen"});
   for (const auto& r : rows) {
     std::vector<std::string> cells = {r.workload, std::to_string(r.n), std::to_string(r.methods[0].crossings)};
     for (std::size_t i = 0; i < r.methods.size(); ++i) {
       cells.push_back(peer_cell(r.methods[i], r.judgements[i]));
       if (r.methods[i].rays)
         csv.row(r.workload, r.n, peer_methods()[i], r.methods[i].ns_per_ray, r.methods[i].build_seconds * 1e3, r.methods[i].bytes,
-                r.judgements[i].wrong, r.judgements[i].rays);
+                r.judgements[i].wrong, r.judgements[i].rays, r.methods[i].chosen);
     }
     t.row(cells);
   }
   // One CSV per (workload, method) series for the plots.
   for (const std::string w : {"W1 paper", "W2 dense"}) {
     const std::string tag = w.substr(0, 2);
-    Csv_file s(c.dir + "/peers_" + tag + ".csv", {"n", "tr1_epick", "tr1_double", "grid_dda", "boost_rtree", "embree3"});
+    std::vector<std::string> columns = {"n"};
+    for (const auto& m : peer_methods()) {
+      std::string col = m;
+      std::replace(col.begin(), col.end(), '-', '_');
+      columns.push_back(col);
+    }
+    Csv_file s(c.dir + "/peers_" + tag + ".csv", columns);
     for (const auto& r : rows)
       if (r.workload == w) {
-        std::vector<double> v;
-        for (const auto& m : r.methods) v.push_back(m.rays ? m.ns_per_ray : std::nan(""));
-        s.row(r.n, v[0], v[1], v[2], v[3], v[4]);
+        std::vector<std::string> v = {std::to_string(r.n)};
+        for (const auto& m : r.methods) v.push_back(m.rays ? std::to_string(m.ns_per_ray) : "nan");
+        s.row_of(v);
       }
+    const std::vector<std::string> titles = {"TR1 epick (exact)", "TR1 double", "exact grid, epick", "auto, epick (exact)", "auto, double",
+                                             "grid + DDA (double)", "Boost rtree path query", "Embree 3 (float)"};
+    std::string plot = "plot ";
+    for (std::size_t k = 0; k < titles.size(); ++k)
+      plot += std::string(k ? ", '' " : "'peers_" + tag + ".csv' ") + "using 1:" + std::to_string(k + 2) + " with linespoints" +
+              (k == 3 ? " lw 3" : "") + " title '" + titles[k] + "'";
     run_gnuplot(c.dir, "peers_" + tag + ".gp",
                 "set output 'peers_" + tag + ".svg'\nset title '" + w + ": ns per ray, one thread'\nset logscale xy\nset xlabel 'n'\n"
-                "set ylabel 'ns per ray'\nset datafile missing 'nan'\n"
-                "plot 'peers_" + tag + ".csv' using 1:2 with linespoints lw 2 title 'TR1 epick (exact)', "
-                "'' using 1:3 with linespoints title 'TR1 double', '' using 1:4 with linespoints title 'grid + DDA (double)', "
-                "'' using 1:5 with linespoints title 'Boost rtree path query', '' using 1:6 with linespoints title 'Embree 3 (float)'\n");
+                "set ylabel 'ns per ray'\nset datafile missing 'nan'\n" + plot + "\n");
   }
 
   // Targets.
@@ -796,20 +816,32 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
   const auto find = [&](const Peer_row& r, const std::string& m) -> const Method_result& {
     return r.methods[static_cast<std::size_t>(std::find(peer_methods().begin(), peer_methods().end(), m) - peer_methods().begin())];
   };
+  // The exact default against the fastest float peer measured on the same row (W1-W3), against TR1 (W4).
   for (const auto& r : rows) {
-    const bool w1 = r.workload == "W1 paper" && r.n >= 10000;
-    const bool w23 = r.workload == "W2 dense" || r.workload.rfind("W3", 0) == 0;
-    if (!w1 && !w23) continue;
-    const double tr1 = find(r, "tr1-epick").ns_per_ray, grid = find(r, "grid-dda").ns_per_ray;
-    const Method_result& e = find(r, "embree3");
-    targets << "- " << r.workload << " n = " << r.n << ": TR1/grid " << num(tr1 / grid, 2) << " (target " << (w1 ? "<= 1" : "< 1") << ": "
-            << (tr1 <= grid ? "met" : "**missed**") << ")";
-    if (e.rays) {
-      const double limit = w1 ? 1.5 : 1.0;
-      targets << ", TR1/Embree " << num(tr1 / e.ns_per_ray, 2) << " (target " << (w1 ? "<= 1.5" : "< 1") << ": "
-              << (tr1 / e.ns_per_ray <= limit ? "met" : "**missed**") << ")";
+    const Method_result& a = find(r, "auto-epick");
+    const Judgement& aj = r.judgements[static_cast<std::size_t>(std::find(peer_methods().begin(), peer_methods().end(), "auto-epick") - peer_methods().begin())];
+    const double per_rect = double(a.bytes) / double(std::max<std::size_t>(1, r.n));
+    targets << "- " << r.workload << " n = " << r.n << ": auto-epick (" << a.chosen << ") " << sig(a.ns_per_ray) << " ns, " << aj.wrong << " wrong, "
+            << sig(per_rect) << " B per rectangle";
+    if (r.workload.rfind("W4", 0) == 0) {
+      const double tr1 = find(r, "tr1-epick").ns_per_ray;
+      targets << "; / TR1 " << num(a.ns_per_ray / tr1, 2) << " (target <= 1.1: " << (a.ns_per_ray <= 1.1 * tr1 ? "met" : "**missed**") << ")\n";
+      continue;
     }
-    targets << '\n';
+    std::string best;
+    double best_ns = std::nan("");
+    for (const auto& p : float_peers()) {
+      const Method_result& m = find(r, p);
+      if (m.rays && !(m.ns_per_ray >= best_ns)) {
+        best_ns = m.ns_per_ray;
+        best = p;
+      }
+    }
+    if (!best.empty())
+      targets << "; / fastest float peer (" << best << ") " << num(a.ns_per_ray / best_ns, 2)
+              << " (target <= 1.25: " << (a.ns_per_ray <= 1.25 * best_ns ? "met" : "**missed**") << ")";
+    targets << "; memory target <= 100 B: " << (per_rect <= 100 ? "met" : "**missed**") << " (the scene's own " << sizeof(staircast::Rectangle_2<double>)
+            << " B per rectangle included)\n";
   }
 
   // Multi-threaded batch throughput (the only measurement that leaves the pinned core).
@@ -852,6 +884,12 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
           "as walls report the far wall). TR1 traces the rays as one batch (`trace_batch` on one thread: the memory scheme "
           "of the quadrant structures the rays use together, and on large scenes the walks of several rays interleaved); the "
           "peers one ray at a time.\n\n"
+       << "- **grid-epick**: staircast's exact uniform grid (docs/grid.md) under epick: about n cells, rectangles listed in "
+          "every closed cell they meet, the walk decided by the side of each cell's far corner, the candidates by TR2's exact "
+          "tests, the stop by an exact comparison of the best entry with the cell's exit line.\n"
+       << "- **auto-epick**, **auto-double**: `Auto_tracer_2`, the default of `trace`, `simulate` and `Ray_shooting_2`: the "
+          "smaller of the grid and TR1 by their sizes estimated before building (docs/manual.md, \"Choosing a method\"); the "
+          "method it chose is named in the cell.\n"
        << "- **grid-dda**: uniform grid of about n cells over the box, rectangles listed in every cell they meet, "
           "Amanatides-Woo walk, double slab tests, stops when the cell boundary passes the best hit.\n"
        << "- **boost-rtree**: Boost.Geometry R*-tree (16 per node, bulk-loaded) of the rectangles; the query is "
@@ -863,7 +901,10 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
        << "Workloads: W1 the paper's scene, rays from the 45 x 45 origins in all quadrants; W2 dense (sides U(0, 0.5/sqrt(n))); "
           "W3 the real layouts with corner-aimed, axis-parallel and integer rays; W4 integer grid scenes with integer rays.\n\n"
        << t.str() << "\n![W1](peers_W1.svg)\n\n![W2](peers_W2.svg)\n\n"
-       << "### Targets (TR1 under epick)\n\n" << targets.str() << "\n"
+       << "### Targets (auto under epick: exact at float speed)\n\n"
+       << "Rule: `auto-epick` is within 1.25x of the fastest float peer of the row on W1-W3 and within 1.1x of TR1 on W4, "
+          "with 0 wrong answers and at most 100 bytes per rectangle on W1-W3 (heap growth across the build, the tracer's "
+          "copy of the scene included).\n\n" << targets.str() << "\n"
        << "### Where TR1's time goes\n\n"
        << "On W1 a ray travels a distance independent of n (section 4), so TR1 crosses 0.38 sqrt(n) regions and the grid "
           "walk crosses about as many cells: both are Theta(sqrt n) per ray, while Embree's BVH visits O(log n) nodes. "

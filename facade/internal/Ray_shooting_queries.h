@@ -8,6 +8,7 @@
 #include <staircast/kernel/Query_ray_2.h>
 #include <staircast/kernel/Ray_hit_2.h>
 #include <staircast/kernel/Scene_2.h>
+#include <staircast/kernel/internal/Parallel_chunks.h>
 
 #include <CGAL/Bbox_2.h>
 #include <CGAL/number_utils.h>
@@ -81,39 +82,6 @@ bool segment_reaches(const Ray_hit_2<FT>& h, const Scene_2<FT>& scene, const Que
   const bool x_reached = sx == CGAL::ZERO || (sx == CGAL::POSITIVE ? !(end.x() < r.xmin) : !(r.xmax < end.x()));
   const bool y_reached = sy == CGAL::ZERO || (sy == CGAL::POSITIVE ? !(end.y() < r.ymin) : !(r.ymax < end.y()));
   return x_reached && y_reached;
-}
-
-// Runs work(begin, end) over [0, n) in chunks on `threads` threads (1: this one alone). An exception on any
-// thread is rethrown here once all have stopped.
-template <class Work>
-void for_chunks(std::size_t n, unsigned threads, std::size_t chunk, Work work)
-{
-  threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, (n + chunk - 1) / chunk)));
-  if (threads <= 1) {
-    for (std::size_t b = 0; b < n; b += chunk) work(b, std::min(n, b + chunk));
-    return;
-  }
-  const std::size_t per = (n + threads - 1) / threads;
-  std::exception_ptr failure;
-  std::once_flag failed;
-  const auto part = [&](unsigned t) {
-    try {
-      if (t * per < n) work(t * per, std::min(n, (t + 1) * per));
-    } catch (...) {
-      std::call_once(failed, [&] { failure = std::current_exception(); });
-    }
-  };
-  std::vector<std::thread> pool;
-  unsigned started = 1;
-  try {
-    for (; started < threads; ++started) pool.emplace_back(part, started);
-  } catch (const std::system_error&) {
-    // The system refused another thread: this one takes the parts not started.
-  }
-  part(0);
-  for (unsigned t = started; t < threads; ++t) part(t);
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
 }
 
 // Whether a tracer traces batches itself (Staircase_tracer_2::trace_batch).

@@ -1,0 +1,158 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The exact methods against the double grid walk of the report's peers, on the report's workloads: ns per
+// ray of TR1 (trace_batch on one thread), the exact grid (docs/grid.md) under epick and double, and the
+// double grid + DDA peer. Every pass traces a fresh ray set of the same kind (a new seed), and the methods
+// are interleaved within each round, so that neither a tracer that learns its rays nor a drifting machine
+// favours one. Prints medians and the median of the per-round ratios to the peer, plus build time and bytes.
+//
+//   bench_methods [--max-n N] [--rounds R]
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Uniform_grid_tracer_2.h>
+#include <staircast/validate/generators.h>
+
+#include "../apps/peers/Grid_dda_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace staircast;
+
+namespace {
+
+std::size_t sink = 0;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+struct Workload {
+  std::string name;
+  Scene_2<double> scene;
+  std::function<std::vector<Query_ray_2<double>>(std::uint64_t)> rays;  // a fresh set per seed
+};
+
+// One method: built once, then a pass over a ray set returns ns per ray.
+struct Method {
+  std::string name;
+  double build_seconds = 0;
+  std::size_t bytes = 0;
+  std::function<double(const std::vector<Query_ray_2<double>>&)> pass;
+};
+
+template <class F>
+double ns_per_ray(std::size_t count, F f)
+{
+  const auto a = Clock::now();
+  f();
+  return seconds_since(a) * 1e9 / static_cast<double>(count);
+}
+
+template <class K>
+Method grid_method(const Scene_2<double>& s0, const char* name)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  auto scene = convert_scene<FT>(s0);
+  const auto a = Clock::now();
+  auto grid = std::make_shared<Uniform_grid_tracer_2<Traits>>(std::move(scene));
+  Method m{name, seconds_since(a), grid->bytes(), {}};
+  m.pass = [grid](const std::vector<Query_ray_2<double>>& rays) {
+    return ns_per_ray(rays.size(), [&] {
+      for (const auto& r : rays) sink += grid->first_hit(Query_ray_2<FT>(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy))).is_hit();
+    });
+  };
+  return m;
+}
+
+Method tr1_method(const Scene_2<double>& s0)
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  const auto a = Clock::now();
+  auto tr1 = std::make_shared<Staircase_tracer_2<Traits>>(s0);
+  tr1->build_all();
+  Method m{"tr1-epick", seconds_since(a), tr1->bytes(), {}};
+  m.pass = [tr1](const std::vector<Query_ray_2<double>>& rays) {
+    return ns_per_ray(rays.size(), [&] {
+      for (const auto& h : tr1->trace_batch(rays, Origin_mode::closed, 1)) sink += h.is_hit();
+    });
+  };
+  return m;
+}
+
+Method dda_method(const Scene_2<double>& s0)
+{
+  const auto a = Clock::now();
+  auto dda = std::make_shared<staircast_peers::Grid_dda_tracer>(s0);
+  Method m{"grid-dda", seconds_since(a), dda->bytes() - s0.size() * sizeof(Rectangle_2<double>), {}};
+  m.pass = [dda](const std::vector<Query_ray_2<double>>& rays) {
+    return ns_per_ray(rays.size(), [&] {
+      for (const auto& r : rays) sink += dda->first_hit(r).is_hit();
+    });
+  };
+  return m;
+}
+
+void run(const Workload& w, int rounds)
+{
+  std::vector<Method> methods;
+  methods.push_back(dda_method(w.scene));
+  methods.push_back(grid_method<Kernel_epick>(w.scene, "grid-epick"));
+  methods.push_back(grid_method<Kernel_double>(w.scene, "grid-double"));
+  methods.push_back(tr1_method(w.scene));
+  std::vector<std::vector<double>> ns(methods.size()), ratio(methods.size());
+  for (const auto& m : methods) m.pass(w.rays(1000));  // warm-up
+  for (int r = 0; r < rounds; ++r) {
+    const auto rays = w.rays(static_cast<std::uint64_t>(r));
+    std::vector<double> round(methods.size());
+    for (std::size_t k = 0; k < methods.size(); ++k) round[k] = methods[k].pass(rays);
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      ns[k].push_back(round[k]);
+      ratio[k].push_back(round[k] / round[0]);
+    }
+  }
+  for (std::size_t k = 0; k < methods.size(); ++k)
+    std::cout << std::left << std::setw(22) << w.name << std::setw(9) << w.scene.size() << std::setw(13) << methods[k].name << std::right
+              << std::fixed << std::setprecision(0) << std::setw(9) << median(ns[k]) << " ns" << std::setprecision(2) << std::setw(8)
+              << median(ratio[k]) << "x dda" << std::setprecision(1) << std::setw(10) << methods[k].build_seconds * 1e3 << " ms"
+              << std::setw(9) << double(methods[k].bytes) / double(w.scene.size()) << " B/rect\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::size_t max_n = 1000000;
+  int rounds = 9;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--max-n")) max_n = std::stoul(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--rounds")) rounds = std::stoi(argv[i + 1]);
+  }
+  std::cout << "workload              n        method            ns/ray   / dda     build    memory beyond the scene\n";
+  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+    const auto s = generate_paper_scene(n, 11);
+    run({"W1 paper", s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 100 + seed, Ray_quadrants::all); }}, rounds);
+  }
+  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+    const auto s = generate_dense_scene(n, 13);
+    run({"W2 dense", s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 200 + seed, Ray_quadrants::all); }}, rounds);
+  }
+  for (std::int64_t g : {64, 256}) {
+    const std::size_t n = g == 64 ? 1000 : 10000;
+    run({"W4 grid G = " + std::to_string(g), generate_grid_scene(n, g, 16), [g](std::uint64_t seed) { return generate_grid_rays(g, 2025, 300 + seed); }},
+        rounds);
+  }
+  return sink == 42 ? 1 : 0;
+}

@@ -1,0 +1,146 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Auto_tracer_2: the exact method chosen for the scene before anything is built, by the rule of
+// docs/manual.md ("Choosing a method"): the smaller of the exact grid (docs/grid.md) and TR1's four quadrant
+// structures, by their sizes known in advance, among those whose build fits the memory budget; TR3 (O(n))
+// when neither does. Models RayTracer_2; name "auto", method() the one chosen.
+#ifndef STAIRCAST_TRACE_AUTO_TRACER_2_H
+#define STAIRCAST_TRACE_AUTO_TRACER_2_H
+
+#include <staircast/kernel/internal/Parallel_chunks.h>
+#include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Uniform_grid_tracer_2.h>
+
+#include <cstddef>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+namespace staircast {
+
+// Half of the machine's physical memory (8 GiB where the system does not say): the default budget.
+inline std::size_t default_memory_budget()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0) return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2;
+#endif
+  return std::size_t(8) << 30;
+}
+
+// What the rule decided, and the numbers it decided from (bytes each build needs at its peak).
+struct Method_choice {
+  enum Method { grid, tr1, tr3 } method = grid;
+  std::size_t grid_bytes = 0;
+  std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)
+  std::size_t tr1_crossings = 0;   // the largest crossing bound of the four quadrants, when estimated
+  std::size_t budget = 0;
+
+  const char* name() const { return method == grid ? "grid" : method == tr1 ? "tr1" : "tr3"; }
+};
+
+// The rule (docs/manual.md, "Choosing a method"). O(n) when the grid is the smaller, else O(n log n) for the
+// crossing bounds.
+template <class Traits>
+Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size_t budget = default_memory_budget())
+{
+  using Grid = Uniform_grid_tracer_2<Traits>;
+  using Tr1 = Staircase_tracer_2<Traits>;
+  Method_choice c;
+  c.budget = budget;
+  c.grid_bytes = Grid::estimated_build_bytes(scene);
+  const bool grid_fits = c.grid_bytes <= budget;
+  if (grid_fits && c.grid_bytes <= Tr1::least_build_bytes(scene.size())) return c;  // TR1 cannot be smaller
+  c.tr1_bytes = Tr1::estimated_build_bytes(scene, &c.tr1_crossings);
+  const bool tr1_fits = c.tr1_bytes <= budget;
+  if (tr1_fits && (!grid_fits || c.tr1_bytes < c.grid_bytes)) c.method = Method_choice::tr1;
+  else if (!grid_fits) c.method = Method_choice::tr3;
+  return c;
+}
+
+template <class Traits_>
+class Auto_tracer_2 {
+ public:
+  using Traits = Traits_;
+  using FT = typename Traits::FT;
+  using Ray = Query_ray_2<FT>;
+  using Hit = Ray_hit_2<FT>;
+  using Scene = Scene_2<FT>;
+  using Grid = Uniform_grid_tracer_2<Traits>;
+  using Tr1 = Staircase_tracer_2<Traits>;
+  using Tr3 = Sorted_list_tracer_2<Traits>;
+
+  explicit Auto_tracer_2(Scene scene, const Traits& traits = Traits(), std::size_t memory_budget = default_memory_budget())
+      : choice_(choose_method<Traits>(scene, memory_budget)), tracer_(make(std::move(scene), traits, choice_))
+  {
+  }
+
+  static constexpr const char* name() { return "auto"; }
+  const char* method() const { return choice_.name(); }
+  const Method_choice& choice() const { return choice_; }
+  const Scene& scene() const { return visit([](const auto& t) -> const Scene& { return t.scene(); }); }
+
+  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const
+  {
+    return visit([&](const auto& t) { return t.first_hit(ray, mode); });
+  }
+  template <class Skip>
+  Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
+  {
+    return visit([&](const auto& t) { return t.first_hit(ray, mode, skip); });
+  }
+  bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
+  {
+    return visit([&](const auto& t) { return t.any_hit(ray, t_max, mode); });
+  }
+  template <class F>
+  void for_each_containing(const FT& x, const FT& y, F f) const
+  {
+    visit([&](const auto& t) { t.for_each_containing(x, y, f); });
+  }
+
+  // Builds what the chosen tracer builds on first use (TR1's quadrant structures); with `parallel`, on two threads.
+  void build_all(bool parallel = false) const
+  {
+    if (const Tr1* tr1 = std::get_if<Tr1>(&tracer_)) tr1->build_all(parallel);
+  }
+
+  // The rays' first hits on `threads` threads (0: all cores).
+  std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  {
+    if (const Tr1* tr1 = std::get_if<Tr1>(&tracer_)) return tr1->trace_batch(rays, mode, threads);
+    if (const Grid* grid = std::get_if<Grid>(&tracer_)) return grid->trace_batch(rays, mode, threads);
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<Hit> out(rays.size(), Hit::make_miss());
+    internal::for_chunks(rays.size(), threads, 256, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode);
+    });
+    return out;
+  }
+
+  // The chosen tracer itself.
+  template <class F>
+  decltype(auto) visit(F f) const { return std::visit(f, tracer_); }
+
+ private:
+  using Variant = std::variant<Grid, Tr1, Tr3>;
+  static Variant make(Scene&& scene, const Traits& traits, const Method_choice& c)
+  {
+    if (c.method == Method_choice::grid) return Variant(std::in_place_type<Grid>, std::move(scene), traits);
+    if (c.method == Method_choice::tr1) return Variant(std::in_place_type<Tr1>, std::move(scene), traits);
+    return Variant(std::in_place_type<Tr3>, std::move(scene), traits);
+  }
+
+  Method_choice choice_;
+  Variant tracer_;
+};
+
+}  // namespace staircast
+
+#endif
