@@ -6,7 +6,7 @@
 // are interleaved within each round, so that neither a tracer that learns its rays nor a drifting machine
 // favours one. Prints medians and the median of the per-round ratios to the peer, plus build time and bytes.
 //
-//   bench_methods [--max-n N] [--rounds R]
+//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME]
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
@@ -105,13 +105,18 @@ Method dda_method(const Scene_2<double>& s0)
   return m;
 }
 
+std::string only_workload, only_method;
+
 void run(const Workload& w, int rounds)
 {
+  if (!only_workload.empty() && w.name.rfind(only_workload, 0) != 0) return;
   std::vector<Method> methods;
   methods.push_back(dda_method(w.scene));
   methods.push_back(grid_method<Kernel_epick>(w.scene, "grid-epick"));
   methods.push_back(grid_method<Kernel_double>(w.scene, "grid-double"));
-  methods.push_back(tr1_method(w.scene));
+  if (only_method.empty() || only_method == "tr1-epick") methods.push_back(tr1_method(w.scene));
+  if (!only_method.empty())  // the peer stays as the baseline of the ratios
+    methods.erase(std::remove_if(methods.begin() + 1, methods.end(), [](const Method& m) { return m.name != only_method; }), methods.end());
   std::vector<std::vector<double>> ns(methods.size()), ratio(methods.size());
   for (const auto& m : methods) m.pass(w.rays(1000));  // warm-up
   for (int r = 0; r < rounds; ++r) {
@@ -134,18 +139,21 @@ void run(const Workload& w, int rounds)
 
 int main(int argc, char** argv)
 {
-  std::size_t max_n = 1000000;
+  std::size_t max_n = 1000000, min_n = 1000;
   int rounds = 9;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max-n")) max_n = std::stoul(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--min-n")) min_n = std::stoul(argv[i + 1]);
     if (!std::strcmp(argv[i], "--rounds")) rounds = std::stoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--workload")) only_workload = argv[i + 1];
+    if (!std::strcmp(argv[i], "--method")) only_method = argv[i + 1];
   }
   std::cout << "workload              n        method            ns/ray   / dda     build    memory beyond the scene\n";
-  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+  for (std::size_t n = min_n; n <= max_n; n *= 10) {
     const auto s = generate_paper_scene(n, 11);
     run({"W1 paper", s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 100 + seed, Ray_quadrants::all); }}, rounds);
   }
-  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+  for (std::size_t n = min_n; n <= max_n; n *= 10) {
     const auto s = generate_dense_scene(n, 13);
     run({"W2 dense", s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 200 + seed, Ray_quadrants::all); }}, rounds);
   }

@@ -196,8 +196,10 @@ class Ray_shooting_traits_2 : public K {
         if (p.doubles && internal::is_exact_double(vx, x) && internal::is_exact_double(vy, y))
           return internal::double_side_sign(p.dx, p.dy, p.ox, p.oy, x, y, p.dx_lo, p.dy_lo);
       }
-      return Side_of_ray_2()(*p.ray, vx, vy);
+      return unprepared(p, vx, vy);
     }
+    // Out of line, so that the static filter's path stays small enough to be inlined into the loops.
+    [[gnu::noinline]] static CGAL::Sign unprepared(const Prepared_ray& p, const FT& vx, const FT& vy) { return Side_of_ray_2()(*p.ray, vx, vy); }
     // The same, given hx, hy: the point's coordinates as doubles when they are exactly doubles, else NaN
     // (the tracers keep such hints beside their coordinates). An exact kernel then decides with the double
     // filter without reading its numbers; the result is the same.

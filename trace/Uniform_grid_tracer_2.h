@@ -5,6 +5,7 @@
 #ifndef STAIRCAST_TRACE_UNIFORM_GRID_TRACER_2_H
 #define STAIRCAST_TRACE_UNIFORM_GRID_TRACER_2_H
 
+#include <staircast/kernel/internal/Both_axes.h>
 #include <staircast/kernel/internal/Large_array.h>
 #include <staircast/kernel/internal/Parallel_chunks.h>
 #include <staircast/trace/Ray_tracer_concept.h>
@@ -60,21 +61,42 @@ class Uniform_grid_tracer_2 {
       : scene_(std::move(scene)), traits_(traits)
   {
     std::tie(columns_, rows_) = internal::grid_axes(scene_.box(), cells_per_rectangle * static_cast<double>(scene_.size()));
-    const std::size_t nx = columns_.count(), cells = nx * rows_.count();
-    if (listings(scene_, columns_, rows_) > std::numeric_limits<std::uint32_t>::max())
-      throw std::length_error("the grid's listings exceed 2^32 entries");
-    offset_.assign(cells + 1, 0);
-    for_each_span(scene_, columns_, rows_, [&](std::size_t, std::size_t c0, std::size_t c1, std::size_t r0, std::size_t r1) {
-      for (std::size_t r = r0; r <= r1; ++r)
-        for (std::size_t c = c0; c <= c1; ++c) ++offset_[r * nx + c + 1];
+    const std::size_t n = scene_.size(), nx = columns_.count(), cells = nx * rows_.count();
+    if (n > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("the grid's rectangles exceed 2^32");
+    // Every rectangle's columns and rows, found once (columns and rows on two threads for large scenes).
+    internal::Large_vector<std::uint32_t> span(4 * n);  // c0, c1, r0, r1 of rectangle i at 4i
+    const auto& in = scene_.rectangles();
+    internal::both_axes(n >= parallel_from, [&] {
+      for (std::size_t i = 0; i < n; ++i) {
+        span[4 * i] = static_cast<std::uint32_t>(columns_.first_meeting(in[i].xmin));
+        span[4 * i + 1] = static_cast<std::uint32_t>(columns_.last_meeting(in[i].xmax));
+      }
+      return 0;
+    }, [&] {
+      for (std::size_t i = 0; i < n; ++i) {
+        span[4 * i + 2] = static_cast<std::uint32_t>(rows_.first_meeting(in[i].ymin));
+        span[4 * i + 3] = static_cast<std::uint32_t>(rows_.last_meeting(in[i].ymax));
+      }
+      return 0;
     });
-    for (std::size_t c = 0; c < cells; ++c) offset_[c + 1] += offset_[c];
-    entries_.resize(offset_[cells]);
-    internal::Large_vector<std::uint32_t> next(offset_.begin(), offset_.end() - 1);
-    for_each_span(scene_, columns_, rows_, [&](std::size_t i, std::size_t c0, std::size_t c1, std::size_t r0, std::size_t r1) {
-      for (std::size_t r = r0; r <= r1; ++r)
-        for (std::size_t c = c0; c <= c1; ++c) entries_[next[r * nx + c]++] = static_cast<std::uint32_t>(i);
-    });
+    const auto for_each_cell_of = [&](std::size_t i, auto f) {
+      for (std::size_t r = span[4 * i + 2]; r <= span[4 * i + 3]; ++r)
+        for (std::size_t c = span[4 * i]; c <= span[4 * i + 1]; ++c) f(r * nx + c);
+    };
+    const internal::Large_vector<std::uint32_t> position = sort_by_cell(span, cells);
+    // The lists in increasing scene index (the first rectangle of a list holding the origin is the least),
+    // naming positions in rects_.
+    internal::Large_vector<std::uint32_t> next(cells + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      total += std::size_t(span[4 * i + 1] - span[4 * i] + 1) * (span[4 * i + 3] - span[4 * i + 2] + 1);
+      for_each_cell_of(i, [&](std::size_t cell) { ++next[cell + 1]; });
+    }
+    if (total > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("the grid's listings exceed 2^32 entries");
+    for (std::size_t c = 0; c < cells; ++c) next[c + 1] += next[c];
+    offset_.assign(next.begin(), next.end());
+    entries_.resize(total);
+    for (std::size_t i = 0; i < n; ++i) for_each_cell_of(i, [&](std::size_t cell) { entries_[next[cell]++] = position[i]; });
   }
 
   static constexpr const char* name() { return "grid"; }
@@ -88,17 +110,20 @@ class Uniform_grid_tracer_2 {
   {
     const auto axes = internal::grid_axes(scene.box(), cells_per_rectangle * static_cast<double>(scene.size()));
     const std::size_t cells = axes.first.count() * axes.second.count();
-    return 4 * (cells + 1) + 4 * listings(scene, axes.first, axes.second) + axes.first.bytes() + axes.second.bytes();
+    return 4 * (cells + 1) + 4 * listings(scene.rectangles(), axes.first, axes.second) + axes.first.bytes() + axes.second.bytes() +
+           scene.size() * (sizeof(Rectangle_2<FT>) + sizeof(std::uint32_t));
   }
-  // What the build needs at its peak: the structure and the fill cursor of every cell.
+  // What the build needs at its peak: the structure, the fill cursor of every cell, and per rectangle its
+  // columns and rows and its position in the cell order.
   static std::size_t estimated_build_bytes(const Scene& scene, double cells_per_rectangle = 1.0)
   {
     const auto axes = internal::grid_axes(scene.box(), cells_per_rectangle * static_cast<double>(scene.size()));
-    return estimated_bytes(scene, cells_per_rectangle) + 4 * axes.first.count() * axes.second.count();
+    return estimated_bytes(scene, cells_per_rectangle) + 4 * (axes.first.count() * axes.second.count() + 1) + 20 * scene.size();
   }
   std::size_t bytes() const
   {
-    return (offset_.capacity() + entries_.capacity()) * sizeof(std::uint32_t) + columns_.bytes() + rows_.bytes();
+    return (offset_.capacity() + entries_.capacity() + id_.capacity()) * sizeof(std::uint32_t) + rects_.capacity() * sizeof(Rectangle_2<FT>) +
+           columns_.bytes() + rows_.bytes();
   }
 
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
@@ -112,23 +137,28 @@ class Uniform_grid_tracer_2 {
     if (!exit.valid()) return Hit::make_miss();
     internal::Entry<FT> best;
     std::size_t inside = Hit::no_rectangle;
-    walk(q, [&](std::size_t cell) {
+    const auto scan = [&](std::size_t cell) {
       for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k) {
-        const std::size_t i = entries_[k];
+        const std::uint32_t j = entries_[k];
+        const std::size_t i = id_[j];
         if (skip(i)) continue;
-        const auto& r = scene_.rectangle(i);
+        const auto& r = rects_[j];
         if (q.origin_in(r)) {
           if (mode == Origin_mode::closed) {
             inside = i;  // lists are in increasing index and every rectangle holding the origin is in the first cell
-            return Walk::stop;
+            return true;
           }
           continue;
         }
         const internal::Entry<FT> e = q.entry(r, i);
         if (q.before(e, best)) best = e;
       }
-      return best.valid() ? Walk::stop_if_reached : Walk::go_on;
-    }, best);
+      return false;
+    };
+    // Done after a cell when the best entry is reached no later than the line the ray leaves it by.
+    walk(q, scan, [&](bool vertical, const FT& line) {
+      return best.valid() && (vertical ? entry_not_after_vertical(q, best, line) : entry_not_after_horizontal(q, best, line));
+    });
     if (inside != Hit::no_rectangle) return q.make_inside(inside);
     return q.make_hit(best.valid() ? best : exit);
   }
@@ -151,14 +181,14 @@ class Uniform_grid_tracer_2 {
     if (!q.box_exit(scene_.box()).valid()) return false;
     const auto compare_t = traits_.compare_ray_parameter_2_object();
     bool found = false;
-    walk_until(q, [&](std::size_t cell) {
+    walk(q, [&](std::size_t cell) {
       for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k) {
-        const auto& r = scene_.rectangle(entries_[k]);
+        const auto& r = rects_[entries_[k]];
         if (q.origin_in(r)) {
           if (mode == Origin_mode::closed) return found = true;
           continue;
         }
-        const internal::Entry<FT> e = q.entry(r, entries_[k]);
+        const internal::Entry<FT> e = q.entry(r, id_[entries_[k]]);
         if (e.valid() && internal::entry_not_after(q, compare_t, e, t_max)) return found = true;
       }
       return false;
@@ -170,7 +200,7 @@ class Uniform_grid_tracer_2 {
     return found;
   }
 
-  // Calls f(i) for every rectangle i that contains the point (closed), in increasing i.
+  // Calls f(i) for every rectangle i that contains the point (closed), in the order of a cell's list.
   template <class F>
   void for_each_containing(const FT& x, const FT& y, F f) const
   {
@@ -178,37 +208,61 @@ class Uniform_grid_tracer_2 {
     if (!box.contains(x, y)) return;
     const std::size_t cell = rows_.last_meeting(y) * columns_.count() + columns_.last_meeting(x);
     for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k)
-      if (scene_.rectangle(entries_[k]).contains(x, y)) f(static_cast<std::size_t>(entries_[k]));
+      if (rects_[entries_[k]].contains(x, y)) f(static_cast<std::size_t>(id_[entries_[k]]));
   }
 
  private:
   using Query = internal::Canonical_query_2<Traits>;
   using Axis = internal::Grid_axis_2<FT>;
   using Sides = Canonical_sides<FT>;
-  enum class Walk { go_on, stop_if_reached, stop };
+  static constexpr std::size_t parallel_from = 1 << 16;  // rectangles from which the build uses two threads
 
   // f(i, c0, c1, r0, r1) for every rectangle: the columns c0..c1 and rows r0..r1 it meets.
-  template <class F>
-  static void for_each_span(const Scene& scene, const Axis& columns, const Axis& rows, F f)
+  template <class Rects, class F>
+  static void for_each_span(const Rects& rects, const Axis& columns, const Axis& rows, F f)
   {
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-      const auto& r = scene.rectangle(i);
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+      const auto& r = rects[i];
       f(i, columns.first_meeting(r.xmin), columns.last_meeting(r.xmax), rows.first_meeting(r.ymin), rows.last_meeting(r.ymax));
     }
   }
-  static std::size_t listings(const Scene& scene, const Axis& columns, const Axis& rows)
+  template <class Rects>
+  static std::size_t listings(const Rects& rects, const Axis& columns, const Axis& rows)
   {
     std::size_t total = 0;
-    for_each_span(scene, columns, rows, [&](std::size_t, std::size_t c0, std::size_t c1, std::size_t r0, std::size_t r1) {
+    for_each_span(rects, columns, rows, [&](std::size_t, std::size_t c0, std::size_t c1, std::size_t r0, std::size_t r1) {
       total += (c1 - c0 + 1) * (r1 - r0 + 1);
     });
     return total;
   }
 
+  // The tracer's own copy of the rectangles, in the order of the cell of their lower-left corner (row by
+  // row; by index within a cell): the rectangles a cell lists then lie together in memory, mostly in the
+  // cell's own stretch, so that a walk reads a few cache lines per cell instead of one per rectangle.
+  // id_[j] is the scene's index of rects_[j]; returns the inverse, the position in rects_ of each scene
+  // index. A counting sort, stable.
+  internal::Large_vector<std::uint32_t> sort_by_cell(const internal::Large_vector<std::uint32_t>& span, std::size_t cells)
+  {
+    const auto& in = scene_.rectangles();
+    const std::size_t nx = columns_.count();
+    internal::Large_vector<std::uint32_t> start(cells + 1, 0), position(in.size());
+    const auto cell_of = [&](std::size_t i) { return std::size_t(span[4 * i + 2]) * nx + span[4 * i]; };
+    for (std::size_t i = 0; i < in.size(); ++i) ++start[cell_of(i) + 1];
+    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+    id_.resize(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      position[i] = start[cell_of(i)]++;
+      id_[position[i]] = static_cast<std::uint32_t>(i);
+    }
+    rects_.reserve(in.size());
+    for (std::uint32_t i : id_) rects_.push_back(in[i]);
+    return position;
+  }
+
   // The walk's position: a cell and the direction of each step in original indices (+1, -1; 0 for an axis
   // the ray does not move along).
   struct Position {
-    std::size_t column, row;
+    std::ptrdiff_t column, row;
     int step_x, step_y;
   };
 
@@ -221,8 +275,8 @@ class Uniform_grid_tracer_2 {
     p.step_y = q.moves_y() ? (q.quadrant().flip_y() ? 1 : -1) : 0;
     const auto& box = scene_.box();
     if (q.origin_in(box)) {
-      p.column = p.step_x < 0 ? columns_.first_meeting(ray.ox) : columns_.last_meeting(ray.ox);
-      p.row = p.step_y < 0 ? rows_.first_meeting(ray.oy) : rows_.last_meeting(ray.oy);
+      p.column = static_cast<std::ptrdiff_t>(p.step_x < 0 ? columns_.first_meeting(ray.ox) : columns_.last_meeting(ray.ox));
+      p.row = static_cast<std::ptrdiff_t>(p.step_y < 0 ? rows_.first_meeting(ray.oy) : rows_.last_meeting(ray.oy));
       return p;
     }
     // On the near side the ray enters by, the canonical side of a point is the sign of its canonical
@@ -231,10 +285,10 @@ class Uniform_grid_tracer_2 {
     const internal::Entry<FT> in = q.entry(box, Hit::no_rectangle);
     if (in.vertical) {
       // Through the near x side x = c: the canonical first column; the row from the boundaries' sides.
-      p.column = q.quadrant().flip_x() ? columns_.count() - 1 : 0;
+      p.column = q.quadrant().flip_x() ? static_cast<std::ptrdiff_t>(columns_.count()) - 1 : 0;
       p.row = entry_cell(rows_, q.quadrant().flip_y(), [&](const FT& y) { return original(q.side(*in.coordinate, y), q.quadrant().flip_y()); });
     } else {
-      p.row = q.quadrant().flip_y() ? 0 : rows_.count() - 1;
+      p.row = q.quadrant().flip_y() ? 0 : static_cast<std::ptrdiff_t>(rows_.count()) - 1;
       p.column = entry_cell(columns_, !q.quadrant().flip_x(), [&](const FT& x) { return original(q.side(x, *in.coordinate), q.quadrant().flip_x()); });
     }
     return p;
@@ -244,7 +298,7 @@ class Uniform_grid_tracer_2 {
   // into along this axis (`up`: towards +infinity). sign_at(v) is the sign of v - u for a boundary v, from
   // the side predicate, so it is monotone along the axis.
   template <class Sign_at>
-  static std::size_t entry_cell(const Axis& axis, bool up, Sign_at sign_at)
+  static std::ptrdiff_t entry_cell(const Axis& axis, bool up, Sign_at sign_at)
   {
     std::size_t lo = 0, hi = axis.count() - 1;  // the answer lies in [lo, hi]
     while (lo < hi) {
@@ -258,79 +312,38 @@ class Uniform_grid_tracer_2 {
         else hi = mid - 1;
       }
     }
-    return lo;
+    return static_cast<std::ptrdiff_t>(lo);
   }
 
-  // Walks the cells from the first one. visit(cell) says whether to go on, to stop, or to stop when `best`
-  // is reached no later than the line the ray leaves the cell by.
-  template <class Visit>
-  void walk(const Query& q, Visit visit, const internal::Entry<FT>& best) const
+  // Walks the cells from the first one: visit(cell) true stops there; else stop_after(vertical, line), given
+  // the line the ray leaves the cell by (docs/grid.md, "One query", steps 4 and 5), true stops after it.
+  template <class Visit, class Stop_after>
+  void walk(const Query& q, Visit visit, Stop_after stop_after) const
   {
     Position p = first_cell(q);
-    const std::size_t nx = columns_.count();
-    for (std::size_t steps = 0; steps <= nx + rows_.count(); ++steps) {
-      const Walk w = visit(p.row * nx + p.column);
-      if (w == Walk::stop) return;
-      const Step s = exit_of(q, p);
-      if (w == Walk::stop_if_reached && (s.vertical ? entry_not_after_vertical(q, best, *s.line) : entry_not_after_horizontal(q, best, *s.line)))
-        return;
-      if (!advance(p, s)) return;
+    const std::ptrdiff_t nx = static_cast<std::ptrdiff_t>(columns_.count()), ny = static_cast<std::ptrdiff_t>(rows_.count());
+    const std::ptrdiff_t far_x_offset = p.step_x < 0 ? 0 : 1, far_y_offset = p.step_y > 0 ? 1 : 0;  // the far boundaries
+    for (std::ptrdiff_t steps = 0; steps <= nx + ny; ++steps) {
+      if (visit(static_cast<std::size_t>(p.row * nx + p.column))) return;
+      const FT& far_x = columns_.bound(static_cast<std::size_t>(p.column + far_x_offset));
+      const FT& far_y = rows_.bound(static_cast<std::size_t>(p.row + far_y_offset));
+      // Through the far x side, the far y side, or the corner (both); never along an axis the ray keeps.
+      bool step_column = p.step_x != 0, step_row = p.step_y != 0;
+      if (step_column && step_row) {
+        const CGAL::Sign at_corner = q.side(far_x, far_y);  // canonical: NEGATIVE leaves by the far x side
+        step_column = at_corner != CGAL::POSITIVE;
+        step_row = at_corner != CGAL::NEGATIVE;
+      }
+      if (stop_after(step_column, step_column ? far_x : far_y)) return;
+      if (step_column) {
+        p.column += p.step_x;
+        if (p.column < 0 || p.column >= nx) return;
+      }
+      if (step_row) {
+        p.row += p.step_y;
+        if (p.row < 0 || p.row >= ny) return;
+      }
     }
-  }
-
-  // The same for any_hit: visit(cell) true stops; past(vertical, line) true stops after the cell.
-  template <class Visit, class Past>
-  void walk_until(const Query& q, Visit visit, Past past) const
-  {
-    Position p = first_cell(q);
-    const std::size_t nx = columns_.count();
-    for (std::size_t steps = 0; steps <= nx + rows_.count(); ++steps) {
-      if (visit(p.row * nx + p.column)) return;
-      const Step s = exit_of(q, p);
-      if (past(s.vertical, *s.line) || !advance(p, s)) return;
-    }
-  }
-
-  // How the ray leaves a cell: through its far x side (vertical), its far y side, or the corner (both).
-  struct Step {
-    bool step_column, step_row, vertical;
-    const FT* line;
-  };
-  Step exit_of(const Query& q, const Position& p) const
-  {
-    const FT& far_x = columns_.bound(p.step_x < 0 ? p.column : p.column + 1);
-    const FT& far_y = rows_.bound(p.step_y > 0 ? p.row + 1 : p.row);
-    Step s{false, false, false, nullptr};
-    if (p.step_x == 0) s.step_row = true;
-    else if (p.step_y == 0) s.step_column = true;
-    else {
-      const CGAL::Sign at_corner = q.side(far_x, far_y);  // canonical: NEGATIVE leaves by the far x side
-      s.step_column = at_corner != CGAL::POSITIVE;
-      s.step_row = at_corner != CGAL::NEGATIVE;
-    }
-    s.vertical = s.step_column;
-    s.line = s.vertical ? &far_x : &far_y;
-    return s;
-  }
-  // Moves to the next cell; false when the ray leaves the grid.
-  bool advance(Position& p, const Step& s) const
-  {
-    if (s.step_column && !step(p.column, p.step_x, columns_.count())) return false;
-    if (s.step_row && !step(p.row, p.step_y, rows_.count())) return false;
-    return true;
-  }
-  static bool step(std::size_t& index, int direction, std::size_t count)
-  {
-    if (direction > 0) {
-      if (index + 1 >= count) return false;
-      ++index;
-      return true;
-    }
-    if (direction < 0 && index > 0) {
-      --index;
-      return true;
-    }
-    return false;
   }
 
   // Is entry b reached at a parameter no later than the vertical line x = c (canonical)?
@@ -349,7 +362,9 @@ class Uniform_grid_tracer_2 {
   Scene scene_;
   Traits traits_;
   Axis columns_, rows_;
-  internal::Large_vector<std::uint32_t> offset_, entries_;
+  internal::Large_vector<Rectangle_2<FT>> rects_;  // in cell order (sort_by_cell)
+  internal::Large_vector<std::uint32_t> id_;        // the scene's index of rects_[j]
+  internal::Large_vector<std::uint32_t> offset_, entries_;  // per cell, its stretch of entries_ (indices into rects_)
 };
 
 }  // namespace staircast
