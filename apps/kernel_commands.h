@@ -337,6 +337,8 @@ Sim_result simulate_scene(const Simulate_args& a, const Path_sink& sink)
   template staircast_app::Method_result staircast_app::measure_method<K>(                                    \
       const std::string&, const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&,  \
       const staircast_app::Measure_options&);                                                                 \
+  template std::unique_ptr<staircast_app::Prepared_method> staircast_app::prepare_method<K>(                \
+      const std::string&, const staircast::Scene_2<double>&);                                                 \
   template std::pair<double, double> staircast_app::batch_throughput<K>(                                     \
       const staircast::Scene_2<double>&, const std::vector<staircast::Query_ray_2<double>>&, int);          \
   template std::vector<std::pair<double, double>> staircast_app::interleaved_tr1<K>(                          \

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Boost.Geometry's R-tree (Boost 1.74) as a ray shooter. The rectangles are bulk-loaded (the packing
-// constructor, an STR-like sort) into an R*-tree with nodes of 16. A ray is queried as the segment from its
+// constructor, an STR-like sort) into an R*-tree with nodes of at most 8 (of 4 to 16 tried, 4-8 was the fastest on the report's workloads). A ray is queried as the segment from its
 // origin to where it leaves the scene box, with the `path(segment, 1)` predicate: the value nearest the
 // segment's start along the segment, its distance the relative position along the segment, in double.
 // In Boost 1.74 the generator bgi::path() is experimental, declared only under
@@ -30,7 +30,7 @@ class Rtree_tracer {
   using Box = boost::geometry::model::box<Point>;
   using Segment = boost::geometry::model::segment<Point>;
   using Value = std::pair<Box, std::uint32_t>;
-  using Tree = boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>>;
+  using Tree = boost::geometry::index::rtree<Value, boost::geometry::index::rstar<8>>;
 
  public:
   explicit Rtree_tracer(const staircast::Scene_2<double>& scene) : rects_(scene.rectangles()), box_(scene.box()),

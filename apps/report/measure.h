@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,11 +71,25 @@ template <class K>
 std::pair<double, double> absorber_overhead(const staircast::Scene_2<double>& scene, const std::vector<staircast::Query_ray_2<double>>& rays,
                                             int reps);
 
-// The peers (apps/peers): grid-dda, boost-rtree, embree3. Their answers carry kind hit or exit only, with
-// Hit_feature::miss as the feature (they do not say which feature they hit).
-Method_result measure_peer(const std::string& peer, const staircast::Scene_2<double>& scene,
-                           const std::vector<staircast::Query_ray_2<double>>& rays, const Measure_options& options);
+// The peers (apps/peers): grid-dda, boost-rtree, embree3 (user-geometry boxes), embree3-quads. Their answers
+// carry kind hit or exit only, with Hit_feature::miss as the feature (they do not say which feature they hit).
 bool peer_available(const std::string& peer);
+
+// A method built once, then traced again and again (the peers' table: a fresh ray set every pass, the
+// methods interleaved pass by pass). `result` carries what the build measured (kernel, method, build time,
+// bytes, the method auto chose) and, after trace(rays, true), the answers to those rays.
+class Prepared_method {
+ public:
+  virtual ~Prepared_method() = default;
+  // One pass over the rays, timed: ns per ray. With `record`, the answers are kept in result.
+  virtual double trace(const std::vector<staircast::Query_ray_2<double>>& rays, bool record) = 0;
+  Method_result result;
+};
+// tr1 (trace_batch on one thread, every structure built), grid or auto under kernel K.
+template <class K>
+std::unique_ptr<Prepared_method> prepare_method(const std::string& method, const staircast::Scene_2<double>& scene);
+// A peer by name (peer_available).
+std::unique_ptr<Prepared_method> prepare_peer(const std::string& peer, const staircast::Scene_2<double>& scene);
 
 // Minor page faults of this process so far (getrusage).
 std::size_t minor_page_faults();

@@ -170,6 +170,66 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
   return m;
 }
 
+namespace measure_detail {
+
+template <class K, class Tracer>
+class Prepared_tracer final : public Prepared_method {
+  using FT = typename K::FT;
+
+ public:
+  Prepared_tracer(const std::string& method, const staircast::Scene_2<double>& scene0)
+  {
+    result.kernel = staircast::Kernel_name<K>::value;
+    result.method = method;
+    const std::size_t heap_before = heap_in_use();  // the tracer's own copy of the scene counts
+    staircast::Scene_2<FT> scene = staircast::convert_scene<FT>(scene0);
+    result.build_seconds = time_once([&] {
+      tracer_ = std::make_unique<Tracer>(std::move(scene));
+      if constexpr (has_build_all<Tracer>::value) tracer_->build_all();
+    });
+    result.bytes = heap_growth(heap_before);
+    if constexpr (has_method_name<Tracer>::value) result.chosen = tracer_->method();
+    if constexpr (std::is_same<Tracer, staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<K>>>::value)
+      result.crossings = tracer_->partition(staircast::Quadrant_2::all()[0]).counters().n1;  // n1 of the x+y- quadrant
+  }
+  double trace(const std::vector<staircast::Query_ray_2<double>>& rays0, bool record) override
+  {
+    std::vector<staircast::Query_ray_2<FT>> rays;
+    rays.reserve(rays0.size());
+    for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+    std::vector<typename Tracer::Hit> hits;
+    const double seconds = time_once([&] { hits = tracer_->trace_batch(rays, staircast::Origin_mode::closed, 1); });
+    if (record) {
+      result.rays = rays.size();
+      measure_detail::record<Tracer>(result, hits);
+    }
+    return seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
+  }
+
+ private:
+  template <class T, class = void>
+  struct has_build_all : std::false_type {};
+  template <class T>
+  struct has_build_all<T, std::void_t<decltype(std::declval<const T&>().build_all())>> : std::true_type {};
+  template <class T, class = void>
+  struct has_method_name : std::false_type {};
+  template <class T>
+  struct has_method_name<T, std::void_t<decltype(std::declval<const T&>().method())>> : std::true_type {};
+  std::unique_ptr<Tracer> tracer_;
+};
+
+}  // namespace measure_detail
+
+template <class K>
+std::unique_ptr<Prepared_method> prepare_method(const std::string& method, const staircast::Scene_2<double>& scene)
+{
+  using Traits = staircast::Ray_shooting_traits_2<K>;
+  if (method == "tr1") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Staircase_tracer_2<Traits>>>(method, scene);
+  if (method == "grid") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Uniform_grid_tracer_2<Traits>>>(method, scene);
+  if (method == "auto") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Auto_tracer_2<Traits>>>(method, scene);
+  throw std::invalid_argument("unknown method '" + method + "'");
+}
+
 template <class K>
 std::pair<double, double> batch_throughput(const staircast::Scene_2<double>& scene0, const std::vector<staircast::Query_ray_2<double>>& rays0,
                                            int reps)

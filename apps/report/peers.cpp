@@ -32,61 +32,65 @@ std::size_t minor_page_faults()
 
 bool peer_available(const std::string& peer)
 {
-  if (peer == "embree3") return staircast_peers::Embree_tracer::available();
+  if (peer == "embree3" || peer == "embree3-quads") return staircast_peers::Embree_tracer::available();
   return peer == "grid-dda" || peer == "boost-rtree";
 }
 
 namespace {
-
-template <class Peer>
-void trace_peer(Method_result& m, const Peer& peer, const std::vector<staircast::Query_ray_2<double>>& rays,
-                const Measure_options& o)
-{
-  std::vector<staircast_peers::Peer_hit> hits(rays.size());
-  const auto pass = [&] {
-    for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = peer.first_hit(rays[i]);
-  };
-  const Pass_timing timing = time_passes(o.reps, o.pass_budget_seconds, pass, pass);
-  m.ns_per_ray = timing.median_seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
-  m.passes = timing.passes;
-  for (const auto& h : hits) {
-    m.answers.push_back(Answer{h.is_hit() ? staircast::Hit_kind::hit : staircast::Hit_kind::exit, staircast::Hit_feature::miss,
-                               h.is_hit() ? h.rect : staircast::Ray_hit_2<double>::no_rectangle});
-    m.t.push_back(h.t);
-  }
-}
 
 // Embree allocates its BVH partly outside malloc; its memory monitor counts it: the larger figure is kept.
 std::size_t own_bytes(const staircast_peers::Embree_tracer& e) { return e.bytes(); }
 template <class Peer>
 std::size_t own_bytes(const Peer&) { return 0; }
 
-template <class Peer, class Make>
-Method_result measure(const std::string& name, const char* arithmetic, const std::vector<staircast::Query_ray_2<double>>& rays,
-                      const Measure_options& o, Make make)
-{
-  Method_result m;
-  m.kernel = arithmetic;
-  m.method = name;
-  m.rays = rays.size();
-  const std::size_t before = heap_in_use();
-  std::unique_ptr<Peer> peer;
-  m.build_seconds = time_once([&] { peer = make(); });
-  m.bytes = std::max(heap_growth(before), own_bytes(*peer));
-  trace_peer(m, *peer, rays, o);
-  return m;
-}
+template <class Peer>
+class Prepared_peer final : public Prepared_method {
+ public:
+  template <class Make>
+  Prepared_peer(const std::string& name, const char* arithmetic, Make make)
+  {
+    result.kernel = arithmetic;
+    result.method = name;
+    const std::size_t before = heap_in_use();
+    result.build_seconds = time_once([&] { peer_ = make(); });
+    result.bytes = std::max(heap_growth(before), own_bytes(*peer_));
+  }
+  double trace(const std::vector<staircast::Query_ray_2<double>>& rays, bool record) override
+  {
+    hits_.resize(rays.size());
+    const double seconds = time_once([&] {
+      for (std::size_t i = 0; i < rays.size(); ++i) hits_[i] = peer_->first_hit(rays[i]);
+    });
+    if (record) {
+      result.rays = rays.size();
+      result.answers.clear();
+      result.t.clear();
+      for (const auto& h : hits_) {
+        result.answers.push_back(Answer{h.is_hit() ? staircast::Hit_kind::hit : staircast::Hit_kind::exit, staircast::Hit_feature::miss,
+                                        h.is_hit() ? h.rect : staircast::Ray_hit_2<double>::no_rectangle});
+        result.t.push_back(h.t);
+      }
+    }
+    return seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
+  }
+
+ private:
+  std::unique_ptr<Peer> peer_;
+  std::vector<staircast_peers::Peer_hit> hits_;
+};
 
 }  // namespace
 
-Method_result measure_peer(const std::string& name, const staircast::Scene_2<double>& scene,
-                           const std::vector<staircast::Query_ray_2<double>>& all_rays, const Measure_options& o)
+std::unique_ptr<Prepared_method> prepare_peer(const std::string& name, const staircast::Scene_2<double>& scene)
 {
-  const std::vector<staircast::Query_ray_2<double>> rays(all_rays.begin(), all_rays.begin() + std::min(all_rays.size(), o.max_rays));
   using namespace staircast_peers;
-  if (name == "grid-dda") return measure<Grid_dda_tracer>(name, "double", rays, o, [&] { return std::make_unique<Grid_dda_tracer>(scene); });
-  if (name == "boost-rtree") return measure<Rtree_tracer>(name, "double", rays, o, [&] { return std::make_unique<Rtree_tracer>(scene); });
-  if (name == "embree3") return measure<Embree_tracer>(name, "float", rays, o, [&] { return std::make_unique<Embree_tracer>(scene); });
+  if (name == "grid-dda") return std::make_unique<Prepared_peer<Grid_dda_tracer>>(name, "double", [&] { return std::make_unique<Grid_dda_tracer>(scene); });
+  if (name == "boost-rtree") return std::make_unique<Prepared_peer<Rtree_tracer>>(name, "double", [&] { return std::make_unique<Rtree_tracer>(scene); });
+  if (name == "embree3") return std::make_unique<Prepared_peer<Embree_tracer>>(name, "float", [&] { return std::make_unique<Embree_tracer>(scene); });
+  if (name == "embree3-quads")
+    return std::make_unique<Prepared_peer<Embree_tracer>>(name, "float", [&] {
+      return std::make_unique<Embree_tracer>(scene, Embree_tracer::Geometry::quads);
+    });
   throw std::invalid_argument("unknown peer '" + name + "'");
 }
 

@@ -697,40 +697,65 @@ struct Peer_row {
 
 const std::vector<std::string>& peer_methods()
 {
-  static const std::vector<std::string> m = {"tr1-epick", "tr1-double", "grid-epick", "auto-epick", "auto-double", "grid-dda", "boost-rtree", "embree3"};
+  static const std::vector<std::string> m = {"tr1-epick", "tr1-double", "grid-epick", "auto-epick",    "auto-double",
+                                             "grid-dda",  "boost-rtree", "embree3",   "embree3-quads"};
   return m;
 }
 // staircast's own columns are METHOD-KERNEL; the rest are peers.
 bool own_method(const std::string& m) { return m.rfind("tr1-", 0) == 0 || m.rfind("grid-epick", 0) == 0 || m.rfind("auto-", 0) == 0; }
 const std::vector<std::string>& float_peers()
 {
-  static const std::vector<std::string> p = {"grid-dda", "boost-rtree", "embree3"};
+  static const std::vector<std::string> p = {"grid-dda", "boost-rtree", "embree3", "embree3-quads"};
   return p;
 }
 
-Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>& scene, const Rays& rays)
+// A workload's rays: the set judged (seed 0) and fresh sets of the same kind for the timed passes.
+using Ray_sets = std::function<Rays(std::uint64_t)>;
+
+// Every method built first, the judged rays traced once by each (the warm-up; their answers judged against
+// the oracle), then `reps` rounds: each round a fresh ray set, traced by every method in turn, so that a
+// method that learns its rays gains nothing from repetition and the machine's drift spreads over all of them.
+Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>& scene, const Ray_sets& ray_sets)
 {
   Peer_row row{workload, scene.size(), {}, {}};
+  const Rays rays = ray_sets(0);
   c.progress("peers: oracle on " + workload + " n = " + std::to_string(scene.size()));
   Measure_options once;
   once.reps = 0;
   const Method_result oracle = measure("epick", "tr2", scene, rays, once);
-  Measure_options o;
-  o.reps = c.level.reps;
-  o.tr1_batch = true;
+  std::vector<std::unique_ptr<Prepared_method>> prepared;
   for (const auto& m : peer_methods()) {
-    c.progress("peers: " + m + " on " + workload + " n = " + std::to_string(scene.size()));
+    c.progress("peers: building " + m + " on " + workload + " n = " + std::to_string(scene.size()));
     if (own_method(m)) {
       const std::size_t dash = m.find('-');
-      row.methods.push_back(measure(m.substr(dash + 1), m.substr(0, dash), scene, rays, o));
+      const std::string kernel = m.substr(dash + 1), method = m.substr(0, dash);
+      prepared.push_back(dispatch_kernel(kernel, [&](auto k) { return prepare_method<decltype(k)>(method, scene); }));
+    } else if (peer_available(m)) {
+      prepared.push_back(prepare_peer(m, scene));
+    } else {
+      prepared.push_back(nullptr);
     }
-    else if (peer_available(m)) row.methods.push_back(measure_peer(m, scene, rays, o));
-    else {
+    if (prepared.back()) prepared.back()->trace(rays, true);
+  }
+  std::vector<std::vector<double>> ns(prepared.size());
+  for (int round = 1; round <= c.level.reps; ++round) {
+    c.progress("peers: round " + std::to_string(round) + " on " + workload + " n = " + std::to_string(scene.size()));
+    const Rays fresh = ray_sets(static_cast<std::uint64_t>(round));
+    for (std::size_t k = 0; k < prepared.size(); ++k)
+      if (prepared[k]) ns[k].push_back(prepared[k]->trace(fresh, false));
+  }
+  for (std::size_t k = 0; k < prepared.size(); ++k) {
+    if (!prepared[k]) {
       row.methods.push_back(Method_result{});
-      row.methods.back().method = m;
+      row.methods.back().method = peer_methods()[k];
       row.judgements.push_back(Judgement{});
       continue;
     }
+    Method_result m = std::move(prepared[k]->result);
+    prepared[k].reset();
+    m.passes = static_cast<int>(ns[k].size());
+    m.ns_per_ray = ns[k].empty() ? std::nan("") : median_of(ns[k]);
+    row.methods.push_back(std::move(m));
     row.judgements.push_back(judge_first_rectangle(scene, rays, row.methods.back().answers, oracle.answers));
   }
   return row;
@@ -758,16 +783,29 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
   std::vector<Peer_row> rows;
   for (std::size_t n : c.level.peer_n) {
     const auto s = staircast::generate_paper_scene(n, 11);
-    rows.push_back(peer_row(c, "W1 paper", s, staircast::generate_paper_rays(s.box(), 45, 12, staircast::Ray_quadrants::all)));
+    rows.push_back(peer_row(c, "W1 paper", s, [&](std::uint64_t k) { return staircast::generate_paper_rays(s.box(), 45, 12 + 1000 * k, staircast::Ray_quadrants::all); }));
   }
   for (std::size_t n : c.level.peer_n) {
     const auto s = staircast::generate_dense_scene(n, 13);
-    rows.push_back(peer_row(c, "W2 dense", s, staircast::generate_paper_rays(s.box(), 45, 14, staircast::Ray_quadrants::all)));
+    rows.push_back(peer_row(c, "W2 dense", s, [&](std::uint64_t k) { return staircast::generate_paper_rays(s.box(), 45, 14 + 1000 * k, staircast::Ray_quadrants::all); }));
   }
-  for (const auto& [name, scene] : c.real_scenes) rows.push_back(peer_row(c, "W3 " + name, scene, staircast::generate_corner_rays(scene, 45, 15)));
+  for (const auto& [name, scene] : c.real_scenes)
+    rows.push_back(peer_row(c, "W3 " + name, scene, [&](std::uint64_t k) { return staircast::generate_corner_rays(scene, 45, 15 + 1000 * k); }));
   for (std::int64_t g : {64, 256}) {
     const std::size_t n = g == 64 ? 1000 : 10000;
-    rows.push_back(peer_row(c, "W4 grid G = " + std::to_string(g), staircast::generate_grid_scene(n, g, 16), staircast::generate_grid_rays(g, 2025, 17)));
+    const auto s = staircast::generate_grid_scene(n, g, 16);
+    rows.push_back(peer_row(c, "W4 grid G = " + std::to_string(g), s, [&](std::uint64_t k) { return staircast::generate_grid_rays(g, 2025, 17 + 1000 * k); }));
+  }
+  {
+    // The mesh: long thin bars crossing (n1 = (n/2)^2), where TR1 grows with the crossings and the grid does not.
+    const std::size_t bars = c.level.name == "quick" ? 300 : 1000;
+    std::vector<staircast::Rectangle_2<double>> mesh;
+    for (std::size_t i = 0; i < bars; ++i) {
+      mesh.push_back({0, double(i), double(bars), i + 0.25});
+      mesh.push_back({double(i), 0, i + 0.25, double(bars)});
+    }
+    const Scene_2<double> s(mesh);
+    rows.push_back(peer_row(c, "mesh of thin bars", s, [&](std::uint64_t k) { return staircast::generate_paper_rays(s.box(), 45, 18 + 1000 * k, staircast::Ray_quadrants::all); }));
   }
 
   std::vector<std::string> header = {"workload", "n", "n1"};
@@ -801,7 +839,7 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
         s.row_of(v);
       }
     const std::vector<std::string> titles = {"TR1 epick (exact)", "TR1 double", "exact grid, epick", "auto, epick (exact)", "auto, double",
-                                             "grid + DDA (double)", "Boost rtree path query", "Embree 3 (float)"};
+                                             "grid + DDA (double)", "Boost rtree path query", "Embree 3, boxes (float)", "Embree 3, quads (float)"};
     std::string plot = "plot ";
     for (std::size_t k = 0; k < titles.size(); ++k)
       plot += std::string(k ? ", '' " : "'peers_" + tag + ".csv' ") + "using 1:" + std::to_string(k + 2) + " with linespoints" +
@@ -823,7 +861,7 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
     const double per_rect = double(a.bytes) / double(std::max<std::size_t>(1, r.n));
     targets << "- " << r.workload << " n = " << r.n << ": auto-epick (" << a.chosen << ") " << sig(a.ns_per_ray) << " ns, " << aj.wrong << " wrong, "
             << sig(per_rect) << " B per rectangle";
-    if (r.workload.rfind("W4", 0) == 0) {
+    if (r.workload.rfind("W4", 0) == 0 || r.workload.rfind("mesh", 0) == 0) {
       const double tr1 = find(r, "tr1-epick").ns_per_ray;
       targets << "; / TR1 " << num(a.ns_per_ray / tr1, 2) << " (target <= 1.1: " << (a.ns_per_ray <= 1.1 * tr1 ? "met" : "**missed**") << ")\n";
       continue;
@@ -875,15 +913,17 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
                sig(median(p.locate_ns)), sig(median(p.megabytes))});
 
   c.md << "## 6. Peers, side by side on the same rays\n\n"
-       << "One thread, pinned to one core; each cell: ns per ray (median of " << c.level.reps
-       << " passes after a warm-up), build time, memory (heap growth across the build; Embree: its memory monitor when "
-          "larger), and wrong answers against the exact oracle (TR2 under `epick`: exact predicates, the test suite checks it "
-          "equal to TR2 under exact rationals). A peer names only a rectangle: it is right when the ray reaches that "
-          "rectangle exactly at the oracle's first-hit parameter (ties allowed), decided in rational arithmetic; \"at t = 0\" "
-          "counts wrong answers where the origin is on or in a rectangle (the contract answers t = 0; peers that model sides "
-          "as walls report the far wall). TR1 traces the rays as one batch (`trace_batch` on one thread: the memory scheme "
-          "of the quadrant structures the rays use together, and on large scenes the walks of several rays interleaved); the "
-          "peers one ray at a time.\n\n"
+       << "One thread, pinned to one core. Every method is built first; each traces the workload's judged rays once (the "
+          "warm-up, whose answers are judged); then " << c.level.reps << " rounds, each a fresh ray set of the same kind (a new "
+          "seed) traced by every method in turn, so that a method that learns its rays (caches, branch predictors) gains "
+          "nothing from repetition and the machine's drift spreads over all methods alike. Each cell: ns per ray (the median "
+          "of the rounds), build time, memory (heap growth across the build; Embree: its memory monitor when larger), and "
+          "wrong answers against the exact oracle (TR2 under `epick`: exact predicates, the test suite checks it equal to TR2 "
+          "under exact rationals). A peer names only a rectangle: it is right when the ray reaches that rectangle exactly at "
+          "the oracle's first-hit parameter (ties allowed), decided in rational arithmetic; \"at t = 0\" counts wrong answers "
+          "where the origin is on or in a rectangle (the contract answers t = 0; peers that model sides as walls report the "
+          "far wall). staircast's methods trace each set as one batch (`trace_batch` on one thread); the peers one ray at a "
+          "time.\n\n"
        << "- **grid-epick**: staircast's exact uniform grid (docs/grid.md) under epick: about n cells, rectangles listed in "
           "every closed cell they meet, the walk decided by the side of each cell's far corner, the candidates by TR2's exact "
           "tests, the stop by an exact comparison of the best entry with the cell's exit line.\n"
@@ -892,19 +932,23 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
           "method it chose is named in the cell.\n"
        << "- **grid-dda**: uniform grid of about n cells over the box, rectangles listed in every cell they meet, "
           "Amanatides-Woo walk, double slab tests, stops when the cell boundary passes the best hit.\n"
-       << "- **boost-rtree**: Boost.Geometry R*-tree (16 per node, bulk-loaded) of the rectangles; the query is "
+       << "- **boost-rtree**: Boost.Geometry R*-tree (at most 8 per node, bulk-loaded: of 4 to 16, 4-8 was the fastest) of the rectangles; the query is "
           "`bgi::path(segment, 1)` (experimental in Boost 1.74, enabled with BOOST_GEOMETRY_INDEX_DETAIL_EXPERIMENTAL) on "
           "the segment from the origin to the box exit.\n"
-       << "- **embree3**: Intel Embree 3.13 (Debian), each rectangle as four quads standing on its sides, rays in z = 0, "
-          "single precision, one build thread.\n"
+       << "- **embree3**: Intel Embree 3.13 (Debian) in its best configuration found: one user-geometry box per rectangle "
+          "(bounds the rectangle, intersection a float slab test answering t = 0 for an origin inside, as the contract does), "
+          "rays in z = 0, single precision, one build thread. Faster than quads, built faster, and without the walls' t = 0 "
+          "blindness. Ray packets (rtcIntersect4/8/16) are not used: the other methods trace one ray at a time too.\n"
+       << "- **embree3-quads**: the same library with each rectangle as four quads standing on its sides (Embree's own "
+          "watertight quad test): an origin inside a rectangle sees its far wall.\n"
        << "- CGAL's AABB_tree (optional in the issue) is not measured.\n\n"
        << "Workloads: W1 the paper's scene, rays from the 45 x 45 origins in all quadrants; W2 dense (sides U(0, 0.5/sqrt(n))); "
           "W3 the real layouts with corner-aimed, axis-parallel and integer rays; W4 integer grid scenes with integer rays.\n\n"
        << t.str() << "\n![W1](peers_W1.svg)\n\n![W2](peers_W2.svg)\n\n"
        << "### Targets (auto under epick: exact at float speed)\n\n"
-       << "Rule: `auto-epick` is within 1.25x of the fastest float peer of the row on W1-W3 and within 1.1x of TR1 on W4, "
-          "with 0 wrong answers and at most 100 bytes per rectangle on W1-W3 (heap growth across the build, the tracer's "
-          "copy of the scene included).\n\n" << targets.str() << "\n"
+       << "Rule: `auto-epick` is within 1.25x of the fastest float peer of the row on W1-W3 and within 1.1x of TR1 on W4 "
+          "and the mesh, with 0 wrong answers and at most 100 bytes per rectangle on W1-W3 (heap growth across the build, "
+          "the tracer's copy of the scene included).\n\n" << targets.str() << "\n"
        << "### Where TR1's time goes\n\n"
        << "On W1 a ray travels a distance independent of n (section 4), so TR1 crosses 0.38 sqrt(n) regions and the grid "
           "walk crosses about as many cells: both are Theta(sqrt n) per ray, while Embree's BVH visits O(log n) nodes. "
