@@ -29,7 +29,7 @@ grep -q '\*\*NO\*\*' "$md" && fail "an inconsistent partition in the formula ver
 # recomputed from the data files beside it (the report's rules, written again here).
 claims="$dir/claims.csv"
 [ -s "$claims" ] || fail "claims.csv missing"
-awk -v fig5="$dir/fig5.csv" -v fig6="$dir/fig6.csv" '
+awk -v fig5="$dir/fig5.csv" -v fig6="$dir/fig6.csv" -v peers="$dir/peers.csv" '
   function split_csv(line, f,    n, i, c, q, field) {  # RFC 4180 fields of one line into f[1..n]
     n = 0; field = ""; q = 0
     for (i = 1; i <= length(line); i++) {
@@ -64,6 +64,16 @@ awk -v fig5="$dir/fig5.csv" -v fig6="$dir/fig6.csv" '
       cross = exp(log(n5[i - 1]) + fr * (log(n5[i]) - log(n5[i - 1]))); break
     }
     expected["crossover_tr1_tr2"] = cross
+    # peers.csv: workload,n,method,ns_per_ray,...: the hybrid against the faster of the grid and TR1 on the
+    # last W4 row where the hybrid was built (the heaviest overlap it is measured on)
+    getline header < peers
+    while ((getline line < peers) > 0) {
+      split(line, v, ",")
+      if (substr(v[1], 1, 2) != "W4") continue
+      if (v[1] != w4) { w4 = v[1]; h = g = t = "" }  # the hybrid is not built on the last row: the last row with it counts
+      if (v[3] == "hybrid-epick") h = v[4]; if (v[3] == "grid-epick") g = v[4]; if (v[3] == "tr1-epick") t = v[4]
+      if (h != "" && g != "" && t != "") expected["partition_in_subdivision_pays"] = h / (g < t ? g : t)
+    }
   }
   NR == 1 { next }
   {
@@ -80,7 +90,8 @@ awk -v fig5="$dir/fig5.csv" -v fig6="$dir/fig6.csv" '
   END {
     split("formulas regions_sqrt_2n regions_crossed_sqrt_n location_time_constant tr1_tracing_time_sqrt_n tr1_tracing_work_sqrt_n " \
           "tr2_linear tr3_fewer_rectangles tr3_log_term crossover_tr1_tr2 crossover_tr1_tr3 free_path_constant narrowing_below_log " \
-          "al1_quadratic al2_linear location_preprocessing_linear few_intersection_tests separate_data_per_direction effective_method", ids, " ")
+          "al1_quadratic al2_linear location_preprocessing_linear few_intersection_tests separate_data_per_direction effective_method " \
+          "partition_in_subdivision_pays", ids, " ")
     for (i in ids) if (!(ids[i] in seen)) { print "claim " ids[i] " missing"; bad = 1 }
     exit bad
   }' "$claims" || fail "claims.csv does not follow from its rules and data"

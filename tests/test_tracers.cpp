@@ -130,7 +130,8 @@ struct Three_tracers {
   using Traits = Ray_shooting_traits_2<K>;
   using FT = typename Traits::FT;
   explicit Three_tracers(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0)
-      : scene(convert_scene<FT>(scene0)), rays(convert_rays<FT>(rays0)), tr2(scene), tr3(scene), tr1(scene), grid(scene)
+      : scene(convert_scene<FT>(scene0)), rays(convert_rays<FT>(rays0)), tr2(scene), tr3(scene), tr1(scene), grid(scene),
+        hybrid(scene, Traits(), 4.0, 2)
   {
   }
   const Scene_2<FT> scene;
@@ -139,6 +140,7 @@ struct Three_tracers {
   const Sorted_list_tracer_2<Traits> tr3;
   const Staircase_tracer_2<Traits> tr1;
   const Uniform_grid_tracer_2<Traits> grid;
+  const Uniform_grid_tracer_2<Traits> hybrid;  // local partitions in every cell listing two or more
 };
 
 // The slab oracle is computed once per ray and compared with TR1, TR2, TR3 and the grid under every exact-predicates kernel:
@@ -156,8 +158,8 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
       const auto& want = oracle[i][m];
       int method = 0;
       for (const auto& h : {tracers.tr2.first_hit(rays[i], mode), tracers.tr3.first_hit(rays[i], mode), tracers.tr1.first_hit(rays[i], mode),
-                            tracers.grid.first_hit(rays[i], mode)}) {
-        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : method == 2 ? "tr1" : "grid";
+                            tracers.grid.first_hit(rays[i], mode), tracers.hybrid.first_hit(rays[i], mode)}) {
+        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : method == 2 ? "tr1" : method == 3 ? "grid" : "hybrid";
         ++method;
         const bool same = h.kind() == want.kind && h.feature() == want.feature &&
                           (!h.is_hit() || h.rectangle() == want.rect);
@@ -216,6 +218,7 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
         CHECK(tracers.tr3.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.tr1.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.grid.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tracers.hybrid.any_hit(rays[i], FT(b), mode) == expected);
       }
     }
   }
@@ -292,14 +295,16 @@ TEMPLATE_LIST_TEST_CASE("TR1, TR3 and the grid equal TR2 on thousands of generat
     const Staircase_tracer_2<Traits> tr1_pieces(scene, paper_steps);
     // The default grid, and a fine one whose rays cross many cell boundaries through corners and sides.
     const Uniform_grid_tracer_2<Traits> grid(scene), fine_grid(scene, Traits(), 16.0);
+    // The section 5 hybrid: every cell listing two rectangles or more traced by its own staircase partition.
+    const Uniform_grid_tracer_2<Traits> hybrid(scene, Traits(), 1.0, 2), fine_hybrid(scene, Traits(), 16.0, 2);
     for (const auto& ray : convert_rays<FT>(r0))
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode), c = tr1.first_hit(ray, mode);
         const auto d = tr1_pieces.first_hit(ray, mode);
-        for (const auto* g : {&grid, &fine_grid}) {
+        for (const auto* g : {&grid, &fine_grid, &hybrid, &fine_hybrid}) {
           const auto e = g->first_hit(ray, mode);
           if (!a.same_answer(e))
-            FAIL_CHECK("the grid (" << g->columns() << " x " << g->rows() << ") differs from TR2: ray (" << ray.ox << "," << ray.oy << ") d ("
+            FAIL_CHECK("the grid (" << g->columns() << " x " << g->rows() << ", " << g->local_partitions() << " local partitions) differs from TR2: ray (" << ray.ox << "," << ray.oy << ") d ("
                                     << ray.dx << "," << ray.dy << ") mode " << int(mode) << ": " << to_string(a.feature()) << " rect "
                                     << (a.is_hit() ? (long long)a.rectangle() : -1LL) << " vs " << to_string(e.feature()) << " rect "
                                     << (e.is_hit() ? (long long)e.rectangle() : -1LL));

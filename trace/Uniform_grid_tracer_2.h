@@ -10,12 +10,14 @@
 #include <staircast/kernel/internal/Parallel_chunks.h>
 #include <staircast/trace/Ray_tracer_concept.h>
 #include <staircast/trace/internal/Canonical_query_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/internal/Grid_axis_2.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -57,7 +59,11 @@ class Uniform_grid_tracer_2 {
 
   // O(n + cells + listings) (docs/grid.md). About `cells_per_rectangle * n` cells.
   // Throws std::length_error when the listings exceed 32-bit offsets (then estimated_bytes is over 16 GiB).
-  explicit Uniform_grid_tracer_2(Scene scene, const Traits& traits = Traits(), double cells_per_rectangle = 1.0)
+  // With `local_partition_from` > 0, every cell that lists at least that many rectangles also carries the
+  // staircase partition of its rectangles clipped to the cell (TR1 on the cell: docs/grid.md, "Local
+  // partitions"), and the walk asks it instead of testing the list.
+  explicit Uniform_grid_tracer_2(Scene scene, const Traits& traits = Traits(), double cells_per_rectangle = 1.0,
+                                 std::size_t local_partition_from = 0)
       : scene_(std::move(scene)), traits_(traits)
   {
     std::tie(columns_, rows_) = internal::grid_axes(scene_.box(), cells_per_rectangle * static_cast<double>(scene_.size()));
@@ -97,9 +103,16 @@ class Uniform_grid_tracer_2 {
     offset_.assign(next.begin(), next.end());
     entries_.resize(total);
     for (std::size_t i = 0; i < n; ++i) for_each_cell_of(i, [&](std::size_t cell) { entries_[next[cell]++] = position[i]; });
+    if (local_partition_from > 0) build_local_partitions(local_partition_from);
   }
 
   static constexpr const char* name() { return "grid"; }
+  // Builds the local partitions' structures now (else each quadrant's on its first use).
+  void build_all(bool parallel = false) const
+  {
+    for (const auto& l : locals_) l->tracer.build_all(parallel);
+  }
+  std::size_t local_partitions() const { return locals_.size(); }
   const Scene& scene() const { return scene_; }
   std::size_t columns() const { return columns_.count(); }
   std::size_t rows() const { return rows_.count(); }
@@ -122,8 +135,10 @@ class Uniform_grid_tracer_2 {
   }
   std::size_t bytes() const
   {
+    std::size_t local = local_of_.capacity() * sizeof(std::uint32_t);
+    for (const auto& l : locals_) local += l->tracer.bytes() + l->position.capacity() * sizeof(std::uint32_t);
     return (offset_.capacity() + entries_.capacity() + id_.capacity()) * sizeof(std::uint32_t) + rects_.capacity() * sizeof(Rectangle_2<FT>) +
-           columns_.bytes() + rows_.bytes();
+           columns_.bytes() + rows_.bytes() + local;
   }
 
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
@@ -138,6 +153,18 @@ class Uniform_grid_tracer_2 {
     internal::Entry<FT> best;
     std::size_t inside = Hit::no_rectangle;
     const auto scan = [&](std::size_t cell) {
+      if (const Local* local = local_partition(cell)) {
+        const Hit h = local->tracer.first_hit(ray, mode, local_skip(q, *local, mode, skip));
+        if (!h.is_hit()) return false;
+        const std::uint32_t j = local->position[h.rectangle()];
+        if (h.feature() == Hit_feature::inside) {  // mode closed, the origin in this cell: the least index holding it
+          inside = id_[j];
+          return true;
+        }
+        const internal::Entry<FT> e = q.entry(rects_[j], id_[j]);  // the clipped rectangle's entry is the rectangle's
+        if (q.before(e, best)) best = e;
+        return false;
+      }
       for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k) {
         const std::uint32_t j = entries_[k];
         const std::size_t i = id_[j];
@@ -182,6 +209,13 @@ class Uniform_grid_tracer_2 {
     const auto compare_t = traits_.compare_ray_parameter_2_object();
     bool found = false;
     walk(q, [&](std::size_t cell) {
+      if (const Local* local = local_partition(cell)) {
+        const Hit h = local->tracer.first_hit(ray, mode, local_skip(q, *local, mode, internal::No_skip()));
+        if (!h.is_hit()) return false;
+        if (h.feature() == Hit_feature::inside) return found = true;
+        const std::uint32_t j = local->position[h.rectangle()];
+        return found = internal::entry_not_after(q, compare_t, q.entry(rects_[j], id_[j]), t_max);
+      }
       for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k) {
         const auto& r = rects_[entries_[k]];
         if (q.origin_in(r)) {
@@ -359,9 +393,54 @@ class Uniform_grid_tracer_2 {
     return q.side(*b.coordinate, c) != CGAL::POSITIVE;
   }
 
+  // A dense cell's staircase partition: TR1 on the cell's rectangles clipped to it, the cell its box, local
+  // index j naming rects_[position[j]]. The lists are in increasing scene index, and so are the local indices.
+  struct Local {
+    Staircase_tracer_2<Traits> tracer;
+    std::vector<std::uint32_t> position;
+  };
+  const Local* local_partition(std::size_t cell) const
+  {
+    if (local_of_.empty() || local_of_[cell] == 0) return nullptr;
+    return locals_[local_of_[cell] - 1].get();
+  }
+  // What the local partition skips: what the caller skips, and in mode exclude_origin every rectangle holding
+  // the origin (its clipped part in a later cell does not hold the origin, but the ray is inside it there).
+  template <class Skip>
+  auto local_skip(const Query& q, const Local& local, Origin_mode mode, const Skip& skip) const
+  {
+    return [&q, &local, mode, &skip, this](std::size_t j) {
+      const std::uint32_t p = local.position[j];
+      return skip(static_cast<std::size_t>(id_[p])) || (mode == Origin_mode::exclude_origin && q.origin_in(rects_[p]));
+    };
+  }
+  void build_local_partitions(std::size_t from)
+  {
+    const std::size_t nx = columns_.count(), cells = nx * rows_.count();
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+      if (offset_[cell + 1] - offset_[cell] < from) continue;
+      const std::size_t c = cell % nx, r = cell / nx;
+      const Rectangle_2<FT> box{columns_.bound(c), rows_.bound(r), columns_.bound(c + 1), rows_.bound(r + 1)};
+      std::vector<Rectangle_2<FT>> clipped;
+      std::vector<std::uint32_t> position;
+      for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k) {
+        const Rectangle_2<FT>& a = rects_[entries_[k]];
+        // Clipping by min and max of input coordinates and cell bounds: exact.
+        clipped.push_back({a.xmin < box.xmin ? box.xmin : a.xmin, a.ymin < box.ymin ? box.ymin : a.ymin,
+                           box.xmax < a.xmax ? box.xmax : a.xmax, box.ymax < a.ymax ? box.ymax : a.ymax});
+        position.push_back(entries_[k]);
+      }
+      if (local_of_.empty()) local_of_.assign(cells, 0);
+      locals_.push_back(std::make_unique<const Local>(Local{Staircase_tracer_2<Traits>(Scene(std::move(clipped), box), traits_), std::move(position)}));
+      local_of_[cell] = static_cast<std::uint32_t>(locals_.size());
+    }
+  }
+
   Scene scene_;
   Traits traits_;
   Axis columns_, rows_;
+  std::vector<std::unique_ptr<const Local>> locals_;
+  internal::Large_vector<std::uint32_t> local_of_;  // per cell: 1 + its index in locals_, 0 for none (empty: no local partitions)
   internal::Large_vector<Rectangle_2<FT>> rects_;  // in cell order (sort_by_cell)
   internal::Large_vector<std::uint32_t> id_;        // the scene's index of rects_[j]
   internal::Large_vector<std::uint32_t> offset_, entries_;  // per cell, its stretch of entries_ (indices into rects_)

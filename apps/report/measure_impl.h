@@ -189,6 +189,7 @@ class Prepared_tracer final : public Prepared_method {
     });
     result.bytes = heap_growth(heap_before);
     if constexpr (has_method_name<Tracer>::value) result.chosen = tracer_->method();
+    if constexpr (has_local_partitions<Tracer>::value) result.chosen = std::to_string(tracer_->local_partitions()) + " local partitions";
     if constexpr (std::is_same<Tracer, staircast::Staircase_tracer_2<staircast::Ray_shooting_traits_2<K>>>::value)
       result.crossings = tracer_->partition(staircast::Quadrant_2::all()[0]).counters().n1;  // n1 of the x+y- quadrant
   }
@@ -212,6 +213,10 @@ class Prepared_tracer final : public Prepared_method {
   template <class T>
   struct has_build_all<T, std::void_t<decltype(std::declval<const T&>().build_all())>> : std::true_type {};
   template <class T, class = void>
+  struct has_local_partitions : std::false_type {};
+  template <class T>
+  struct has_local_partitions<T, std::void_t<decltype(std::declval<const T&>().local_partitions())>> : std::true_type {};
+  template <class T, class = void>
   struct has_method_name : std::false_type {};
   template <class T>
   struct has_method_name<T, std::void_t<decltype(std::declval<const T&>().method())>> : std::true_type {};
@@ -220,6 +225,18 @@ class Prepared_tracer final : public Prepared_method {
 
 }  // namespace measure_detail
 
+// The paper's section 5 proposal as the report measures it: a grid of about one cell per 16 rectangles
+// whose cells listing 32 or more carry the staircase partition of their clipped rectangles.
+template <class Traits>
+struct Hybrid_grid_2 : staircast::Uniform_grid_tracer_2<Traits> {
+  static constexpr double cells_per_rectangle = 1.0 / 16;
+  static constexpr std::size_t local_partition_from = 32;
+  explicit Hybrid_grid_2(staircast::Scene_2<typename Traits::FT> scene)
+      : staircast::Uniform_grid_tracer_2<Traits>(std::move(scene), Traits(), cells_per_rectangle, local_partition_from)
+  {
+  }
+};
+
 template <class K>
 std::unique_ptr<Prepared_method> prepare_method(const std::string& method, const staircast::Scene_2<double>& scene)
 {
@@ -227,6 +244,7 @@ std::unique_ptr<Prepared_method> prepare_method(const std::string& method, const
   if (method == "tr1") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Staircase_tracer_2<Traits>>>(method, scene);
   if (method == "grid") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Uniform_grid_tracer_2<Traits>>>(method, scene);
   if (method == "auto") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Auto_tracer_2<Traits>>>(method, scene);
+  if (method == "hybrid") return std::make_unique<measure_detail::Prepared_tracer<K, Hybrid_grid_2<Traits>>>(method, scene);
   throw std::invalid_argument("unknown method '" + method + "'");
 }
 

@@ -697,12 +697,15 @@ struct Peer_row {
 
 const std::vector<std::string>& peer_methods()
 {
-  static const std::vector<std::string> m = {"tr1-epick", "tr1-double", "grid-epick", "auto-epick",    "auto-double",
-                                             "grid-dda",  "boost-rtree", "embree3",   "embree3-quads"};
+  static const std::vector<std::string> m = {"tr1-epick", "tr1-double",  "grid-epick", "hybrid-epick", "auto-epick",
+                                             "auto-double", "grid-dda", "boost-rtree", "embree3",     "embree3-quads"};
   return m;
 }
 // staircast's own columns are METHOD-KERNEL; the rest are peers.
-bool own_method(const std::string& m) { return m.rfind("tr1-", 0) == 0 || m.rfind("grid-epick", 0) == 0 || m.rfind("auto-", 0) == 0; }
+bool own_method(const std::string& m)
+{
+  return m.rfind("tr1-", 0) == 0 || m.rfind("grid-epick", 0) == 0 || m.rfind("hybrid-", 0) == 0 || m.rfind("auto-", 0) == 0;
+}
 const std::vector<std::string>& float_peers()
 {
   static const std::vector<std::string> p = {"grid-dda", "boost-rtree", "embree3", "embree3-quads"};
@@ -726,6 +729,12 @@ Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>
   std::vector<std::unique_ptr<Prepared_method>> prepared;
   for (const auto& m : peer_methods()) {
     c.progress("peers: building " + m + " on " + workload + " n = " + std::to_string(scene.size()));
+    if (m == "hybrid-epick" && workload == "W4 grid G = 256") {
+      // Not built: the local partitions of cells full of crossing rectangles need 3.2 GB at n/16 cells (11 GB
+      // at n cells), built in about a minute; the rows before show the trend (section 6's text).
+      prepared.push_back(nullptr);
+      continue;
+    }
     if (own_method(m)) {
       const std::size_t dash = m.find('-');
       const std::string kernel = m.substr(dash + 1), method = m.substr(0, dash);
@@ -766,7 +775,7 @@ std::string peer_cell(const Method_result& m, const Judgement& j)
   if (m.rays == 0) return "not built";
   std::string s = sig(m.ns_per_ray) + " ns, " + sig(m.build_seconds * 1e3) + " ms, " + sig(double(m.bytes) / 1048576.0) + " MB, " +
                   std::to_string(j.wrong) + " wrong";
-  if (m.method == "auto") s += " (" + m.chosen + ")";
+  if (m.method == "auto" || m.method == "hybrid") s += " (" + m.chosen + ")";
   if (j.wrong_origin_in_rectangle) s += " (" + std::to_string(j.wrong_origin_in_rectangle) + " at t = 0)";
   return s;
 }
@@ -776,6 +785,11 @@ struct Peer_summary {
   std::size_t n = 0;
   double tr1_ns = std::nan(""), best_peer_ns = std::nan("");
   std::string best_peer;
+  // Section 5's proposal on the row of heaviest overlap where it is built (the last such W4 row): the hybrid
+  // against its two parts.
+  std::string overlap_row, hybrid_locals;
+  double hybrid_ns = std::nan(""), grid_ns = std::nan(""), overlap_tr1_ns = std::nan("");
+  std::size_t hybrid_bytes = 0, grid_bytes = 0, overlap_tr1_bytes = 0;
 };
 
 Peer_summary section_peers(Context& c, const Paper_results& paper)
@@ -838,12 +852,12 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
         for (const auto& m : r.methods) v.push_back(m.rays ? std::to_string(m.ns_per_ray) : "nan");
         s.row_of(v);
       }
-    const std::vector<std::string> titles = {"TR1 epick (exact)", "TR1 double", "exact grid, epick", "auto, epick (exact)", "auto, double",
+    const std::vector<std::string> titles = {"TR1 epick (exact)", "TR1 double", "exact grid, epick", "hybrid, epick", "auto, epick (exact)", "auto, double",
                                              "grid + DDA (double)", "Boost rtree path query", "Embree 3, boxes (float)", "Embree 3, quads (float)"};
     std::string plot = "plot ";
     for (std::size_t k = 0; k < titles.size(); ++k)
       plot += std::string(k ? ", '' " : "'peers_" + tag + ".csv' ") + "using 1:" + std::to_string(k + 2) + " with linespoints" +
-              (k == 3 ? " lw 3" : "") + " title '" + titles[k] + "'";
+              (k == 4 ? " lw 3" : "") + " title '" + titles[k] + "'";
     run_gnuplot(c.dir, "peers_" + tag + ".gp",
                 "set output 'peers_" + tag + ".svg'\nset title '" + w + ": ns per ray, one thread'\nset logscale xy\nset xlabel 'n'\n"
                 "set ylabel 'ns per ray'\nset datafile missing 'nan'\n" + plot + "\n");
@@ -927,6 +941,11 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
        << "- **grid-epick**: staircast's exact uniform grid (docs/grid.md) under epick: about n cells, rectangles listed in "
           "every closed cell they meet, the walk decided by the side of each cell's far corner, the candidates by TR2's exact "
           "tests, the stop by an exact comparison of the best entry with the cell's exit line.\n"
+       << "- **hybrid-epick**: the paper's section 5 proposal, the staircase partition inside the cells of a conventional "
+          "subdivision: the exact grid with about one cell per 16 rectangles, whose cells listing 32 or more carry TR1 on "
+          "their rectangles clipped to the cell (docs/grid.md, \"Local partitions\"); the cell names how many. Not built on W4 "
+          "G = 256: there the cells are full of crossing rectangles and their partitions would take 3.2 GB (11 GB with n "
+          "cells) against the lists' 6 MB, measured once by hand with this configuration.\n"
        << "- **auto-epick**, **auto-double**: `Auto_tracer_2`, the default of `trace`, `simulate` and `Ray_shooting_2`: the "
           "smaller of the grid and TR1 by their sizes estimated before building (docs/manual.md, \"Choosing a method\"); the "
           "method it chose is named in the cell.\n"
@@ -964,8 +983,23 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
        << "### Batch throughput (TR1, epick, 40000 random rays, all cores)\n\n" << bt.str() << '\n';
   Peer_summary summary;
   for (const auto& r : rows) {
+    if (r.workload.rfind("W4", 0) != 0 || find(r, "hybrid-epick").rays == 0) continue;
+    const Method_result &h = find(r, "hybrid-epick"), &g = find(r, "grid-epick"), &t1 = find(r, "tr1-epick");
+    summary.overlap_row = r.workload + " n = " + std::to_string(r.n);
+    summary.hybrid_locals = h.chosen;
+    summary.hybrid_ns = h.ns_per_ray;
+    summary.grid_ns = g.ns_per_ray;
+    summary.overlap_tr1_ns = t1.ns_per_ray;
+    summary.hybrid_bytes = h.bytes;
+    summary.grid_bytes = g.bytes;
+    summary.overlap_tr1_bytes = t1.bytes;
+  }
+  for (const auto& r : rows) {
     if (r.workload != "W1 paper" || r.n < summary.n) continue;
-    summary = Peer_summary{r.n, find(r, "tr1-epick").ns_per_ray, std::nan(""), ""};
+    summary.n = r.n;
+    summary.tr1_ns = find(r, "tr1-epick").ns_per_ray;
+    summary.best_peer_ns = std::nan("");
+    summary.best_peer.clear();
     for (const std::string peer : {"grid-dda", "boost-rtree", "embree3"}) {
       const Method_result& m = find(r, peer);
       if (m.rays && !(m.ns_per_ray >= summary.best_peer_ns)) {
@@ -1204,6 +1238,14 @@ std::vector<Claim> paper_claims(const Paper_results& paper, const Formula_result
        "W1 at n = " + std::to_string(peers.n) + ": TR1 (epick) " + sig(peers.tr1_ns) + " ns per ray, the fastest peer (" + peers.best_peer +
            ") " + sig(peers.best_peer_ns) + " ns",
        "TR1 / the fastest peer", peers.tr1_ns / peers.best_peer_ns, {0, 1}, {0, 2}});
+  add({"partition_in_subdivision_pays", "5 (future work)",
+       "the partition can serve as the data structure inside the cells of a conventional space subdivision",
+       peers.overlap_row + ": the hybrid (grid of n/16 cells, TR1 in the " + peers.hybrid_locals + " of 32 or more) " + sig(peers.hybrid_ns) +
+           " ns per ray, " + sig(double(peers.hybrid_bytes) / 1048576.0) + " MB; the grid's lists alone " + sig(peers.grid_ns) + " ns, " +
+           sig(double(peers.grid_bytes) / 1048576.0) + " MB; TR1 alone " + sig(peers.overlap_tr1_ns) + " ns, " +
+           sig(double(peers.overlap_tr1_bytes) / 1048576.0) + " MB",
+       "hybrid / the faster of the grid and TR1, ns per ray", peers.hybrid_ns / std::min(peers.grid_ns, peers.overlap_tr1_ns), {0, 1}, {0, 1}});
+  // (On W4 G = 256 the hybrid is not built: its local partitions would take gigabytes, section 6.)
   return claims;
 }
 

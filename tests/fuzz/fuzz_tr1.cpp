@@ -6,7 +6,7 @@
 //   - the answer (kind, rectangle, feature) of TR1 under epick (default options; every memory scheme forced
 //     on; the paper's Mf-piece narrowing), epeck and exact, of TR2 and TR3 under epick, of TR1's
 //     trace_batch with interleaved walks, and of the exact grid under epick (about 1 and 16 cells per
-//     rectangle), epeck and exact;
+//     rectangle; with local partitions in every cell of two rectangles or more), epeck and exact;
 //   - t and the hit point: equal to the oracle's under epeck and exact, within a few ulps under epick;
 //   - any_hit (TR1, the grid) at the oracle's t and below it;
 //   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box.
@@ -152,6 +152,7 @@ struct Checker {
     const Staircase_tracer_2<Exact> exact(convert_scene<Q>(scene));
     const Staircase_tracer_2<Ray_shooting_traits_2<Kernel_double>> plain(scene);
     const Uniform_grid_tracer_2<Epick> grid(scene), fine_grid(scene, Epick(), 16.0);
+    const Uniform_grid_tracer_2<Epick> hybrid(scene, Epick(), 4.0, 2);  // TR1 in every cell listing two or more
     const Uniform_grid_tracer_2<Epeck> grid_epeck(convert_scene<Kernel_epeck::FT>(scene));
     const Uniform_grid_tracer_2<Exact> grid_exact(convert_scene<Q>(scene), Exact(), 16.0);
     const Uniform_grid_tracer_2<Ray_shooting_traits_2<Kernel_double>> grid_plain(scene, Ray_shooting_traits_2<Kernel_double>(), 16.0);
@@ -174,6 +175,7 @@ struct Checker {
         if (!same_answer(c, want)) fail("TR1 exact differs", m, i);
         if (!same_answer(grid.first_hit(ray, mode), want)) fail("grid epick differs", m, i);
         if (!same_answer(fine_grid.first_hit(ray, mode), want)) fail("fine grid epick differs", m, i);
+        if (!same_answer(hybrid.first_hit(ray, mode), want)) fail("hybrid grid epick differs", m, i);
         const auto g = grid_epeck.first_hit(convert<Kernel_epeck::FT>(ray), mode);
         if (!same_answer(g, want)) fail("grid epeck differs", m, i);
         const auto ge = grid_exact.first_hit(convert<Q>(ray), mode);
