@@ -78,7 +78,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(STAIRCAST_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_executable(staircast_cli apps/main.cpp apps/kernel_double.cpp apps/kernel_epick.cpp apps/kernel_epeck.cpp
-                               apps/kernel_exact.cpp apps/kernel_epeck_sqrt.cpp apps/verify.cpp apps/robustness.cpp apps/simulate.cpp
+                               apps/kernel_exact.cpp apps/kernel_epeck_sqrt.cpp apps/verify.cpp apps/robustness.cpp apps/simulate.cpp apps/judge.cpp
                                apps/report/report.cpp apps/report/claims.cpp apps/report/judge.cpp apps/report/peers.cpp apps/report/picture.cpp
                                apps/peers/Embree_tracer.cpp)
   set_target_properties(staircast_cli PROPERTIES OUTPUT_NAME staircast)

@@ -92,6 +92,13 @@ struct Robustness_args {
 };
 int run_robustness(const Robustness_args& args);  // apps/robustness.cpp
 
+struct Judge_args {
+  std::string scene, rays, hits, out;
+  std::string ties = "any";   // any | least
+  double t_tolerance = 1e-9;  // relative
+};
+int run_judge(const Judge_args& args);  // apps/judge.cpp
+
 struct Report_args {
   std::string out = "report";
   std::string level = "default";          // quick | default | full

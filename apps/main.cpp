@@ -210,6 +210,18 @@ int main(int argc, char** argv)
   verify->add_flag("--json", vargs.json, "one JSON object per line");
 
   Robustness_args rargs;
+  Judge_args jargs;
+  CLI::App* judge = app.add_subcommand("judge", "another tracer's first hits decided exactly against the contract (docs/judge.md)");
+  judge->add_option("scene", jargs.scene, "scene: rectangles CSV or scene JSON")->required();
+  judge->add_option("--rays", jargs.rays, "rays CSV (ox,oy,dx,dy)")->required();
+  judge->add_option("--hits", jargs.hits, "their answers: CSV ray,rect[,t[,x,y]] (rect -1: no hit), one line per ray")->required();
+  judge->add_option("--ties", jargs.ties, "any: a rectangle met at exactly the first-hit t is right | least: only the least index is")
+      ->check(CLI::IsMember({"any", "least"}))
+      ->capture_default_str();
+  judge->add_option("--t-tolerance", jargs.t_tolerance, "largest relative error of their t (when given) still right")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  judge->add_option("--out", jargs.out, "VERDICTS.csv: ray,verdict,their_rect,rect,t_exact (default: stdout, the summary then goes to stderr)");
   CLI::App* robustness = app.add_subcommand("robustness", "wrong answers per kernel on the robustness cases, with PGM maps");
   robustness->add_option("--out-dir", rargs.out_dir, "folder for the PGM maps (empty: none)")->capture_default_str();
 
@@ -250,6 +262,7 @@ int main(int argc, char** argv)
     if (demo->parsed()) return run_demo_command(demo_n, demo_seed);
     if (verify->parsed()) return run_verify(vargs);
     if (robustness->parsed()) return run_robustness(rargs);
+    if (judge->parsed()) return run_judge(jargs);
     if (simulate->parsed()) return run_simulate(sargs);
     if (report->parsed()) {
       if (report_quick && report_full) throw std::invalid_argument("report: --quick and --full exclude each other");

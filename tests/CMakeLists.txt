@@ -3,13 +3,13 @@
 find_package(Catch2 2 REQUIRED)
 
 add_executable(staircast_tests test_main.cpp test_kernel_and_io.cpp test_tracers.cpp test_partition.cpp test_tr1.cpp test_robustness.cpp
-                               test_peers.cpp test_simulate.cpp test_sqrt_kernel.cpp test_facade.cpp ${PROJECT_SOURCE_DIR}/apps/report/judge.cpp)
+                               test_peers.cpp test_simulate.cpp test_sqrt_kernel.cpp test_facade.cpp test_judge.cpp ${PROJECT_SOURCE_DIR}/apps/report/judge.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(staircast_tests PRIVATE staircast::staircast staircast::simulate staircast::io Catch2::Catch2 Threads::Threads)
 target_compile_definitions(staircast_tests PRIVATE STAIRCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_options(staircast_tests PRIVATE -Wall -Wextra)
 
-foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf tr1 peers simulate simulate_sqrt facade)
+foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf tr1 peers simulate simulate_sqrt facade auto judge)
   add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]" -w NoTests)
 endforeach()
 
@@ -33,7 +33,7 @@ if(TARGET staircast_cli)
   add_test(NAME cli.robustness COMMAND staircast_cli robustness --out-dir ${CMAKE_CURRENT_BINARY_DIR}/robustness_maps)
   add_test(NAME cli.trace_methods_agree COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_trace_agree.sh"
                                                 $<TARGET_FILE:staircast_cli>)
-  foreach(script output_files numbers simulate)
+  foreach(script output_files numbers simulate judge)
     add_test(NAME cli.${script} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_${script}.sh" $<TARGET_FILE:staircast_cli>)
   endforeach()
 endif()

@@ -1,31 +1,9 @@
 #!/usr/bin/env bash
 # Every kind of bad input gets exactly one error line "FILE:LINE: problem" (or "FILE: problem" for a whole
 # file), exit status 2, and no output file left behind.
-set -u
-cli=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
+source "$(dirname "$0")/cli_lib.sh"
 printf 'ox,oy,dx,dy\n0,0,1,-1\n' > "$dir/rays.csv"
 printf 'xmin,ymin,xmax,ymax\n0,0,1,1\n' > "$dir/scene.csv"
-
-# expect NAME EXPECTED_PREFIX -- command...
-expect() {
-  local name=$1 prefix=$2
-  shift 3
-  rm -f "$dir/out.csv"
-  "$@" > "$dir/stdout" 2> "$dir/stderr"
-  local rc=$? lines
-  lines=$(wc -l < "$dir/stderr")
-  if [ "$rc" -ne 2 ]; then echo "FAIL $name: exit status $rc, expected 2"; failures=$((failures+1)); return; fi
-  if [ "$lines" -ne 1 ]; then echo "FAIL $name: $lines error lines"; cat "$dir/stderr"; failures=$((failures+1)); return; fi
-  if ! grep -q -F -- "$prefix" "$dir/stderr"; then
-    echo "FAIL $name: error '$(cat "$dir/stderr")' lacks '$prefix'"; failures=$((failures+1)); return
-  fi
-  if [ -s "$dir/stdout" ]; then echo "FAIL $name: partial output on stdout"; failures=$((failures+1)); return; fi
-  if ls "$dir"/out.csv* > /dev/null 2>&1; then echo "FAIL $name: output file left behind"; failures=$((failures+1)); return; fi
-  echo "ok   $name: $(cat "$dir/stderr")"
-}
 
 scene_case() {  # NAME CONTENT EXPECTED
   printf "$2" > "$dir/$1"
@@ -115,5 +93,4 @@ if ! ldd "$cli" 2> /dev/null | grep -q libasan; then
     bash -c 'ulimit -v 600000 && exec "$0" trace "$1" --rays "$2" --out "$3" --method tr1 --memory-budget 100' "$cli" "$dir/mesh.csv" "$dir/rays.csv" "$dir/out.csv"
 fi
 
-if [ "$failures" -ne 0 ]; then echo "$failures failures"; exit 1; fi
-echo "all bad-input cases rejected cleanly"
+finish "all bad-input cases rejected cleanly"
