@@ -98,6 +98,12 @@ struct Judge_args {
   double t_tolerance = 1e-9;  // relative
 };
 int run_judge(const Judge_args& args);  // apps/judge.cpp
+// `generate hard`: the families of validate/hard_cases.h with their exact answers in DIR (apps/judge.cpp);
+// `placed_layout`, when not empty, the placed ASAP7 layout for the abutting-rows family.
+int run_generate_hard(const std::string& dir, std::uint64_t seed, const std::string& placed_layout);
+// Scenes and rays as the readers read them back, every number exactly (apps/main.cpp).
+void write_scene(std::ostream& out, const staircast::Scene_2<double>& s, bool json);
+void write_rays(std::ostream& out, const std::vector<staircast::Query_ray_2<double>>& rays);
 
 struct Report_args {
   std::string out = "report";

@@ -9,14 +9,19 @@
 #include <staircast/io/Input_error.h>
 #include <staircast/io/internal/Csv_rows.h>
 #include <staircast/io/internal/Line_reader.h>
+#include <staircast/io/number_text.h>
 #include <staircast/kernel/number_conversions.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/Judge_2.h>
+#include <staircast/validate/hard_cases.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace staircast_app {
@@ -113,6 +118,60 @@ int run_judge(const Judge_args& a)
     summary << '\n';
   }
   return s.wrong == 0 ? 0 : 1;
+}
+
+int run_generate_hard(const std::string& dir, std::uint64_t seed, const std::string& placed_layout)
+{
+  std::optional<staircast::Scene_2<double>> placed;
+  if (!placed_layout.empty()) placed = staircast::read_scene<double>(placed_layout);
+  const std::vector<staircast::Hard_family> families = staircast::hard_families(seed, placed ? &*placed : nullptr);
+  std::filesystem::create_directories(dir);
+  using Exact = staircast::Ray_shooting_traits_2<staircast::Kernel_exact>;
+  using Q = CGAL::Exact_rational;
+  std::ostringstream readme;
+  readme << "# Hard cases for a ray tracer among axis-parallel rectangles\n\n"
+         << "Written by `staircast generate hard --seed " << seed << "`. One folder per family: `scene.csv` (rectangles "
+            "xmin,ymin,xmax,ymax), `rays.csv` (ox,oy,dx,dy: the ray o + t d, t >= 0) and `expected.csv`, the exact first hits "
+            "(ray,rect,feature,t_exact,t: the rectangle hit first, the least index among those met at the same t, -1 for none; "
+            "t_exact as a fraction, t its nearest double). Every number is written so that it reads back exactly.\n\n"
+         << "To judge a tracer: trace each family's rays through its scene, write `ray,rect` (or `ray,rect,t`) per ray, and run\n\n"
+            "    staircast judge FAMILY/scene.csv --rays FAMILY/rays.csv --hits YOURS.csv [--ties least]\n\n"
+            "which decides every answer exactly and names the wrong ones (docs/judge.md). A ray whose origin lies on or in a "
+            "rectangle hits it at t = 0.\n\n| family | rectangles | rays | what it tests |\n|---|---:|---:|---|\n";
+  for (const auto& f : families) {
+    const std::string folder = dir + "/" + f.name;
+    std::filesystem::create_directories(folder);
+    // The scene as scene.csv reads back: its bounding box (the answers' rectangles do not depend on the box).
+    const staircast::Scene_2<double> scene(f.scene.rectangles());
+    {
+      Output_file out(folder + "/scene.csv");
+      write_scene(out.stream(), scene, false);
+      out.commit();
+    }
+    {
+      Output_file out(folder + "/rays.csv");
+      write_rays(out.stream(), f.rays);
+      out.commit();
+    }
+    const staircast::Brute_force_tracer_2<Exact> oracle(staircast::convert_scene<Q>(scene));
+    Output_file out(folder + "/expected.csv");
+    out.stream() << "ray,rect,feature,t_exact,t\n";
+    for (std::size_t i = 0; i < f.rays.size(); ++i) {
+      const auto& r = f.rays[i];
+      const auto h = oracle.first_hit(staircast::Query_ray_2<Q>(Q(r.ox), Q(r.oy), Q(r.dx), Q(r.dy)));
+      out.stream() << i << ',' << (h.is_hit() ? std::to_string(h.rectangle()) : std::string("-1")) << ','
+                   << (h.is_hit() ? staircast::to_string(h.feature()) : "none") << ','
+                   << (h.is_hit() ? staircast::exact_fraction(h.t()) : std::string()) << ','
+                   << (h.is_hit() ? staircast::shortest_decimal(staircast::nearest_double(h.t())) : std::string()) << '\n';
+    }
+    out.commit();
+    readme << "| `" << f.name << "` | " << scene.size() << " | " << f.rays.size() << " | " << f.what << " |\n";
+  }
+  Output_file out(dir + "/README.md");
+  out.stream() << readme.str();
+  out.commit();
+  std::cout << "staircast generate hard: " << families.size() << " families in " << dir << '\n';
+  return 0;
 }
 
 }  // namespace staircast_app

@@ -21,18 +21,13 @@
 #include <new>
 #include <sstream>
 
-namespace {
-
-using namespace staircast_app;
-using staircast::shortest_decimal;
-
-constexpr int input_error_status = 2;
+namespace staircast_app {
 
 void write_scene(std::ostream& out, const staircast::Scene_2<double>& s, bool json)
 {
   const auto row = [](const staircast::Rectangle_2<double>& r, const char* sep) {
-    return shortest_decimal(r.xmin) + sep + shortest_decimal(r.ymin) + sep + shortest_decimal(r.xmax) + sep +
-           shortest_decimal(r.ymax);
+    return staircast::shortest_decimal(r.xmin) + sep + staircast::shortest_decimal(r.ymin) + sep + staircast::shortest_decimal(r.xmax) + sep +
+           staircast::shortest_decimal(r.ymax);
   };
   if (json) {
     out << "{\"box\": [" << row(s.box(), ", ") << "],\n \"rectangles\": [\n";
@@ -49,9 +44,18 @@ void write_rays(std::ostream& out, const std::vector<staircast::Query_ray_2<doub
 {
   out << "ox,oy,dx,dy\n";
   for (const auto& r : rays)
-    out << shortest_decimal(r.ox) << ',' << shortest_decimal(r.oy) << ',' << shortest_decimal(r.dx) << ','
-        << shortest_decimal(r.dy) << '\n';
+    out << staircast::shortest_decimal(r.ox) << ',' << staircast::shortest_decimal(r.oy) << ',' << staircast::shortest_decimal(r.dx) << ','
+        << staircast::shortest_decimal(r.dy) << '\n';
 }
+
+}  // namespace staircast_app
+
+namespace {
+
+using namespace staircast_app;
+using staircast::shortest_decimal;
+
+constexpr int input_error_status = 2;
 
 bool ends_with_json(const std::string& p) { return p.size() >= 5 && p.compare(p.size() - 5, 5, ".json") == 0; }
 
@@ -179,6 +183,10 @@ int main(int argc, char** argv)
   CLI::App* gen_grid_scene = generate->add_subcommand("grid", "integer grid scene with heavy coincidences");
   CLI::App* gen_rays = generate->add_subcommand("rays", "the paper's grid x grid ray origins, random directions");
   CLI::App* gen_grid_rays = generate->add_subcommand("grid-rays", "integer rays for grid scenes (corners, sides)");
+  std::string hard_dir;
+  CLI::App* gen_hard = generate->add_subcommand("hard", "families of hard cases with their exact answers, for judging a tracer (docs/judge.md)");
+  gen_hard->add_option("--out", hard_dir, "folder to write (one folder per family, a README.md)")->required();
+  gen_hard->add_option("--seed", gen_seed, "random seed")->capture_default_str();
   for (CLI::App* g : {gen_paper, gen_grid_scene, gen_rays, gen_grid_rays}) {
     g->add_option("--seed", gen_seed, "random seed")->capture_default_str();
     g->add_option("--out", gen_out, "output file (default: stdout; a .json scene carries its box)");
@@ -270,6 +278,12 @@ int main(int argc, char** argv)
       report_args.real_scenes_origin = find_real_scenes(report_scene_dir, report_args.real_scenes);
       find_optical_scenes(report_args.real_scenes_origin, report_args.optical_scenes);
       return run_report(report_args);
+    }
+    if (gen_hard->parsed()) {
+      std::vector<std::string> real;
+      find_real_scenes("", real);
+      const auto placed = std::find_if(real.begin(), real.end(), [](const std::string& f) { return f.find("asap7_aes_placed") != std::string::npos; });
+      return run_generate_hard(hard_dir, gen_seed, placed == real.end() ? std::string() : *placed);
     }
     if (generate->parsed()) {
       Output_file out(gen_out);

@@ -24,6 +24,25 @@ expected=$(awk -F, 'NR > 1 && (($1 == 5 || $1 == 17) && $2 != -1 || $1 == 123 &&
 [ "$named" = "$expected" ] || fail "the judge names '$named', the changed rays are '$expected'"
 [ -n "$expected" ] || fail "the changes changed nothing (pick other rays)"
 
+# generate hard: every family's expected answers are right by the judge (the unit tests check them against
+# the independent slab oracle); changed on purpose in one family, exactly the changed rays are named.
+"$cli" generate hard --out "$dir/hard" > /dev/null || fail "generate hard"
+[ -s "$dir/hard/README.md" ] || fail "generate hard wrote no README.md"
+families=0
+for f in "$dir"/hard/*/; do
+  families=$((families+1))
+  awk -F, 'NR == 1 { print "ray,rect,t"; next } { print $1 "," $2 "," ($2 == -1 ? 0 : $5) }' "$f/expected.csv" > "$dir/exp.csv"
+  "$cli" judge "$f/scene.csv" --rays "$f/rays.csv" --hits "$dir/exp.csv" --out "$dir/v.csv" > /dev/null \
+    || fail "generate hard $(basename "$f"): its expected answers are not all right"
+done
+[ "$families" -ge 10 ] || fail "generate hard wrote $families families"
+side="$dir/hard/side_lines"
+awk -F, 'NR == 1 { print "ray,rect"; next } { r = $2; if ($1 % 50 == 7) r = (r == -1 ? 0 : -1); print $1 "," r }' "$side/expected.csv" > "$dir/exp2.csv"
+"$cli" judge "$side/scene.csv" --rays "$side/rays.csv" --hits "$dir/exp2.csv" --out "$dir/v2.csv" > /dev/null
+named=$(awk -F, 'NR > 1 && $2 != "right" { printf "%s ", $1 }' "$dir/v2.csv")
+expected=$(awk -F, 'NR > 1 && $1 % 50 == 7 { printf "%s ", $1 }' "$side/expected.csv")
+[ "$named" = "$expected" ] || fail "side_lines changed: the judge names '$named', the changed rays are '$expected'"
+
 judge() { "$cli" judge "$dir/scene.json" --rays "$dir/rays.csv" --hits "$1" --out "$dir/out.csv"; }
 printf 'ray,rect\n0,1\n0,2\n' > "$dir/twice.csv"
 expect twice "$dir/twice.csv:3: ray 0 is answered twice (first on line 2)" -- judge "$dir/twice.csv"

@@ -3,6 +3,9 @@
 // staircast::judge (validate/Judge_2.h) on a hand-worked scene: every verdict, the tie rules, the t tolerance
 // and the origin-on-a-rectangle count, each expectation worked out on paper.
 #include <staircast/validate/Judge_2.h>
+#include <staircast/validate/hard_cases.h>
+
+#include "slab_oracle.h"
 
 #include <catch2/catch.hpp>
 
@@ -86,4 +89,29 @@ TEST_CASE("judge: the ray through two points, exactly", "[judge]")
   const auto ray = Query_ray_2<double>::through(0.1, 0.0, 1.1, 1.0);
   CHECK(judge(scene, {ray}, {{0, std::nullopt}}).front().verdict == Verdict::right);
   CHECK(judge(scene, {ray}, {{Claimed_hit::none, std::nullopt}}).front().verdict == Verdict::missed);
+}
+
+// Every family of `generate hard`, every ray: the oracle's answer (TR2 under exact rationals, what
+// expected.csv holds) equals the independent slab oracle, and the judge finds it right.
+TEST_CASE("generate hard: every answer equals the slab oracle", "[judge]")
+{
+  using Exact = Ray_shooting_traits_2<Kernel_exact>;
+  using Q = CGAL::Exact_rational;
+  const auto families = hard_families(1);
+  REQUIRE(families.size() >= 9);
+  for (const auto& f : families) {
+    INFO("family " << f.name);
+    const Scene_2<double> scene(f.scene.rectangles());  // as scene.csv reads back
+    const Brute_force_tracer_2<Exact> tr2(convert_scene<Q>(scene));
+    std::vector<Claimed_hit> claims;
+    std::size_t differ = 0;
+    for (const auto& r : f.rays) {
+      const auto h = tr2.first_hit(Query_ray_2<Q>(Q(r.ox), Q(r.oy), Q(r.dx), Q(r.dy)));
+      const staircast_test::Oracle_answer want = staircast_test::slab_oracle(scene, r, Origin_mode::closed);
+      if (h.kind() != want.kind || h.feature() != want.feature || (h.is_hit() && (h.rectangle() != want.rect || h.t() != want.t))) ++differ;
+      claims.push_back({h.is_hit() ? h.rectangle() : Claimed_hit::none, std::nullopt});
+    }
+    CHECK(differ == 0);
+    CHECK(summarize(judge(scene, f.rays, claims)).wrong == 0);
+  }
 }

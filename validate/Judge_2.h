@@ -132,8 +132,13 @@ inline Judged_ray judge_ray(const Scene_2<double>& scene, const Query_ray_2<doub
     j.verdict = Verdict::other_at_same_t;
   }
   if (claim.t) {
+    // Allowed: the relative tolerance, and at least one unit in the last place of the double nearest the
+    // exact t (a double cannot come closer; below the normal range that unit is large relative to t).
+    const double nearest = CGAL::to_double(*j.t_exact);
+    const Q ulp = Q(std::nextafter(std::fabs(nearest), std::numeric_limits<double>::infinity())) - Q(std::fabs(nearest));
     const Q error = CGAL::abs(Q(*claim.t) - *j.t_exact);
-    const Q allowed = Q(options.t_tolerance) * (j.origin_on_rectangle ? Q(1) : CGAL::abs(*j.t_exact));
+    Q allowed = Q(options.t_tolerance) * (j.origin_on_rectangle ? Q(1) : CGAL::abs(*j.t_exact));
+    if (allowed < ulp) allowed = ulp;
     if (!std::isfinite(*claim.t) || allowed < error) j.verdict = Verdict::t_off;
   }
   return j;
