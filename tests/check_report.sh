@@ -7,7 +7,7 @@ md="$dir/report.md"
 fail() { echo "check_report: $*" >&2; exit 1; }
 [ -s "$md" ] || fail "$md missing or empty"
 for section in "## 1. The paper's Fig. 5" "## 2. Fig. 6" "## 3. Fig. 7" "## 4. Formula verification" \
-               "### The paper's claims" "## 5. What accuracy costs" "## 6. Peers" "### Targets" "## 7. Pictures" "## 8. Accuracy over many bounces"; do
+               "### The paper's claims" "## 5. What accuracy costs" "## 6. Peers" "### Targets" "### The float methods' failure map" "## 7. Pictures" "## 8. Accuracy over many bounces"; do
   grep -qF "$section" "$md" || fail "section '$section' missing"
 done
 figures="fig5.svg fig6.svg fig7.svg chains.svg accuracy.svg peers_W1.svg peers_W2.svg partition_paper.svg partition_grid.svg"
@@ -17,7 +17,7 @@ for f in $figures; do
   grep -q "<svg" "$dir/$f" || fail "figure $f is not SVG"
   grep -qiE '\b(nan|inf)\b' "$dir/$f" && fail "figure $f contains nan or inf"
 done
-for csv in fig5 fig6 fig7 chains accuracy peers bounces; do
+for csv in fig5 fig6 fig7 chains accuracy peers bounces failure_map; do
   [ -s "$dir/$csv.csv" ] || fail "raw data $csv.csv missing"
 done
 if grep -nE '(^|[^A-Za-z])(nan|-?inf|infinity)([^A-Za-z]|$)' "$md" | grep -viE 'infinit(e|y) (numbers|values)|non-finite' ; then

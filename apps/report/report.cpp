@@ -18,6 +18,7 @@
 #include <staircast/simulate/Optical_scene_2.h>
 #include <staircast/io/scene_io.h>
 #include <staircast/validate/generators.h>
+#include <staircast/validate/hard_cases.h>
 #include <staircast/validate/naive_al1.h>
 #include <staircast/validate/robustness.h>
 
@@ -1011,6 +1012,54 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
   return summary;
 }
 
+// The float methods' failure map: every family of `generate hard` (validate/hard_cases.h), each method's wrong
+// answers by the judge of `staircast judge` (ties allowed), staircast's own rounded kernel beside the peers.
+void section_failure_map(Context& c)
+{
+  const Scene_2<double>* placed = nullptr;
+  for (const auto& [name, scene] : c.real_scenes)
+    if (name == "asap7_aes_placed") placed = &scene;
+  const std::vector<staircast::Hard_family> families = staircast::hard_families(1, placed);
+  const std::vector<std::string> methods = {"tr1-epick", "tr1-double", "grid-double", "grid-dda", "boost-rtree", "embree3", "embree3-quads"};
+  std::vector<std::string> header = {"family", "rays"};
+  for (const auto& m : methods) header.push_back(m);
+  Markdown_table t(header);
+  Csv_file csv(c.dir + "/failure_map.csv", {"family", "rays", "method", "wrong", "wrong_origin_on_rectangle"});
+  for (const auto& f : families) {
+    c.progress("failure map: " + f.name);
+    const Scene_2<double> scene(f.scene.rectangles());  // as generate hard writes it
+    Measure_options once;
+    once.reps = 0;
+    const Method_result oracle = measure("epick", "tr2", scene, f.rays, once);
+    std::vector<std::string> cells = {"`" + f.name + "`", std::to_string(f.rays.size())};
+    for (const auto& m : methods) {
+      std::unique_ptr<Prepared_method> p;
+      if (own_method(m) || m == "grid-double") {
+        const std::size_t dash = m.find('-');
+        const std::string kernel = m.substr(dash + 1), method = m.substr(0, dash);
+        p = dispatch_kernel(kernel, [&](auto k) { return prepare_method<decltype(k)>(method, scene); });
+      } else if (peer_available(m)) {
+        p = prepare_peer(m, scene);
+      }
+      if (!p) {
+        cells.push_back("not built");
+        continue;
+      }
+      p->trace(f.rays, true);
+      const Judgement j = judge_first_rectangle(scene, f.rays, p->result.answers, oracle.answers);
+      cells.push_back(std::to_string(j.wrong) + (j.wrong_origin_in_rectangle ? " (" + std::to_string(j.wrong_origin_in_rectangle) + " at t = 0)" : ""));
+      csv.row(f.name, f.rays.size(), m, j.wrong, j.wrong_origin_in_rectangle);
+    }
+    t.row(cells);
+  }
+  c.md << "### The float methods' failure map\n\n"
+       << "Every family of `staircast generate hard` (docs/judge.md: the files another tracer can run), each method's wrong "
+          "answers as `staircast judge` counts them (a tied rectangle is right; \"at t = 0\": the origin on or in a "
+          "rectangle). `tr1-epick` is the exact reference; `tr1-double` and `grid-double` are staircast's own methods under "
+          "the rounded double kernel, next to the float peers. Data: failure_map.csv.\n\n"
+       << t.str() << '\n';
+}
+
 // ------------------------------------------------------------------------------------------------------
 // The paper's claims (end of section 4): each judged on the paper's own quantity, by a printed rule.
 
@@ -1369,6 +1418,7 @@ int run_report(const Report_args& args)
   const std::size_t claims_at = c.md.str().size();  // the claims close section 4, judged once section 6 is measured
   section_accuracy(c);
   const Peer_summary peers = section_peers(c, paper);
+  section_failure_map(c);
   const std::vector<Claim> claims = paper_claims(paper, formulas, peers, measure_for_claims(c));
   write_claims_csv(c.dir + "/claims.csv", claims);
   std::string body = c.md.str();
