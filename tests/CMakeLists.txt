@@ -13,7 +13,7 @@ foreach(group kernel io data oracle cross double al1 arrangement kernels keys mf
   add_test(NAME unit.${group} COMMAND staircast_tests "[${group}]" -w NoTests)
 endforeach()
 
-foreach(case ulp_grid ulp_turn side_lines exact_transforms extreme_magnitudes)
+foreach(case ulp_grid ulp_turn side_lines exact_transforms extreme_magnitudes suite)
   add_test(NAME robustness.${case} COMMAND staircast_tests "[${case}]" -w NoTests)
 endforeach()
 

@@ -6,6 +6,9 @@
 // measured by `staircast robustness`, not asserted.
 #include <staircast/validate/robustness.h>
 
+#include <CGAL/Cartesian.h>
+#include <CGAL/Exact_rational.h>
+
 #include <catch2/catch.hpp>
 
 using namespace staircast;
@@ -53,3 +56,16 @@ TEST_CASE("robustness: a direction turned by single ulps through a corner", "[ro
 TEST_CASE("robustness: rays along side lines and one ulp off", "[robustness][side_lines]") { check_case("side_lines"); }
 TEST_CASE("robustness: invariance under exact transforms", "[robustness][exact_transforms]") { check_case("exact_transforms"); }
 TEST_CASE("robustness: extreme magnitudes and subnormals", "[robustness][extreme_magnitudes]") { check_case("extreme_magnitudes"); }
+
+// The suite as a user with a kernel of their own runs it: here CGAL::Cartesian over exact rationals, a kernel
+// no other test instantiates (reference-counted points, unlike Simple_cartesian).
+TEST_CASE("robustness: the whole suite under a user's kernel", "[robustness][suite]")
+{
+  const auto outcomes = run_robustness_suite<CGAL::Cartesian<CGAL::Exact_rational>>();
+  CHECK(outcomes.size() == robustness_cases().size());
+  for (const auto& [name, r] : outcomes) {
+    INFO(name << ": " << r.wrong << " wrong of " << r.rays);
+    CHECK(r.wrong == 0);
+  }
+  CHECK(robustness_suite_passed(outcomes));
+}

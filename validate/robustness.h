@@ -275,6 +275,24 @@ Robustness_outcome run_robustness_case(const Robustness_case& c, const Robustnes
   return out;
 }
 
+// The whole suite under kernel K: any CGAL kernel that Ray_shooting_traits_2<K> can be made of, a user's own
+// kernel or number type included (docs/robustness.md). Every case against the exact oracle; under a kernel
+// with exact predicates every count but `rays` must be 0 (ulp_turn's non_monotone included), which
+// robustness_suite_passed says.
+template <class K>
+std::vector<std::pair<std::string, Robustness_outcome>> run_robustness_suite()
+{
+  std::vector<std::pair<std::string, Robustness_outcome>> out;
+  for (const Robustness_case& c : robustness_cases()) out.emplace_back(c.name, run_robustness_case<K>(c, robustness_oracle(c)));
+  return out;
+}
+inline bool robustness_suite_passed(const std::vector<std::pair<std::string, Robustness_outcome>>& outcomes)
+{
+  for (const auto& [name, r] : outcomes)
+    if (r.rays == 0 || r.wrong || r.non_finite || r.outside_box || r.t_not_scaled || r.non_monotone) return false;
+  return true;
+}
+
 }  // namespace staircast
 
 #endif
