@@ -295,10 +295,11 @@ class Ray_shooting_traits_2 : public K {
 
    private:
     // t = (c - o) / d across the line and the other coordinate o_along + t * d_along. A zero component
-    // keeps its coordinate exactly (inf * 0 is NaN). In double, a difference that overflowed or a t out of
-    // the normal range (overflowed, or subnormal: no precision left for t * d_along) are formed again in
-    // long double, whose exponent range holds every such quotient of doubles; so is a direction with a
-    // residual (d + d_lo is not a double).
+    // keeps its coordinate exactly (inf * 0 is NaN). In double, a difference that overflowed, a t out of
+    // the normal range (overflowed, or subnormal: no precision left for t * d_along) and a product t *
+    // d_along that overflowed (the coordinate itself is finite: it lies in the box) are formed again in
+    // long double, whose exponent range holds every such quotient and product of doubles; so is a direction
+    // with a residual (d + d_lo is not a double).
     static void construct(const FT& c, const FT& o, const FT& d, double d_lo, const FT& o_along, const FT& d_along,
                           double d_along_lo, FT& t, FT& along)
     {
@@ -306,7 +307,8 @@ class Ray_shooting_traits_2 : public K {
       if constexpr (std::is_same<FT, double>::value) {
         const FT magnitude = std::fabs(t);
         const bool in_normal_range = magnitude >= std::numeric_limits<FT>::min() && magnitude <= std::numeric_limits<FT>::max();
-        if ((!in_normal_range || d_lo != 0 || d_along_lo != 0) && c != o) {
+        const bool product_overflows = d_along != 0 && !std::isfinite(t * d_along);
+        if ((!in_normal_range || product_overflows || d_lo != 0 || d_along_lo != 0) && c != o) {
           using Wide = long double;
           const Wide wide_t = (Wide(c) - Wide(o)) / (Wide(d) + Wide(d_lo));
           t = static_cast<FT>(wide_t);

@@ -307,6 +307,22 @@ TEMPLATE_TEST_CASE("a ray through two double points is decided on the points, it
   CHECK(ties > 3000);
 }
 
+// The hit's point when t * d_along overflows a double although the point is finite: from (0, -M), M the
+// largest double, in direction (-7, 7) to the line x = -M, t = M/7 and y = -M + (M/7) * 7 = 0 exactly; in
+// double (M/7 rounded) * 7 overflows. The construction must come within a few ulps of the ray's scale.
+TEST_CASE("Construct_hit_2 survives a product that overflows", "[kernel]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  const double M = std::numeric_limits<double>::max();
+  const Query_ray_2<double> ray(0, -M, -7, 7);
+  double t, x, y;
+  Traits().construct_hit_2_object()(ray, true, -M, t, x, y);
+  CHECK(x == -M);
+  CHECK(std::isfinite(y));
+  CHECK(std::fabs(y) <= 8 * std::ldexp(1.0, -52) * 2 * M);  // the exact y is 0; the ray's scale is |oy| + |t dy|
+  CHECK(std::fabs(t - M / 7) <= 4 * std::ldexp(1.0, -52) * (M / 7));
+}
+
 TEST_CASE("Quadrant_2 maps every direction to the canonical quadrant", "[kernel]")
 {
   const auto q = [](double dx, double dy) { return Quadrant_2::of(Query_ray_2<double>(0, 0, dx, dy)); };
