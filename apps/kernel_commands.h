@@ -187,6 +187,13 @@ int run_trace(const Trace_args& a)
     const Tracer tracer(std::move(scene));
     return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
   }
+  if (a.method == "bvh") {
+    using Tracer = staircast::Bvh_tracer_2<Traits>;
+    const std::size_t need = Tracer::estimated_build_bytes(scene);
+    if (need > budget) throw over_budget("the bounding-box hierarchy", need, "--method sorted-lists (O(n) memory)");
+    const Tracer tracer(std::move(scene));
+    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+  }
   if (a.method == "auto") {
     const staircast::Auto_tracer_2<Traits> tracer(std::move(scene), Traits(), budget);
     return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
@@ -322,8 +329,9 @@ Sim_result simulate_scene(const Simulate_args& a, const Path_sink& sink)
   const bool picture = !a.svg.empty();
   if (a.method == "tr2") return simulate_with<staircast::Simulator_2<Traits, staircast::Brute_force_tracer_2<Traits>>>(scene, picture, sink);
   if (a.method == "grid") return simulate_with<staircast::Simulator_2<Traits, staircast::Uniform_grid_tracer_2<Traits>>>(scene, picture, sink);
+  if (a.method == "bvh") return simulate_with<staircast::Simulator_2<Traits, staircast::Bvh_tracer_2<Traits>>>(scene, picture, sink);
   if (a.method == "auto") return simulate_with<staircast::Simulator_2<Traits, staircast::Auto_tracer_2<Traits>>>(scene, picture, sink);
-  if (a.method != "tr1") throw std::invalid_argument("simulate: method must be auto, tr1, grid or tr2");
+  if (a.method != "tr1") throw std::invalid_argument("simulate: method must be auto, tr1, grid, bvh or tr2");
   return simulate_with<staircast::Simulator_2<Traits>>(scene, picture, sink);
 }
 

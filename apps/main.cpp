@@ -92,7 +92,8 @@ void find_optical_scenes(const std::string& real_dir, std::vector<std::string>& 
 std::map<std::string, std::string> method_aliases(bool with_sorted_lists = true)
 {
   std::map<std::string, std::string> m = {{"auto", "auto"},         {"tr1", "tr1"}, {"staircase", "tr1"}, {"tr2", "tr2"},
-                                          {"brute-force", "tr2"},    {"grid", "grid"}, {"uniform-grid", "grid"}};
+                                          {"brute-force", "tr2"},    {"grid", "grid"}, {"uniform-grid", "grid"},
+                                          {"bvh", "bvh"},            {"box-tree", "bvh"}};
   if (with_sorted_lists) {
     m["tr3"] = "tr3";
     m["sorted-lists"] = "tr3";
@@ -155,7 +156,7 @@ int main(int argc, char** argv)
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
   trace->add_option("--method", targs.method, "auto (the exact method chosen for the scene: docs/manual.md) | tr1 or staircase (the staircase partition) | grid or "
-                    "uniform-grid (the exact uniform grid) | tr2 or brute-force | tr3 or sorted-lists")
+                    "uniform-grid (the exact uniform grid) | bvh or box-tree (the exact bounding-box hierarchy) | tr2 or brute-force | tr3 or sorted-lists")
       ->transform(CLI::CheckedTransformer(method_aliases()))
       ->capture_default_str();
   trace->add_option("--threads", targs.threads, "threads (0: all cores, at most 1024); answers do not depend on it")
@@ -239,7 +240,7 @@ int main(int argc, char** argv)
   simulate->add_option("--kernel", sargs.kernel, "double|epick|epeck|exact")
       ->check(CLI::IsMember({"double", "epick", "epeck", "exact"}))
       ->capture_default_str();
-  simulate->add_option("--method", sargs.method, "auto | tr1 or staircase | grid or uniform-grid | tr2 or brute-force (for checking)")
+  simulate->add_option("--method", sargs.method, "auto | tr1 or staircase | grid or uniform-grid | bvh or box-tree | tr2 or brute-force (for checking)")
       ->transform(CLI::CheckedTransformer(method_aliases(false)))
       ->capture_default_str();
   simulate->add_option("--out", sargs.out, "PATHS.csv (default: stdout, the summary then goes to stderr)");

@@ -5,3 +5,10 @@ foreach(b bench_facade bench_methods bench_partition bench_pieces bench_trace me
   target_link_libraries(${b} PRIVATE staircast::staircast Threads::Threads)
 endforeach()
 # bench/ab/ab_trace.sh builds its own binary from two revisions' headers (a same-process A/B of TR1).
+# bench_methods compares with Embree when it is there (the report's peer, apps/peers/Embree_tracer.cpp).
+target_sources(bench_methods PRIVATE ${PROJECT_SOURCE_DIR}/apps/peers/Embree_tracer.cpp)
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  target_link_libraries(bench_methods PRIVATE embree)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/apps/peers/Embree_tracer.cpp TARGET_DIRECTORY bench_methods PROPERTIES COMPILE_DEFINITIONS STAIRCAST_HAVE_EMBREE)
+endif()

@@ -9,9 +9,11 @@
 //   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME]
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/validate/generators.h>
 
+#include "../apps/peers/Embree_tracer.h"
 #include "../apps/peers/Grid_dda_tracer.h"
 
 #include <algorithm>
@@ -60,14 +62,14 @@ double ns_per_ray(std::size_t count, F f)
   return seconds_since(a) * 1e9 / static_cast<double>(count);
 }
 
-template <class K>
-Method grid_method(const Scene_2<double>& s0, const char* name)
+template <template <class> class Tracer, class K>
+Method exact_method(const Scene_2<double>& s0, const char* name)
 {
   using Traits = Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
   auto scene = convert_scene<FT>(s0);
   const auto a = Clock::now();
-  auto grid = std::make_shared<Uniform_grid_tracer_2<Traits>>(std::move(scene));
+  auto grid = std::make_shared<Tracer<Traits>>(std::move(scene));
   Method m{name, seconds_since(a), grid->bytes(), {}};
   m.pass = [grid](const std::vector<Query_ray_2<double>>& rays) {
     return ns_per_ray(rays.size(), [&] {
@@ -87,6 +89,19 @@ Method tr1_method(const Scene_2<double>& s0)
   m.pass = [tr1](const std::vector<Query_ray_2<double>>& rays) {
     return ns_per_ray(rays.size(), [&] {
       for (const auto& h : tr1->trace_batch(rays, Origin_mode::closed, 1)) sink += h.is_hit();
+    });
+  };
+  return m;
+}
+
+Method embree_method(const Scene_2<double>& s0)
+{
+  const auto a = Clock::now();
+  auto embree = std::make_shared<staircast_peers::Embree_tracer>(s0);
+  Method m{"embree3", seconds_since(a), embree->bytes(), {}};
+  m.pass = [embree](const std::vector<Query_ray_2<double>>& rays) {
+    return ns_per_ray(rays.size(), [&] {
+      for (const auto& r : rays) sink += embree->first_hit(r).is_hit();
     });
   };
   return m;
@@ -112,12 +127,18 @@ void run(const Workload& w, int rounds)
   if (!only_workload.empty() && w.name.rfind(only_workload, 0) != 0) return;
   std::vector<Method> methods;
   methods.push_back(dda_method(w.scene));
-  methods.push_back(grid_method<Kernel_epick>(w.scene, "grid-epick"));
-  methods.push_back(grid_method<Kernel_double>(w.scene, "grid-double"));
+  methods.push_back(exact_method<Uniform_grid_tracer_2, Kernel_epick>(w.scene, "grid-epick"));
+  methods.push_back(exact_method<Uniform_grid_tracer_2, Kernel_double>(w.scene, "grid-double"));
+  methods.push_back(exact_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-epick"));
+  methods.push_back(exact_method<Bvh_tracer_2, Kernel_double>(w.scene, "bvh-double"));
+  if (staircast_peers::Embree_tracer::available()) methods.push_back(embree_method(w.scene));
   if (only_method.empty() || only_method == "tr1-epick") methods.push_back(tr1_method(w.scene));
-  if (!only_method.empty())  // the peer stays as the baseline of the ratios
-    methods.erase(std::remove_if(methods.begin() + 1, methods.end(), [](const Method& m) { return m.name != only_method; }), methods.end());
-  std::vector<std::vector<double>> ns(methods.size()), ratio(methods.size());
+  if (!only_method.empty())  // the peers stay as the baselines of the ratios
+    methods.erase(std::remove_if(methods.begin() + 1, methods.end(), [](const Method& m) { return m.name != only_method && m.name != "embree3"; }),
+                  methods.end());
+  const auto embree = std::find_if(methods.begin(), methods.end(), [](const Method& m) { return m.name == "embree3"; });
+  const std::size_t peer = embree == methods.end() ? 0 : static_cast<std::size_t>(embree - methods.begin());
+  std::vector<std::vector<double>> ns(methods.size()), ratio(methods.size()), to_peer(methods.size());
   for (const auto& m : methods) m.pass(w.rays(1000));  // warm-up
   for (int r = 0; r < rounds; ++r) {
     const auto rays = w.rays(static_cast<std::uint64_t>(r));
@@ -126,12 +147,13 @@ void run(const Workload& w, int rounds)
     for (std::size_t k = 0; k < methods.size(); ++k) {
       ns[k].push_back(round[k]);
       ratio[k].push_back(round[k] / round[0]);
+      to_peer[k].push_back(round[k] / round[peer]);
     }
   }
   for (std::size_t k = 0; k < methods.size(); ++k)
     std::cout << std::left << std::setw(22) << w.name << std::setw(9) << w.scene.size() << std::setw(13) << methods[k].name << std::right
               << std::fixed << std::setprecision(0) << std::setw(9) << median(ns[k]) << " ns" << std::setprecision(2) << std::setw(8)
-              << median(ratio[k]) << "x dda" << std::setprecision(1) << std::setw(10) << methods[k].build_seconds * 1e3 << " ms"
+              << median(ratio[k]) << "x dda" << std::setw(8) << median(to_peer[k]) << (peer ? "x embree" : "x dda") << std::setprecision(1) << std::setw(10) << methods[k].build_seconds * 1e3 << " ms"
               << std::setw(9) << double(methods[k].bytes) / double(w.scene.size()) << " B/rect\n";
 }
 

@@ -8,6 +8,7 @@
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 
 #include <CGAL/Bbox_2.h>
@@ -163,12 +164,14 @@ TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerat
     const Ray_shooting_2<K> shooter(rects.begin(), rects.end());  // Auto_tracer_2
     const Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Traits>> tr1(rects.begin(), rects.end());
     const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh(rects.begin(), rects.end());
     for (const auto& skip : std::vector<std::function<bool(std::size_t)>>{skip_nothing, [](std::size_t i) { return i % 3 == 1; },
                                                                           [](std::size_t i) { return i == 0; }}) {
       // Nothing skipped, every third rectangle (ids are positions), one that is hit often: the first.
       check_against_oracle<K>(shooter, exact_rects, shots, skip);
       check_against_oracle<K>(tr1, exact_rects, shots, skip);
       check_against_oracle<K>(grid, exact_rects, shots, skip);
+      check_against_oracle<K>(bvh, exact_rects, shots, skip);
     }
     if (scene % 4 == 0) {
       const Ray_shooting_2<K, std::size_t, Brute_force_tracer_2<Traits>> tr2(rects.begin(), rects.end());

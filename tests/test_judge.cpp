@@ -1,7 +1,12 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // staircast::judge (validate/Judge_2.h) on a hand-worked scene: every verdict, the tie rules, the t tolerance
-// and the origin-on-a-rectangle count, each expectation worked out on paper.
+// and the origin-on-a-rectangle count, each expectation worked out on paper; and the exact methods on the
+// hard families it ships.
+#include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Bvh_tracer_2.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/validate/Judge_2.h>
 #include <staircast/validate/hard_cases.h>
 
@@ -114,4 +119,44 @@ TEST_CASE("generate hard: every answer equals the slab oracle", "[judge]")
     CHECK(differ == 0);
     CHECK(summarize(judge(scene, f.rays, claims)).wrong == 0);
   }
+}
+
+// The exact methods on every family of `generate hard` (scales from subnormal to overflow, large offsets,
+// rays along sides and through corners): each equals TR2 under exact rationals, rectangle and feature,
+// under epick and epeck.
+template <class K>
+void check_exact_methods_on_hard_families()
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  using Exact = Ray_shooting_traits_2<Kernel_exact>;
+  using Q = CGAL::Exact_rational;
+  for (const auto& f : hard_families(1)) {
+    INFO("family " << f.name);
+    const Scene_2<double> scene0(f.scene.rectangles());
+    const Brute_force_tracer_2<Exact> oracle(convert_scene<Q>(scene0));
+    const Scene_2<FT> scene = convert_scene<FT>(scene0);
+    const Staircase_tracer_2<Traits> tr1(scene);
+    const Uniform_grid_tracer_2<Traits> grid(scene);
+    const Bvh_tracer_2<Traits> bvh(scene);
+    std::size_t differ[3] = {0, 0, 0};
+    for (const auto& r : f.rays) {
+      const auto want = oracle.first_hit(Query_ray_2<Q>(Q(r.ox), Q(r.oy), Q(r.dx), Q(r.dy)));
+      const Query_ray_2<FT> ray(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+      int k = 0;
+      for (const auto& h : {tr1.first_hit(ray), grid.first_hit(ray), bvh.first_hit(ray)}) {
+        if (h.kind() != want.kind() || h.feature() != want.feature() || (h.is_hit() && h.rectangle() != want.rectangle())) ++differ[k];
+        ++k;
+      }
+    }
+    CHECK(differ[0] == 0);  // tr1
+    CHECK(differ[1] == 0);  // grid
+    CHECK(differ[2] == 0);  // bvh
+  }
+}
+
+TEST_CASE("generate hard: TR1, the grid and the bvh equal the exact oracle under epick and epeck", "[judge]")
+{
+  check_exact_methods_on_hard_families<Kernel_epick>();
+  check_exact_methods_on_hard_families<Kernel_epeck>();
 }

@@ -11,6 +11,7 @@
 #include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
+#include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/trace/Auto_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
@@ -106,6 +107,7 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
     const Sorted_list_tracer_2<Traits> tr3(scene);
     const Staircase_tracer_2<Traits> tr1(scene);
     const Uniform_grid_tracer_2<Traits> grid(scene);
+    const Bvh_tracer_2<Traits> bvh(scene);
     std::ifstream in(path);
     const nlohmann::json doc = nlohmann::json::parse(in);
     REQUIRE(doc.contains("rays"));
@@ -120,6 +122,7 @@ TEMPLATE_LIST_TEST_CASE("hand-worked degenerate fixture", "[fixture]", Exact_pre
       check_fixture_ray<Traits>(tr3, ray, mode, item.at("expect"));
       check_fixture_ray<Traits>(tr1, ray, mode, item.at("expect"));
       check_fixture_ray<Traits>(grid, ray, mode, item.at("expect"));
+      check_fixture_ray<Traits>(bvh, ray, mode, item.at("expect"));
     }
   }
 }
@@ -131,7 +134,7 @@ struct Three_tracers {
   using FT = typename Traits::FT;
   explicit Three_tracers(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0)
       : scene(convert_scene<FT>(scene0)), rays(convert_rays<FT>(rays0)), tr2(scene), tr3(scene), tr1(scene), grid(scene),
-        hybrid(scene, Traits(), 4.0, 2)
+        hybrid(scene, Traits(), 4.0, 2), bvh(scene)
   {
   }
   const Scene_2<FT> scene;
@@ -141,6 +144,7 @@ struct Three_tracers {
   const Staircase_tracer_2<Traits> tr1;
   const Uniform_grid_tracer_2<Traits> grid;
   const Uniform_grid_tracer_2<Traits> hybrid;  // local partitions in every cell listing two or more
+  const Bvh_tracer_2<Traits> bvh;
 };
 
 // The slab oracle is computed once per ray and compared with TR1, TR2, TR3 and the grid under every exact-predicates kernel:
@@ -158,8 +162,8 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
       const auto& want = oracle[i][m];
       int method = 0;
       for (const auto& h : {tracers.tr2.first_hit(rays[i], mode), tracers.tr3.first_hit(rays[i], mode), tracers.tr1.first_hit(rays[i], mode),
-                            tracers.grid.first_hit(rays[i], mode), tracers.hybrid.first_hit(rays[i], mode)}) {
-        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : method == 2 ? "tr1" : method == 3 ? "grid" : "hybrid";
+                            tracers.grid.first_hit(rays[i], mode), tracers.hybrid.first_hit(rays[i], mode), tracers.bvh.first_hit(rays[i], mode)}) {
+        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : method == 2 ? "tr1" : method == 3 ? "grid" : method == 4 ? "hybrid" : "bvh";
         ++method;
         const bool same = h.kind() == want.kind && h.feature() == want.feature &&
                           (!h.is_hit() || h.rectangle() == want.rect);
@@ -219,6 +223,7 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
         CHECK(tracers.tr1.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.grid.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.hybrid.any_hit(rays[i], FT(b), mode) == expected);
+        CHECK(tracers.bvh.any_hit(rays[i], FT(b), mode) == expected);
       }
     }
   }
@@ -246,7 +251,7 @@ void check_all_exact_kernels(const Scene_2<double>& scene, const std::vector<Que
 
 }  // namespace
 
-TEST_CASE("TR1, TR2, TR3 and the grid equal the exact slab oracle on degenerate grid scenes", "[oracle]")
+TEST_CASE("TR1, TR2, TR3, the grid and the bvh equal the exact slab oracle on degenerate grid scenes", "[oracle]")
 {
   for (std::uint64_t seed = 0; seed < 300 * staircast_test::test_scale(); ++seed) {
     const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 9);
@@ -255,7 +260,7 @@ TEST_CASE("TR1, TR2, TR3 and the grid equal the exact slab oracle on degenerate 
   }
 }
 
-TEST_CASE("TR1, TR2, TR3 and the grid equal the exact slab oracle on paper scenes", "[oracle]")
+TEST_CASE("TR1, TR2, TR3, the grid and the bvh equal the exact slab oracle on paper scenes", "[oracle]")
 {
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Scene_2<double> scene = generate_paper_scene(1 + seed * 3, seed);
@@ -277,7 +282,7 @@ TEST_CASE("any_hit agrees with the exact first-hit parameter", "[oracle][any_hit
 }
 
 // TR3 == TR2 ray by ray, on thousands of scenes, in both modes; cheaper than the oracle, so many more.
-TEMPLATE_LIST_TEST_CASE("TR1, TR3 and the grid equal TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
+TEMPLATE_LIST_TEST_CASE("TR1, TR3, the grid and the bvh equal TR2 on thousands of generated scenes", "[cross]", Exact_predicates_kernels)
 {
   using Traits = Ray_shooting_traits_2<TestType>;
   using FT = typename Traits::FT;
@@ -297,6 +302,7 @@ TEMPLATE_LIST_TEST_CASE("TR1, TR3 and the grid equal TR2 on thousands of generat
     const Uniform_grid_tracer_2<Traits> grid(scene), fine_grid(scene, Traits(), 16.0);
     // The section 5 hybrid: every cell listing two rectangles or more traced by its own staircase partition.
     const Uniform_grid_tracer_2<Traits> hybrid(scene, Traits(), 1.0, 2), fine_hybrid(scene, Traits(), 16.0, 2);
+    const Bvh_tracer_2<Traits> bvh(scene);
     for (const auto& ray : convert_rays<FT>(r0))
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
         const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode), c = tr1.first_hit(ray, mode);
@@ -310,6 +316,12 @@ TEMPLATE_LIST_TEST_CASE("TR1, TR3 and the grid equal TR2 on thousands of generat
                                     << (e.is_hit() ? (long long)e.rectangle() : -1LL));
           else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == e.t());
         }
+        const auto f = bvh.first_hit(ray, mode);
+        if (!a.same_answer(f))
+          FAIL_CHECK("the bvh differs from TR2: ray (" << ray.ox << "," << ray.oy << ") d (" << ray.dx << "," << ray.dy << ") mode " << int(mode) << ": "
+                                                       << to_string(a.feature()) << " rect " << (a.is_hit() ? (long long)a.rectangle() : -1LL) << " vs "
+                                                       << to_string(f.feature()) << " rect " << (f.is_hit() ? (long long)f.rectangle() : -1LL));
+        else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == f.t());
         if (!a.same_answer(d)) FAIL_CHECK("TR1 (Mf pieces) differs from TR2: " << to_string(a.feature()) << " vs " << to_string(d.feature()));
         else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == d.t());
         ++compared;
@@ -344,8 +356,10 @@ TEST_CASE("the double kernel gives well-formed answers on degenerate scenes", "[
     const Scene_2<double> scene = generate_grid_scene(1 + seed % 30, size, seed);
     const Brute_force_tracer_2<Traits> tr2(scene);
     const Sorted_list_tracer_2<Traits> tr3(scene);
+    const Uniform_grid_tracer_2<Traits> grid(scene);
+    const Bvh_tracer_2<Traits> bvh(scene);
     for (const auto& ray : generate_grid_rays(size, 20, seed))
-      for (const auto& h : {tr2.first_hit(ray), tr3.first_hit(ray)}) {
+      for (const auto& h : {tr2.first_hit(ray), tr3.first_hit(ray), grid.first_hit(ray), bvh.first_hit(ray)}) {
         if (h.is_miss()) continue;
         REQUIRE(std::isfinite(h.t()));
         REQUIRE(h.t() >= 0);
@@ -379,12 +393,21 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
     const Method_choice c = choose_method<Traits>(scene);
     const std::size_t grid_bytes = Uniform_grid_tracer_2<Traits>(scene).bytes();
     CHECK(c.grid_bytes >= grid_bytes);  // the estimate covers the structure (and the build's cursors)
-    if (name == "nested") {
+    if (name == "paper") {
+      // Tiny rectangles far apart: K = 4 sqrt(A n) / P_sum with P_sum about 2 (2.5 + 2.5) / 2 = 5 and A about 1,
+      // about 25 cells before the first hit, over the rule's 3 at n = 1000.
+      CHECK(c.cells_per_free_path > 15);
+      CHECK(c.cells_per_free_path < 35);
+      CHECK(c.method == Method_choice::bvh);
+      CHECK(c.bvh_bytes >= Bvh_tracer_2<Traits>(scene).bytes());
+    } else if (name == "nested") {
+      CHECK(c.cells_per_free_path < c.bvh_from);
       CHECK(c.method == Method_choice::tr1);
       CHECK(c.tr1_crossings == 0);
       CHECK(c.grid_bytes > 5000000);
       CHECK(c.tr1_bytes < c.grid_bytes);
     } else {
+      CHECK(c.cells_per_free_path < c.bvh_from);
       CHECK(c.method == Method_choice::grid);
       CHECK(c.tr1_bytes == 0);  // decided without counting crossings
     }
@@ -401,6 +424,55 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
         CHECK(want.same_answer(chosen.first_hit(rays[i], mode)));
         CHECK(want.same_answer(small.first_hit(rays[i], mode)));
         if (mode == Origin_mode::exclude_origin) CHECK(want.same_answer(batch[i]));
+      }
+  }
+}
+
+// K by hand: the box 10 x 10 (A = 100, perimeter 40), four unit squares (perimeter 16). Free path
+// pi 100 / 16 = 19.6, the mean chord pi 100 / 40 = 7.85 is shorter; cells of side sqrt(100 / 4) = 5; K = 7.85
+// * 4 / (pi 5) = 2 exactly in real numbers.
+TEST_CASE("the rule's cells per free path, worked by hand", "[auto]")
+{
+  const Scene_2<double> scene({{0, 0, 1, 1}, {9, 9, 10, 10}, {0, 9, 1, 10}, {9, 0, 10, 1}});
+  CHECK(std::abs(cells_per_free_path(scene) - 2.0) < 1e-12);
+  // Sixteen such squares in a 40 x 40 box: free path pi 1600 / 64 = 78.5, chord pi 1600 / 160 = 31.4,
+  // cells of side 10: K = 31.4 * 4 / (pi 10) = 4.
+  std::vector<Rectangle_2<double>> spread;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) spread.push_back({13.0 * i, 13.0 * j, 13.0 * i + 1, 13.0 * j + 1});
+  spread.push_back({0, 0, 40, 40});  // and one filling the box: P_sum = 64 + 160, free path pi 1600 / 224 = 22.4
+  const Scene_2<double> filled(spread);
+  // n = 17: cells of side sqrt(1600 / 17); K = (pi 1600 / 224) * 4 / (pi sqrt(1600 / 17)) = 6400 / (224 sqrt(1600 / 17)).
+  CHECK(std::abs(cells_per_free_path(filled) - 6400 / (224 * std::sqrt(1600.0 / 17))) < 1e-9);
+}
+
+// for_each_containing: the set of rectangles holding a point (closed), against a scan of all of them, at
+// corners, on sides and inside, for every tracer that answers it.
+TEMPLATE_LIST_TEST_CASE("for_each_containing finds exactly the rectangles holding the point", "[oracle]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 7);
+    const Scene_2<FT> scene = convert_scene<FT>(generate_grid_scene(1 + seed % 25, size, seed));
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    const Uniform_grid_tracer_2<Traits> grid(scene);
+    const Bvh_tracer_2<Traits> bvh(scene);
+    for (std::int64_t i = -1; i <= 2 * size + 1; ++i)
+      for (std::int64_t j = -1; j <= 2 * size + 1; ++j) {
+        const FT x = FT(i) / FT(2), y = FT(j) / FT(2);  // lattice points and the midpoints between them
+        std::vector<std::size_t> want;
+        for (std::size_t k = 0; k < scene.size(); ++k)
+          if (scene.rectangles()[k].contains(x, y)) want.push_back(k);
+        const auto found_by = [&](const auto& tracer) {
+          std::vector<std::size_t> got;
+          tracer.for_each_containing(x, y, [&](std::size_t k) { got.push_back(k); });
+          std::sort(got.begin(), got.end());
+          return got;
+        };
+        CHECK(found_by(tr2) == want);
+        CHECK(found_by(grid) == want);
+        CHECK(found_by(bvh) == want);
       }
   }
 }

@@ -1,17 +1,21 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Auto_tracer_2: the exact method chosen for the scene before anything is built, by the rule of
-// docs/manual.md ("Choosing a method"): the smaller of the exact grid (docs/grid.md) and TR1's four quadrant
-// structures, by their sizes known in advance, among those whose build fits the memory budget; TR3 (O(n))
-// when neither does. Models RayTracer_2; name "auto", method() the one chosen.
+// docs/manual.md ("Choosing a method"): the bounding-box hierarchy (docs/bvh.md) when a ray is expected to
+// cross many grid cells before its first hit; else the smaller of the exact grid (docs/grid.md) and TR1's
+// four quadrant structures, by their sizes known in advance, among those whose build fits the memory budget;
+// the hierarchy (O(n)) when neither fits, TR3 when not even it does. Models RayTracer_2; name "auto",
+// method() the one chosen.
 #ifndef STAIRCAST_TRACE_AUTO_TRACER_2_H
 #define STAIRCAST_TRACE_AUTO_TRACER_2_H
 
 #include <staircast/kernel/internal/Parallel_chunks.h>
+#include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <thread>
@@ -36,14 +40,38 @@ inline std::size_t default_memory_budget()
 
 // What the rule decided, and the numbers it decided from (bytes each build needs at its peak).
 struct Method_choice {
-  enum Method { grid, tr1, tr3 } method = grid;
+  enum Method { grid, tr1, tr3, bvh } method = grid;
+  double cells_per_free_path = 0;  // K: grid cells a ray is expected to cross before its first hit
+  double bvh_from = 0;             // the K from which the hierarchy is chosen: 2 log2(n) - 17, at least 3
   std::size_t grid_bytes = 0;
+  std::size_t bvh_bytes = 0;
   std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)
   std::size_t tr1_crossings = 0;   // the largest crossing bound of the four quadrants, when estimated
   std::size_t budget = 0;
 
-  const char* name() const { return method == grid ? "grid" : method == tr1 ? "tr1" : "tr3"; }
+  const char* name() const { return method == grid ? "grid" : method == tr1 ? "tr1" : method == bvh ? "bvh" : "tr3"; }
 };
+
+// K of the rule: a random line meets rectangles at a rate of (sum of their perimeters) / (pi A) per unit length
+// (Cauchy-Crofton; overlaps ignored, which can only shorten the true free path), so the mean free path is
+// pi A / P_sum, never more than the box's mean chord pi A / P_box; a line crosses 4 / (pi s) cells of side s
+// per unit length, s = sqrt(A / n) for the grid's n cells. O(n), in doubles (an estimate, not a decision).
+template <class FT>
+double cells_per_free_path(const Scene_2<FT>& scene)
+{
+  const auto& b = scene.box();
+  const double w = CGAL::to_double(b.xmax) - CGAL::to_double(b.xmin), h = CGAL::to_double(b.ymax) - CGAL::to_double(b.ymin);
+  const double area = w * h;
+  if (!(area > 0) || !std::isfinite(area)) return 0;  // a flat box: every ray crosses at most one row of cells
+  double perimeters = 0;
+  for (const auto& r : scene.rectangles())
+    perimeters += 2 * ((CGAL::to_double(r.xmax) - CGAL::to_double(r.xmin)) + (CGAL::to_double(r.ymax) - CGAL::to_double(r.ymin)));
+  const double pi = 3.14159265358979323846;
+  const double chord = pi * area / (2 * (w + h));
+  const double free_path = perimeters > 0 ? std::min(pi * area / perimeters, chord) : chord;
+  const double cell = std::sqrt(area / static_cast<double>(scene.size()));
+  return free_path * 4 / (pi * cell);
+}
 
 // The rule (docs/manual.md, "Choosing a method"). O(n) when the grid is the smaller, else O(n log n) for the
 // crossing bounds.
@@ -52,15 +80,23 @@ Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size
 {
   using Grid = Uniform_grid_tracer_2<Traits>;
   using Tr1 = Staircase_tracer_2<Traits>;
+  using Bvh = Bvh_tracer_2<Traits>;
   Method_choice c;
   c.budget = budget;
+  c.cells_per_free_path = cells_per_free_path(scene);
+  c.bvh_from = std::max(3.0, 2 * std::log2(static_cast<double>(scene.size())) - 17);
+  c.bvh_bytes = Bvh::estimated_build_bytes(scene);
   c.grid_bytes = Grid::estimated_build_bytes(scene);
+  const bool bvh_fits = c.bvh_bytes <= budget && Bvh::accepts(scene);
+  c.method = Method_choice::bvh;
+  if (bvh_fits && c.cells_per_free_path >= c.bvh_from) return c;  // long free paths: the hierarchy
+  c.method = Method_choice::grid;
   const bool grid_fits = c.grid_bytes <= budget;
   if (grid_fits && c.grid_bytes <= Tr1::least_build_bytes(scene.size())) return c;  // TR1 cannot be smaller
   c.tr1_bytes = Tr1::estimated_build_bytes(scene, &c.tr1_crossings);
   const bool tr1_fits = c.tr1_bytes <= budget;
   if (tr1_fits && (!grid_fits || c.tr1_bytes < c.grid_bytes)) c.method = Method_choice::tr1;
-  else if (!grid_fits) c.method = Method_choice::tr3;
+  else if (!grid_fits) c.method = bvh_fits ? Method_choice::bvh : Method_choice::tr3;
   return c;
 }
 
@@ -75,6 +111,7 @@ class Auto_tracer_2 {
   using Grid = Uniform_grid_tracer_2<Traits>;
   using Tr1 = Staircase_tracer_2<Traits>;
   using Tr3 = Sorted_list_tracer_2<Traits>;
+  using Bvh = Bvh_tracer_2<Traits>;
 
   explicit Auto_tracer_2(Scene scene, const Traits& traits = Traits(), std::size_t memory_budget = default_memory_budget())
       : choice_(choose_method<Traits>(scene, memory_budget)), tracer_(make(std::move(scene), traits, choice_))
@@ -116,6 +153,7 @@ class Auto_tracer_2 {
   {
     if (const Tr1* tr1 = std::get_if<Tr1>(&tracer_)) return tr1->trace_batch(rays, mode, threads);
     if (const Grid* grid = std::get_if<Grid>(&tracer_)) return grid->trace_batch(rays, mode, threads);
+    if (const Bvh* bvh = std::get_if<Bvh>(&tracer_)) return bvh->trace_batch(rays, mode, threads);
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<Hit> out(rays.size(), Hit::make_miss());
     internal::for_chunks(rays.size(), threads, 256, [&](std::size_t begin, std::size_t end) {
@@ -129,11 +167,12 @@ class Auto_tracer_2 {
   decltype(auto) visit(F f) const { return std::visit(f, tracer_); }
 
  private:
-  using Variant = std::variant<Grid, Tr1, Tr3>;
+  using Variant = std::variant<Grid, Tr1, Tr3, Bvh>;
   static Variant make(Scene&& scene, const Traits& traits, const Method_choice& c)
   {
     if (c.method == Method_choice::grid) return Variant(std::in_place_type<Grid>, std::move(scene), traits);
     if (c.method == Method_choice::tr1) return Variant(std::in_place_type<Tr1>, std::move(scene), traits);
+    if (c.method == Method_choice::bvh) return Variant(std::in_place_type<Bvh>, std::move(scene), traits);
     return Variant(std::in_place_type<Tr3>, std::move(scene), traits);
   }
 

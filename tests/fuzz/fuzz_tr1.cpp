@@ -6,9 +6,10 @@
 //   - the answer (kind, rectangle, feature) of TR1 under epick (default options; every memory scheme forced
 //     on; the paper's Mf-piece narrowing), epeck and exact, of TR2 and TR3 under epick, of TR1's
 //     trace_batch with interleaved walks, and of the exact grid under epick (about 1 and 16 cells per
-//     rectangle; with local partitions in every cell of two rectangles or more), epeck and exact;
+//     rectangle; with local partitions in every cell of two rectangles or more), epeck and exact, and of the
+//     bounding-box hierarchy under epick and epeck;
 //   - t and the hit point: equal to the oracle's under epeck and exact, within a few ulps under epick;
-//   - any_hit (TR1, the grid) at the oracle's t and below it;
+//   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it;
 //   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box.
 // The input format: byte 0 gives the number of rectangles, then four numbers per rectangle and six for the
 // ray (table indices). Bytes after that extend the case without changing it: a second scene with more
@@ -22,6 +23,7 @@
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 
 #include <algorithm>
@@ -156,6 +158,9 @@ struct Checker {
     const Uniform_grid_tracer_2<Epeck> grid_epeck(convert_scene<Kernel_epeck::FT>(scene));
     const Uniform_grid_tracer_2<Exact> grid_exact(convert_scene<Q>(scene), Exact(), 16.0);
     const Uniform_grid_tracer_2<Ray_shooting_traits_2<Kernel_double>> grid_plain(scene, Ray_shooting_traits_2<Kernel_double>(), 16.0);
+    const Bvh_tracer_2<Epick> bvh(scene);
+    const Bvh_tracer_2<Epeck> bvh_epeck(convert_scene<Kernel_epeck::FT>(scene));
+    const Bvh_tracer_2<Ray_shooting_traits_2<Kernel_double>> bvh_plain(scene);
     for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
       const int m = static_cast<int>(mode);
       const std::vector<Ray_hit_2<double>> batch = epick_ahead.trace_batch(rays, mode, 1);
@@ -176,6 +181,8 @@ struct Checker {
         if (!same_answer(grid.first_hit(ray, mode), want)) fail("grid epick differs", m, i);
         if (!same_answer(fine_grid.first_hit(ray, mode), want)) fail("fine grid epick differs", m, i);
         if (!same_answer(hybrid.first_hit(ray, mode), want)) fail("hybrid grid epick differs", m, i);
+        if (!same_answer(bvh.first_hit(ray, mode), want)) fail("bvh epick differs", m, i);
+        if (!same_answer(bvh_epeck.first_hit(convert<Kernel_epeck::FT>(ray), mode), want)) fail("bvh epeck differs", m, i);
         const auto g = grid_epeck.first_hit(convert<Kernel_epeck::FT>(ray), mode);
         if (!same_answer(g, want)) fail("grid epeck differs", m, i);
         const auto ge = grid_exact.first_hit(convert<Q>(ray), mode);
@@ -199,19 +206,22 @@ struct Checker {
             const double t_up = std::nextafter(nearest_double(want.t()), std::numeric_limits<double>::infinity());
             if (std::isfinite(t_up) && !epick.any_hit(ray, t_up, mode)) fail("any_hit misses the first hit", m, i);
             if (std::isfinite(t_up) && !fine_grid.any_hit(ray, t_up, mode)) fail("grid any_hit misses the first hit", m, i);
+            if (std::isfinite(t_up) && !bvh.any_hit(ray, t_up, mode)) fail("bvh any_hit misses the first hit", m, i);
             const double t_down = std::nextafter(nearest_double(want.t()), 0.0);
             if (want.t() > Q(0) && Q(t_down) < want.t() && t_down >= 0 && epick.any_hit(ray, t_down, mode))
               fail("any_hit finds a hit before the first", m, i);
             if (want.t() > Q(0) && Q(t_down) < want.t() && t_down >= 0 && fine_grid.any_hit(ray, t_down, mode))
               fail("grid any_hit finds a hit before the first", m, i);
+            if (want.t() > Q(0) && Q(t_down) < want.t() && t_down >= 0 && bvh.any_hit(ray, t_down, mode))
+              fail("bvh any_hit finds a hit before the first", m, i);
           }
         }
         // The double kernel may answer wrongly (a rounded side test can even pick a line almost parallel to
         // the ray, and t then overflows); but nothing may be NaN and its point must lie in the box.
-        for (const auto& d : {plain.first_hit(ray, mode), grid_plain.first_hit(ray, mode)})
+        for (const auto& d : {plain.first_hit(ray, mode), grid_plain.first_hit(ray, mode), bvh_plain.first_hit(ray, mode)})
           if (!d.is_miss() && (std::isnan(d.t()) || d.t() < 0 || !std::isfinite(d.x()) || !std::isfinite(d.y()) ||
                                !scene.box().contains(d.x(), d.y())))
-            fail("double kernel (TR1 or the grid): NaN, negative t or a point outside the box", m, i);
+            fail("double kernel (TR1, the grid or the bvh): NaN, negative t or a point outside the box", m, i);
       }
     }
   }

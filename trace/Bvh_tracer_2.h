@@ -1,0 +1,285 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The exact bounding-box hierarchy (docs/bvh.md): a binary tree of boxes traversed nearest child first, the
+// boxes culled by a conservative floating-point filter and every rectangle decided by TR2's exact
+// predicates. Models RayTracer_2; name "bvh".
+#ifndef STAIRCAST_TRACE_BVH_TRACER_2_H
+#define STAIRCAST_TRACE_BVH_TRACER_2_H
+
+#include <staircast/kernel/internal/Large_array.h>
+#include <staircast/kernel/internal/Parallel_chunks.h>
+#include <staircast/trace/Ray_tracer_concept.h>
+#include <staircast/trace/internal/Bvh_build_2.h>
+#include <staircast/trace/internal/Canonical_query_2.h>
+#include <staircast/trace/internal/Ray_box_filter_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace staircast {
+
+template <class Traits_>
+class Bvh_tracer_2 {
+ public:
+  using Traits = Traits_;
+  using FT = typename Traits::FT;
+  using Ray = Query_ray_2<FT>;
+  using Hit = Ray_hit_2<FT>;
+  using Scene = Scene_2<FT>;
+  static_assert(internal::is_ray_shooting_traits<Traits>::value, STAIRCAST_TRAITS_CONCEPT_MESSAGE);
+
+  // O(n log n) (docs/bvh.md, "The tree"); two threads from 2^16 rectangles.
+  explicit Bvh_tracer_2(Scene scene, const Traits& traits = Traits()) : scene_(std::move(scene)), traits_(traits)
+  {
+    const auto& in = scene_.rectangles();
+    const std::size_t n = in.size();
+    if (n >= max_rectangles) throw std::length_error("the hierarchy takes fewer than 2^28 rectangles");
+    const internal::Double_box_2 box = internal::enclosing_box(scene_.box());
+    magnitude_ = std::max(std::max(std::fabs(box.xmin), std::fabs(box.xmax)), std::max(std::fabs(box.ymin), std::fabs(box.ymax)));
+    const internal::Bvh_build_2 build(n, [&](std::size_t i) { return internal::enclosing_box(in[i]); }, box, id_);
+    rects_.reserve(n);
+    for (std::uint32_t i : id_) rects_.push_back(in[i]);
+    if constexpr (!own_boxes) {
+      boxes_.reserve(n);
+      for (const auto& rect : rects_) boxes_.push_back(internal::enclosing_box(rect));
+    }
+    root_ = build.tree([this](std::size_t k) { return box_of(k); }, nodes_);
+    nodes_.shrink_to_fit();
+  }
+
+  static constexpr const char* name() { return "bvh"; }
+  // Whether its leaf order can name the scene's rectangles (fewer than 2^28).
+  static bool accepts(const Scene& scene) { return scene.size() < max_rectangles; }
+  const Scene& scene() const { return scene_; }
+  std::size_t nodes() const { return nodes_.size(); }
+
+  // An upper bound of the structure's bytes beyond the scene, known before building: every node has at
+  // least two children, so there are fewer than n.
+  static std::size_t estimated_bytes(const Scene& scene)
+  {
+    const std::size_t n = scene.size();
+    return (n - 1) * sizeof(internal::Bvh_wide_node_2) + n * (sizeof(Rectangle_2<FT>) + sizeof(std::uint32_t) + (own_boxes ? 0 : sizeof(internal::Double_box_2)));
+  }
+  // ... and at the build's peak: the sort's records and their scratch copy (16 bytes each), then the codes.
+  static std::size_t estimated_build_bytes(const Scene& scene) { return estimated_bytes(scene) + scene.size() * 32; }
+  std::size_t bytes() const
+  {
+    return nodes_.capacity() * sizeof(internal::Bvh_wide_node_2) + rects_.capacity() * sizeof(Rectangle_2<FT>) + id_.capacity() * sizeof(std::uint32_t) +
+           boxes_.capacity() * sizeof(internal::Double_box_2);
+  }
+
+  Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
+
+  // The first hit among the rectangles i with skip(i) false. Precondition: !ray.has_zero_direction().
+  template <class Skip>
+  Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
+  {
+    const Query q(traits_, ray, &scene_.box());
+    const Filter f(ray, magnitude_);
+    internal::Entry<FT> best;
+    std::size_t inside = Hit::no_rectangle;
+    double h = std::numeric_limits<double>::infinity();
+    traverse(f, h, [&](std::size_t k) {
+      const std::size_t i = id_[k];
+      if (skip(i)) return false;
+      const Rectangle_2<FT>& r = rects_[k];
+      if (q.origin_in(r)) {
+        if (mode == Origin_mode::closed && i < inside) {
+          inside = i;
+          h = 0;
+        }
+        return false;
+      }
+      if (inside != Hit::no_rectangle) return false;
+      const internal::Entry<FT> e = q.entry(r, i);
+      if (q.before(e, best)) {
+        best = e;
+        h = std::min(h, f.upper_at_line(e.vertical, *e.coordinate));
+      }
+      return false;
+    });
+    if (inside != Hit::no_rectangle) return q.make_inside(inside);
+    if (best.valid()) return q.make_hit(best);
+    const internal::Entry<FT> exit = q.box_exit(scene_.box());
+    return exit.valid() ? q.make_hit(exit) : Hit::make_miss();
+  }
+
+  // The rays' first hits on `threads` threads (0: all cores).
+  std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<Hit> out(rays.size(), Hit::make_miss());
+    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode);
+    });
+    return out;
+  }
+
+  // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.
+  bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const
+  {
+    const Query q(traits_, ray, &scene_.box());
+    const Filter f(ray, magnitude_);
+    const auto compare_t = traits_.compare_ray_parameter_2_object();
+    double h = f.upper_of_parameter(t_max);
+    bool found = false;
+    traverse(f, h, [&](std::size_t k) {
+      const Rectangle_2<FT>& r = rects_[k];
+      if (q.origin_in(r)) return found = mode == Origin_mode::closed;
+      const internal::Entry<FT> e = q.entry(r, id_[k]);
+      return found = e.valid() && internal::entry_not_after(q, compare_t, e, t_max);
+    });
+    return found;
+  }
+
+  // Calls f(i) for every rectangle i that contains the point (closed), in leaf order.
+  template <class F>
+  void for_each_containing(const FT& x, const FT& y, F f) const
+  {
+    const auto xi = internal::enclosing_interval(x), yi = internal::enclosing_interval(y);
+    const auto may_contain = [&](double xmin, double ymin, double xmax, double ymax) {
+      return xmin <= xi.second && xi.first <= xmax && ymin <= yi.second && yi.first <= ymax;
+    };
+    const auto leaf = [&](std::uint32_t word) {
+      for (std::size_t k = word >> 4; k < (word >> 4) + (word & 15); ++k)
+        if (rects_[k].contains(x, y)) f(static_cast<std::size_t>(id_[k]));
+    };
+    if (!scene_.box().contains(x, y)) return;
+    std::uint32_t stack[stack_size];
+    std::size_t top = 0;
+    stack[top++] = root_;
+    while (top > 0) {
+      const std::uint32_t word = stack[--top];
+      if ((word & 15) != 0) {
+        leaf(word);
+        continue;
+      }
+      const internal::Bvh_wide_node_2& node = nodes_[word >> 4];
+      for (int c = 0; c < 4; ++c)
+        if (node.child[c] != 0 && may_contain(node.bounds[c], node.bounds[4 + c], node.bounds[8 + c], node.bounds[12 + c])) stack[top++] = node.child[c];
+    }
+  }
+
+ private:
+  using Query = internal::Canonical_query_2<Traits>;
+  using Filter = internal::Ray_box_filter_2;
+  static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of position
+  // Each level of the wide tree pushes at most three children; its depth is at most the binary tree's.
+  static constexpr std::size_t stack_size = 3 * internal::Bvh_build_2::max_depth + 1;
+  // For double input the rectangles are their own boxes; other number types keep outward double boxes.
+  static constexpr bool own_boxes = std::is_same<FT, double>::value;
+
+  internal::Double_box_2 box_of(std::size_t k) const
+  {
+    if constexpr (own_boxes) {
+      const auto& r = rects_[k];
+      return {r.xmin, r.ymin, r.xmax, r.ymax};
+    } else {
+      return boxes_[k];
+    }
+  }
+
+  static int first_bit(unsigned mask) { return __builtin_ctz(mask); }
+
+  // Asks the memory of the child `word` names (a node, or a leaf's rectangles) into the cache.
+  void prefetch(std::uint32_t word) const
+  {
+    if ((word & 15) == 0) internal::prefetch(&nodes_[word >> 4]);
+    else internal::prefetch(box_pointer(word >> 4));
+  }
+
+  // Rectangle k's box as the filter reads it (xmin, ymin, xmax, ymax).
+  const double* box_pointer(std::size_t k) const
+  {
+    if constexpr (own_boxes) {
+      static_assert(sizeof(Rectangle_2<double>) == sizeof(internal::Double_box_2) && std::is_standard_layout<Rectangle_2<double>>::value);
+      return reinterpret_cast<const double*>(&rects_[k]);  // read through memcpy: the object's representation
+    }
+    else return &boxes_[k].xmin;
+  }
+
+  // Visits, nearest box first, every rectangle k (leaf order) whose box the filter passes against the bound
+  // h; visit(k) may lower h, and true ends the traversal. A box is dropped only when nothing in it can be
+  // met at a parameter <= h (docs/bvh.md, "Why it is safe").
+  template <class Visit>
+  void traverse(const Filter& f, double& h, Visit visit) const
+  {
+    struct Pending {
+      std::uint32_t word;
+      double key;
+    };
+    Pending stack[stack_size];
+    std::size_t top = 0;
+    std::uint32_t current = root_;
+    for (;;) {
+      if ((current & 15) == 0) {
+        const internal::Bvh_wide_node_2& node = nodes_[current >> 4];
+#ifdef STAIRCAST_BVH_COUNT
+        ++bvh_nodes_visited;
+#endif
+        float key[4];
+        unsigned mask = f.meets4(node.bounds, h, key);
+        mask &= static_cast<unsigned>(node.child[0] != 0) | static_cast<unsigned>(node.child[1] != 0) << 1 |
+                static_cast<unsigned>(node.child[2] != 0) << 2 | static_cast<unsigned>(node.child[3] != 0) << 3;
+        if (mask != 0) {
+          const int a = first_bit(mask);
+          mask &= mask - 1;
+          if (mask == 0) {  // one child met: the common case of a sparse scene
+            current = node.child[a];
+            continue;
+          }
+          const int b = first_bit(mask);
+          mask &= mask - 1;
+          // The nearer of the first two is walked, the farther pushed; any others pushed first, unordered
+          // (they are rare, and a popped entry is dropped by its key).
+          for (; mask != 0; mask &= mask - 1) {
+            const int c = first_bit(mask);
+            stack[top++] = Pending{node.child[c], key[c]};
+          }
+          const bool b_nearer = key[b] < key[a];
+          const int near = b_nearer ? b : a, far = b_nearer ? a : b;
+          stack[top++] = Pending{node.child[far], key[far]};
+          prefetch(node.child[far]);  // its miss overlaps the walk below the nearer
+          current = node.child[near];
+          continue;
+        }
+      } else {
+        const std::size_t first = current >> 4, end = first + (current & 15);
+        if (end == first + 1) {  // a rectangle alone: its node's box was its own, rounded outwards
+          if (visit(first)) return;
+        } else for (std::size_t k = first; k < end; ++k) {
+          double key;
+#ifdef STAIRCAST_BVH_COUNT
+          ++bvh_rect_tests;
+          if (f.meets(box_pointer(k), h, key)) ++bvh_exact;
+#endif
+          if (f.meets(box_pointer(k), h, key) && visit(k)) return;
+        }
+      }
+      do {
+        if (top == 0) return;
+        --top;
+      } while (stack[top].key > h);
+      current = stack[top].word;
+    }
+  }
+
+  Scene scene_;
+  Traits traits_;
+  double magnitude_ = 0;  // the largest coordinate of the scene box in magnitude (its enclosing doubles)
+  std::uint32_t root_ = 0;  // the root's word (Bvh_wide_node_2)
+  internal::Large_vector<internal::Bvh_wide_node_2> nodes_;
+  internal::Large_vector<Rectangle_2<FT>> rects_;  // in leaf order
+  internal::Large_vector<std::uint32_t> id_;        // the scene's index of rects_[k]
+  internal::Large_vector<internal::Double_box_2> boxes_;  // outward boxes of rects_ (empty for double input)
+};
+
+}  // namespace staircast
+
+#endif

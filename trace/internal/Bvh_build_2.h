@@ -1,0 +1,214 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The build of the bounding-box hierarchy (docs/bvh.md, "The tree"): the rectangles in the Morton order of
+// their centres, and a four-wide tree over that order whose boxes are computed from the leaves up and
+// rounded outwards to single precision. The order fixes only the tree's shape; every box encloses what
+// lies below it whatever the order.
+#ifndef STAIRCAST_TRACE_INTERNAL_BVH_BUILD_2_H
+#define STAIRCAST_TRACE_INTERNAL_BVH_BUILD_2_H
+
+#include <staircast/kernel/internal/Large_array.h>
+#include <staircast/kernel/internal/Radix_sort.h>
+#include <staircast/trace/internal/Ray_box_filter_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <thread>
+#include <utility>
+
+namespace staircast {
+namespace internal {
+
+// A node of the four-wide tree that queries walk: its children's boxes in single precision, rounded
+// outwards (one cache line), and a word per child, ref << 4 | count: count 0 an inner node (ref its
+// index; never 0, which is the root), else a leaf of `count` rectangles from position ref in leaf order;
+// the word 0 marks an empty slot.
+struct alignas(16) Bvh_wide_node_2 {
+  float bounds[16];  // child c's box: xmin at c, ymin at 4 + c, xmax at 8 + c, ymax at 12 + c
+  std::uint32_t child[4];
+};
+
+class Bvh_build_2 {
+ public:
+  static constexpr std::size_t max_depth = 128;        // of the implicit binary tree; bounds the wide one's
+  static constexpr std::size_t parallel_from = 1 << 16;  // rectangles from which the tree is built on two threads
+  static constexpr int grid_bits = 21;                 // per axis of the Morton grid: 42-bit codes
+
+  // The leaf order of n >= 1 rectangles, box(i) the enclosing box of the i-th, `scene` enclosing them all:
+  // order[k] is the index of the k-th. Keeps the sorted codes for tree().
+  template <class Box_of>
+  Bvh_build_2(std::size_t n, Box_of box, const Double_box_2& scene, Large_vector<std::uint32_t>& order)
+  {
+    const double sx = scale(scene.xmin, scene.xmax), sy = scale(scene.ymin, scene.ymax);
+    Large_vector<Record> records(n), scratch;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Double_box_2 b = box(i);
+      const std::uint32_t qx = cell(b.xmin / 2 + b.xmax / 2, scene.xmin, sx), qy = cell(b.ymin / 2 + b.ymax / 2, scene.ymin, sy);
+      records[i] = Record{spread(qx) | spread(qy) << 1, static_cast<std::uint32_t>(i)};
+    }
+    stable_radix_sort(records, scratch, [](const Record& r) { return r.code; });
+    Large_vector<Record>().swap(scratch);
+    order.resize(n);
+    codes_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = records[k].id, codes_[k] = records[k].code;
+  }
+
+  // The four-wide tree over the leaf order, leaf_box(k) the enclosing box of the k-th rectangle; returns the
+  // root's word. A range of the order is halved where the highest bit of its codes changes (in the middle
+  // when all are equal); a node takes a range's halves and halves its largest part until it has four.
+  template <class Leaf_box>
+  std::uint32_t tree(Leaf_box leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
+  {
+    const std::size_t n = codes_.size();
+    wide.clear();
+    if (n == 1) return 1u;  // one leaf of one rectangle at position 0
+    wide.reserve(n / 2 + 1);
+    Range part[4];
+    const int count = parts(0, n, part);
+    wide.emplace_back();
+    std::uint32_t words[4] = {0, 0, 0, 0};
+    Double_box_2 boxes[4];
+    if (n >= parallel_from) {
+      // The root's children on two threads, each into nodes of its own, joined after.
+      Large_vector<Bvh_wide_node_2> other, mine;
+      other.reserve(n / 4), mine.reserve(n / 4);  // about n / 6 nodes each
+      std::thread t([&] {
+        for (int c = 0; c < count / 2; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, other);
+      });
+      for (int c = count / 2; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, mine);
+      t.join();
+      const auto shift_other = static_cast<std::uint32_t>(wide.size()), shift_mine = static_cast<std::uint32_t>(wide.size() + other.size());
+      append(wide, other, shift_other);
+      append(wide, mine, shift_mine);
+      for (int c = 0; c < count; ++c)  // an inner child's word names its index in its own vector (0 too)
+        if (part[c].size() > 1) words[c] += (c < count / 2 ? shift_other : shift_mine) << 4;
+    } else {
+      for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, wide);
+    }
+    fill(wide[0], count, words, boxes);
+    return 0;
+  }
+
+ private:
+  struct Record {
+    std::uint64_t code;
+    std::uint32_t id;
+  };
+  struct Range {
+    std::size_t begin, end;
+    std::size_t size() const { return end - begin; }
+  };
+
+  static double scale(double lo, double hi)
+  {
+    const double w = hi / 2 - lo / 2;  // halves: no overflow
+    return w > 0 && std::isfinite(w) ? double(1 << grid_bits) / 2 / w : 0;
+  }
+  static std::uint32_t cell(double v, double lo, double s)
+  {
+    const double q = (v / 2 - lo / 2) * s;
+    if (!(q > 0)) return 0;  // also NaN
+    return q >= double((1 << grid_bits) - 1) ? (1u << grid_bits) - 1 : static_cast<std::uint32_t>(q);
+  }
+  // The bits of v at the even positions of a 64-bit code.
+  static std::uint64_t spread(std::uint32_t v)
+  {
+    std::uint64_t x = v;
+    x = (x | x << 16) & 0x0000ffff0000ffffULL;
+    x = (x | x << 8) & 0x00ff00ff00ff00ffULL;
+    x = (x | x << 4) & 0x0f0f0f0f0f0f0f0fULL;
+    x = (x | x << 2) & 0x3333333333333333ULL;
+    x = (x | x << 1) & 0x5555555555555555ULL;
+    return x;
+  }
+
+  // Where range [begin, end) of at least two is halved.
+  std::size_t middle(std::size_t begin, std::size_t end) const
+  {
+    const std::uint64_t a = codes_[begin], b = codes_[end - 1];
+    if (a == b) return begin + (end - begin) / 2;
+    const std::uint64_t bit = std::uint64_t(1) << (63 - count_leading_zeros(a ^ b));
+    // The first position whose code has the bit: codes are sorted and agree above it.
+    return static_cast<std::size_t>(std::partition_point(codes_.begin() + begin, codes_.begin() + end, [bit](std::uint64_t c) { return (c & bit) == 0; }) -
+                                    codes_.begin());
+  }
+  static int count_leading_zeros(std::uint64_t v)
+  {
+#if defined(__GNUC__)
+    return __builtin_clzll(v);
+#else
+    int n = 0;
+    for (std::uint64_t m = std::uint64_t(1) << 63; (v & m) == 0; m >>= 1) ++n;
+    return n;
+#endif
+  }
+
+  // A node's parts of range [begin, end) (at least two): its halves, the largest halved again, up to four.
+  int parts(std::size_t begin, std::size_t end, Range* part) const
+  {
+    const std::size_t m = middle(begin, end);
+    part[0] = Range{begin, m}, part[1] = Range{m, end};
+    int count = 2;
+    while (count < 4) {
+      int largest = 0;
+      for (int c = 1; c < count; ++c)
+        if (part[c].size() > part[largest].size()) largest = c;
+      if (part[largest].size() < 2) break;
+      const Range r = part[largest];
+      const std::size_t mid = middle(r.begin, r.end);
+      part[largest] = Range{r.begin, mid};
+      part[count++] = Range{mid, r.end};
+    }
+    return count;
+  }
+
+  // The subtree of a range into `wide` (indices local to it): its word and its box.
+  template <class Leaf_box>
+  std::pair<std::uint32_t, Double_box_2> make(Range r, Leaf_box& leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
+  {
+    if (r.size() == 1) return {static_cast<std::uint32_t>(r.begin) << 4 | 1u, leaf_box(r.begin)};
+    Range part[4];
+    const int count = parts(r.begin, r.end, part);
+    const auto me = static_cast<std::uint32_t>(wide.size());
+    wide.emplace_back();
+    std::uint32_t words[4] = {0, 0, 0, 0};
+    Double_box_2 boxes[4];
+    for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, wide);
+    fill(wide[me], count, words, boxes);
+    Double_box_2 all = boxes[0];
+    for (int c = 1; c < count; ++c)
+      all = {std::min(all.xmin, boxes[c].xmin), std::min(all.ymin, boxes[c].ymin), std::max(all.xmax, boxes[c].xmax), std::max(all.ymax, boxes[c].ymax)};
+    return {me << 4, all};
+  }
+
+  static void fill(Bvh_wide_node_2& node, int count, const std::uint32_t* words, const Double_box_2* boxes)
+  {
+    for (int c = 0; c < 4; ++c) {
+      const bool used = c < count;
+      node.bounds[c] = used ? float_toward_minus_infinity(boxes[c].xmin) : 0.0f;
+      node.bounds[4 + c] = used ? float_toward_minus_infinity(boxes[c].ymin) : 0.0f;
+      node.bounds[8 + c] = used ? float_toward_plus_infinity(boxes[c].xmax) : 0.0f;
+      node.bounds[12 + c] = used ? float_toward_plus_infinity(boxes[c].ymax) : 0.0f;
+      node.child[c] = used ? words[c] : 0;
+    }
+  }
+
+  // Appends `part` (indices local to it) to `wide`, its inner references moved by `shift`.
+  static void append(Large_vector<Bvh_wide_node_2>& wide, const Large_vector<Bvh_wide_node_2>& part, std::uint32_t shift)
+  {
+    for (Bvh_wide_node_2 node : part) {
+      for (std::uint32_t& w : node.child)
+        if (w != 0 && (w & 15) == 0) w += shift << 4;
+      wide.push_back(node);
+    }
+  }
+
+  Large_vector<std::uint64_t> codes_;  // in leaf order
+};
+
+}  // namespace internal
+}  // namespace staircast
+
+#endif

@@ -1,0 +1,367 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The conservative floating-point filter of the bounding-box hierarchy (docs/bvh.md, "The filter"): for one
+// ray, enlarged parameter intervals of boxes stored as doubles. It only ever answers "may be met": a box
+// the exact ray meets at some 0 <= t* <= t_bound always passes when h bounds t_bound from above. No decision
+// of the answer is taken here.
+#ifndef STAIRCAST_TRACE_INTERNAL_RAY_BOX_FILTER_2_H
+#define STAIRCAST_TRACE_INTERNAL_RAY_BOX_FILTER_2_H
+
+#include <staircast/kernel/Query_ray_2.h>
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+#if defined(__GNUC__)
+#define STAIRCAST_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define STAIRCAST_ALWAYS_INLINE inline
+#endif
+
+namespace staircast {
+namespace internal {
+
+// An axis-parallel box of doubles, closed; laid out as Rectangle_2<double> is (the filter reads either).
+struct Double_box_2 {
+  double xmin, ymin, xmax, ymax;
+};
+
+#if defined(__GNUC__)
+// Two doubles, (x, y), as one vector (GCC and Clang vector extensions: SSE2 on x86-64).
+typedef double Double_pair __attribute__((vector_size(16)));
+typedef std::int64_t Integer_pair __attribute__((vector_size(16)));
+typedef float Float_pair __attribute__((vector_size(8)));
+typedef float Float_quad __attribute__((vector_size(16)));  // a node's four boxes' coordinates of one kind
+typedef std::int32_t Integer_quad __attribute__((vector_size(16)));
+#endif
+
+// v rounded to single precision in a chosen direction (the ends of the float range stand for what lies
+// beyond them only as far as the direction allows: 1e300 rounds down to FLT_MAX, up to +infinity).
+// The float next to f (not NaN, not the end of the range stepped beyond it) towards +infinity (`up`) or
+// -infinity, by its bits: the float line is ordered as the integers of sign and magnitude.
+inline float float_step(float f, bool up)
+{
+  if (f == 0) return up ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits = (f > 0) == up ? bits + 1 : bits - 1;  // away from zero on the side of `up`, else towards it
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+inline float float_toward_minus_infinity(double v)
+{
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? float_step(f, false) : f;  // -infinity never rounds above v
+}
+inline float float_toward_plus_infinity(double v)
+{
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? float_step(f, true) : f;
+}
+inline float float_toward_zero(double v) { return v < 0 ? float_toward_plus_infinity(v) : float_toward_minus_infinity(v); }
+inline float float_away_from_zero(double v) { return v < 0 ? float_toward_minus_infinity(v) : float_toward_plus_infinity(v); }
+
+// A number's enclosing interval of doubles: the number itself for double.
+template <class FT>
+std::pair<double, double> enclosing_interval(const FT& v)
+{
+  if constexpr (std::is_same<FT, double>::value) return {v, v};
+  else return CGAL::to_interval(v);
+}
+
+// The closed rectangle's enclosing box of doubles.
+template <class Rect>
+Double_box_2 enclosing_box(const Rect& r)
+{
+  return {enclosing_interval(r.xmin).first, enclosing_interval(r.ymin).first, enclosing_interval(r.xmax).second,
+          enclosing_interval(r.ymax).second};
+}
+
+class Ray_box_filter_2 {
+ public:
+  // Coordinates within this magnitude keep every t finite, and boxes rounded to single precision finite too.
+  static constexpr double range = 0x1p100;
+  static constexpr double relative = 0x1p-38;   // the relative enlargement of a parameter
+  static constexpr double floor = 0x1p-1000;    // the absolute enlargement (products below the normal range)
+  // The node test in single precision: coordinates, origins and 1 / d within this magnitude keep every
+  // product finite in float.
+  static constexpr double single_range = 0x1p60;
+  static constexpr double single_relative = 0x1p-20;
+
+  // `scene_magnitude`: no coordinate of a box the filter will see exceeds it in magnitude.
+  template <class FT>
+  Ray_box_filter_2(const Query_ray_2<FT>& ray, double scene_magnitude)
+  {
+    const bool scene_in_range = scene_magnitude <= range;
+    const auto ox = enclosing_interval(ray.ox), oy = enclosing_interval(ray.oy);
+    const auto dx = enclosing_interval(ray.dx), dy = enclosing_interval(ray.dy);
+    const double larger = std::max(std::max(std::fabs(dx.first), std::fabs(dx.second)), std::max(std::fabs(dy.first), std::fabs(dy.second)));
+    scale_exponent_ = exponent_of(larger);  // d 2^-scale_exponent_ has its larger component in [1, 2)
+    // The power of two as a factor when it is a normal double (then the products are exact but for
+    // components far smaller than the larger one, which are not sound anyway), else by ldexp.
+    scale_ = scale_exponent_ > -1000 && scale_exponent_ < 1000 ? power_of_two(-scale_exponent_) : 0;
+    const bool in_range = scene_in_range && std::isfinite(larger) && larger > 0 && within_range(ox) && within_range(oy);
+    x_ = make_axis(ox, dx, ray.dx_lo, CGAL::sign(ray.dx), in_range);
+    y_ = make_axis(oy, dy, ray.dy_lo, CGAL::sign(ray.dy), in_range);
+    both_sound_ = x_.sound && y_.sound;
+#if defined(__GNUC__)
+    o_ = Double_pair{x_.o, y_.o};
+    inv_ = Double_pair{x_.inv, y_.inv};
+    slack_ = Double_pair{x_.slack, y_.slack};
+    ox2_ = Double_pair{x_.o, x_.o}, oy2_ = Double_pair{y_.o, y_.o};
+    ix2_ = Double_pair{x_.inv, x_.inv}, iy2_ = Double_pair{y_.inv, y_.inv};
+    ax2_ = Double_pair{x_.slack, x_.slack}, ay2_ = Double_pair{y_.slack, y_.slack};
+    single_ = both_sound_ && scene_magnitude <= single_range && std::fabs(x_.o) <= single_range && std::fabs(y_.o) <= single_range &&
+              std::fabs(x_.inv) <= single_range && std::fabs(y_.inv) <= single_range;
+    if (single_) {
+      sx_ = make_single(x_, scene_magnitude, 0, 8);
+      sy_ = make_single(y_, scene_magnitude, 4, 12);
+    }
+#endif
+  }
+
+  // The same for the four boxes of a node, `boxes` their xmin[4], ymin[4], xmax[4], ymax[4] in single
+  // precision: bit c of the result for box c, key[c] its key (a lower bound of its first parameter).
+  STAIRCAST_ALWAYS_INLINE unsigned meets4(const float* boxes, double h, float* key) const
+  {
+#if defined(__GNUC__)
+    if (single_) return meets4_single(boxes, h, key);
+#endif
+    unsigned mask = 0;
+    for (int c = 0; c < 4; ++c) {
+      double k = 0;
+      if (meets_general(boxes[c], boxes[4 + c], boxes[8 + c], boxes[12 + c], h, k)) mask |= 1u << c;
+      key[c] = float_toward_minus_infinity(k);
+    }
+    return mask;
+  }
+
+  // May the ray meet the closed box at some 0 <= t <= h (h in the filter's units)? `key` receives a lower
+  // bound of the first such t, for ordering.
+  // `box` points to xmin, ymin, xmax, ymax.
+  bool meets(const double* box, double h, double& key) const
+  {
+    if (both_sound_) return meets_sound(box, h, key);  // the common case: no reachability tests (implied by t >= 0)
+    return meets_general(box[0], box[1], box[2], box[3], h, key);
+  }
+  bool meets(const Double_box_2& b, double h, double& key) const { return meets(&b.xmin, h, key); }
+
+  // An upper bound, in the filter's units, of the parameter at which the ray crosses the vertical line
+  // x = c (`vertical`) or the horizontal line y = c; +infinity when that axis is not sound.
+  template <class FT>
+  double upper_at_line(bool vertical, const FT& c) const
+  {
+    const Axis& a = vertical ? x_ : y_;
+    if (!a.sound) return std::numeric_limits<double>::infinity();
+    const auto iv = enclosing_interval(c);
+    return std::max(a.upper((iv.first - a.o) * a.inv), a.upper((iv.second - a.o) * a.inv));
+  }
+  // An upper bound, in the filter's units, of the ray parameter t >= 0 given in the ray's own units.
+  template <class FT>
+  double upper_of_parameter(const FT& t) const
+  {
+    const double up = std::ldexp(enclosing_interval(t).second, scale_exponent_);
+    return up + (relative * std::fabs(up) + floor);
+  }
+
+ private:
+  struct Axis {
+    bool sound = false;
+    double o = 0, inv = 0, slack = 0;  // sound: the origin, 1 / scaled d, the absolute enlargement
+    double uncertainty = 0;            // sound: how far the true origin may lie from o
+    // Not sound: a box is reachable along this axis only if its upper end >= reach_lo and lower end <= reach_hi.
+    double reach_lo = -std::numeric_limits<double>::infinity(), reach_hi = std::numeric_limits<double>::infinity();
+
+    void interval(double lo_b, double hi_b, double& lo, double& hi) const
+    {
+      const double t0 = (lo_b - o) * inv, t1 = (hi_b - o) * inv;
+      lo = lower(std::min(t0, t1));
+      hi = upper(std::max(t0, t1));
+    }
+    double lower(double t) const { return t - (relative * std::fabs(t) + slack); }
+    double upper(double t) const { return t + (relative * std::fabs(t) + slack); }
+  };
+
+  double scaled(double v) const { return scale_ != 0 ? v * scale_ : std::ldexp(v, -scale_exponent_); }
+  // 2^e for a normal exponent e (-1022 <= e <= 1023).
+  static double power_of_two(int e)
+  {
+    const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+  // The e with v in [2^e, 2^(e+1)), v > 0 finite (0 for anything else, which is never sound).
+  static int exponent_of(double v)
+  {
+    if (!(v > 0) || !std::isfinite(v)) return 0;
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    const int biased = static_cast<int>(bits >> 52);
+    if (biased > 0) return biased - 1023;
+    int e = 0;
+    (void)std::frexp(v, &e);  // below the normal range
+    return e - 1;
+  }
+
+  static bool within_range(const std::pair<double, double>& iv) { return std::fabs(iv.first) <= range && std::fabs(iv.second) <= range; }
+
+  Axis make_axis(const std::pair<double, double>& o, const std::pair<double, double>& d, double residual, CGAL::Sign s, bool in_range) const
+  {
+    Axis a;
+    const double lo = scaled(d.first), hi = scaled(d.second);
+    const double mid = lo / 2 + hi / 2;
+    const double uncertainty = (hi - lo) / 2 + std::fabs(scaled(residual));
+    if (in_range && s != CGAL::ZERO && std::fabs(mid) >= 0x1p-400 && uncertainty <= 0x1p-40 * std::fabs(mid)) {
+      a.sound = true;
+      a.o = o.first;
+      a.uncertainty = o.second - o.first;
+      a.inv = 1.0 / mid;
+      a.slack = (o.second - o.first) * std::fabs(a.inv) * (1 + 0x1p-30) + floor;
+      return a;
+    }
+    if (s != CGAL::NEGATIVE) a.reach_lo = o.first;   // moving up (or not at all): the box must not lie below
+    if (s != CGAL::POSITIVE) a.reach_hi = o.second;  // moving down (or not at all): the box must not lie above
+    return a;
+  }
+
+  // Both axes sound: the two axes as the lanes of one vector, without branches.
+  bool meets_sound(const double* box, double h, double& key) const
+  {
+#if defined(__GNUC__)
+    Double_pair lo, hi;
+    std::memcpy(&lo, box, sizeof lo);
+    std::memcpy(&hi, box + 2, sizeof hi);
+    const Double_pair t0 = (lo - o_) * inv_, t1 = (hi - o_) * inv_;
+    Double_pair near = t0 < t1 ? t0 : t1, far = t0 < t1 ? t1 : t0;
+    near -= magnitude(near) * relative + slack_;
+    far += magnitude(far) * relative + slack_;
+    key = std::max(std::max(near[0], near[1]), 0.0);
+    return key <= std::min(std::min(far[0], far[1]), h);
+#else
+    double lx, hx, ly, hy;
+    x_.interval(box[0], box[2], lx, hx);
+    y_.interval(box[1], box[3], ly, hy);
+    key = std::max(std::max(lx, ly), 0.0);
+    return key <= std::min(std::min(hx, hy), h);
+#endif
+  }
+#if defined(__GNUC__)
+  // Boxes c and c + 1 of four given by their coordinate arrays: bits 0 and 1, keys key[0] and key[1]. Each
+  // lane holds one box; every operation is one SSE2 instruction on x86-64.
+  unsigned meets_pair(const float* xmin, const float* ymin, const float* xmax, const float* ymax, double h, double* key) const
+  {
+    const Double_pair x0 = t2(xmin, ox2_, ix2_), x1 = t2(xmax, ox2_, ix2_), y0 = t2(ymin, oy2_, iy2_), y1 = t2(ymax, oy2_, iy2_);
+    // Near and far: the smaller and the larger parameter of each axis, then enlarged.
+    const Double_pair lx = widen_down(x0 < x1 ? x0 : x1, ax2_), hx = widen_up(x0 < x1 ? x1 : x0, ax2_);
+    const Double_pair ly = widen_down(y0 < y1 ? y0 : y1, ay2_), hy = widen_up(y0 < y1 ? y1 : y0, ay2_);
+    const Double_pair zero{0, 0}, bound{h, h};
+    Double_pair k = lx < ly ? ly : lx;
+    k = k < zero ? zero : k;
+    Double_pair lim = hx < hy ? hx : hy;
+    lim = lim < bound ? lim : bound;
+    const Integer_pair m = k <= lim;
+    std::memcpy(key, &k, sizeof k);
+    return static_cast<unsigned>((m[0] & 1) | (m[1] & 2));
+  }
+  // The two parameters (v - o) * inv at two single-precision coordinates v of one kind.
+  static Double_pair t2(const float* v, const Double_pair& o, const Double_pair& inv)
+  {
+    Float_pair f;
+    std::memcpy(&f, v, sizeof f);
+    return (__builtin_convertvector(f, Double_pair) - o) * inv;
+  }
+  static Double_pair widen_down(Double_pair t, const Double_pair& slack) { return t - (magnitude(t) * relative + slack); }
+  static Double_pair widen_up(Double_pair t, const Double_pair& slack) { return t + (magnitude(t) * relative + slack); }
+  // One axis of the single-precision node test: a box's lower bound of t on this axis is
+  // b_near * low - low_offset, its upper bound b_far * high - high_offset, with b_near, b_far read at the
+  // node's arrays `near` and `far` (float indices: 0 xmin, 4 ymin, 8 xmax, 12 ymax). `low` is 1 / d shrunk by
+  // the relative margin, `high` grown by it; the offsets carry o / d and the absolute margin A, which
+  // bounds every rounding of the float products relative to the coordinates' magnitude and the origin's
+  // rounding to a double (docs/bvh.md, "The node test in single precision").
+  struct Single_axis {
+    float low, low_offset, high, high_offset;
+    int near, far;
+  };
+  // Rounding the four numbers to the nearest float is covered by the margins: |low| stays below
+  // |1 / d| (1 - 2^-21), |high| above |1 / d| (1 + 2^-21), and each offset within 2^-24 of its magnitude,
+  // at most a sixteenth of the margin, of its double value.
+  static Single_axis make_single(const Axis& a, double magnitude, int min_index, int max_index)
+  {
+    const double m = std::fabs(a.inv);
+    const double margin = 2 * (single_relative * (magnitude + std::fabs(a.o)) * m + 2 * a.uncertainty * m) + 0x1p-100;
+    Single_axis s;
+    s.low = static_cast<float>(a.inv * (1 - single_relative));
+    s.high = static_cast<float>(a.inv * (1 + single_relative));
+    s.low_offset = static_cast<float>(static_cast<double>(s.low) * a.o + margin);
+    s.high_offset = static_cast<float>(static_cast<double>(s.high) * a.o - 2 * margin);
+    s.near = a.inv > 0 ? min_index : max_index;
+    s.far = a.inv > 0 ? max_index : min_index;
+    return s;
+  }
+  unsigned meets4_single(const float* boxes, double h, float* key) const
+  {
+    const Float_quad nx = load4(boxes + sx_.near), fx = load4(boxes + sx_.far), ny = load4(boxes + sy_.near), fy = load4(boxes + sy_.far);
+    const Float_quad lx = nx * sx_.low - sx_.low_offset, hx = fx * sx_.high - sx_.high_offset;
+    const Float_quad ly = ny * sy_.low - sy_.low_offset, hy = fy * sy_.high - sy_.high_offset;
+    const Float_quad zero{0, 0, 0, 0};
+    const float hf = float_toward_plus_infinity(h);
+    const Float_quad bound{hf, hf, hf, hf};
+    Float_quad k = lx < ly ? ly : lx;
+    k = k < zero ? zero : k;
+    Float_quad lim = hx < hy ? hx : hy;
+    lim = lim < bound ? lim : bound;
+    const Integer_quad m = k <= lim;
+    std::memcpy(key, &k, sizeof k);
+    return static_cast<unsigned>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+  }
+  static Float_quad load4(const float* p)
+  {
+    Float_quad v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+
+  static Double_pair magnitude(Double_pair v)
+  {
+    const Integer_pair mask{0x7fffffffffffffff, 0x7fffffffffffffff};
+    return reinterpret_cast<Double_pair>(reinterpret_cast<Integer_pair>(v) & mask);
+  }
+#endif
+
+  bool meets_general(double xmin, double ymin, double xmax, double ymax, double h, double& key) const
+  {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lx = -inf, hx = inf, ly = -inf, hy = inf;
+    if (x_.sound) x_.interval(xmin, xmax, lx, hx);
+    else if (xmax < x_.reach_lo || x_.reach_hi < xmin) return false;
+    if (y_.sound) y_.interval(ymin, ymax, ly, hy);
+    else if (ymax < y_.reach_lo || y_.reach_hi < ymin) return false;
+    key = std::max(std::max(lx, ly), 0.0);
+    return key <= std::min(std::min(hx, hy), h);
+  }
+
+  Axis x_, y_;
+#if defined(__GNUC__)
+  Double_pair o_, inv_, slack_;
+  Double_pair ox2_, oy2_, ix2_, iy2_, ax2_, ay2_;  // each the one axis's in both lanes
+  Single_axis sx_, sy_;
+  bool single_ = false;  // the node test runs in single precision
+#endif
+  bool both_sound_ = false;
+  int scale_exponent_ = 0;
+  double scale_ = 1;  // 2^-scale_exponent_, or 0 when that is not a normal double
+};
+
+}  // namespace internal
+}  // namespace staircast
+
+#endif
