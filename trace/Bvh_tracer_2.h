@@ -220,9 +220,6 @@ class Bvh_tracer_2 {
     for (;;) {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = nodes_[current >> 4];
-#ifdef STAIRCAST_BVH_COUNT
-        ++bvh_nodes_visited;
-#endif
         float key[4];
         unsigned mask = f.meets4(node.bounds, h, key);
         mask &= static_cast<unsigned>(node.child[0] != 0) | static_cast<unsigned>(node.child[1] != 0) << 1 |
@@ -255,10 +252,6 @@ class Bvh_tracer_2 {
           if (visit(first)) return;
         } else for (std::size_t k = first; k < end; ++k) {
           double key;
-#ifdef STAIRCAST_BVH_COUNT
-          ++bvh_rect_tests;
-          if (f.meets(box_pointer(k), h, key)) ++bvh_exact;
-#endif
           if (f.meets(box_pointer(k), h, key) && visit(k)) return;
         }
       }

@@ -27,7 +27,7 @@ struct Measure_options {
 
 struct Method_result {
   std::string kernel, method;
-  std::string chosen;                   // grid, auto: the method that traced ("grid", "tr1", "tr3")
+  std::string chosen;                   // grid, bvh, auto: the method that traced ("grid", "bvh", "tr1", "tr3")
   std::size_t rays = 0;                 // rays traced: a prefix when max_rays cuts
   double build_seconds = 0;             // everything the rays need, built before the timed passes
   double keys_seconds = 0, partition_seconds = 0, location_seconds = 0, stabbing_seconds = 0;  // TR1 only

@@ -153,6 +153,12 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
     m.bytes = heap_growth(heap_before);
     m.chosen = "grid";
     measure_detail::time_tracing(m, *grid, rays, o);
+  } else if (method == "bvh") {
+    std::unique_ptr<staircast::Bvh_tracer_2<Traits>> bvh;
+    m.build_seconds = time_once([&] { bvh = std::make_unique<staircast::Bvh_tracer_2<Traits>>(scene); });
+    m.bytes = heap_growth(heap_before);
+    m.chosen = "bvh";
+    measure_detail::time_tracing(m, *bvh, rays, o);
   } else if (method == "auto") {
     std::unique_ptr<staircast::Auto_tracer_2<Traits>> tracer;
     m.build_seconds = time_once([&] {
@@ -244,6 +250,7 @@ std::unique_ptr<Prepared_method> prepare_method(const std::string& method, const
   if (method == "tr1") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Staircase_tracer_2<Traits>>>(method, scene);
   if (method == "grid") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Uniform_grid_tracer_2<Traits>>>(method, scene);
   if (method == "auto") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Auto_tracer_2<Traits>>>(method, scene);
+  if (method == "bvh") return std::make_unique<measure_detail::Prepared_tracer<K, staircast::Bvh_tracer_2<Traits>>>(method, scene);
   if (method == "hybrid") return std::make_unique<measure_detail::Prepared_tracer<K, Hybrid_grid_2<Traits>>>(method, scene);
   throw std::invalid_argument("unknown method '" + method + "'");
 }

@@ -698,14 +698,15 @@ struct Peer_row {
 
 const std::vector<std::string>& peer_methods()
 {
-  static const std::vector<std::string> m = {"tr1-epick", "tr1-double",  "grid-epick", "hybrid-epick", "auto-epick",
-                                             "auto-double", "grid-dda", "boost-rtree", "embree3",     "embree3-quads"};
+  static const std::vector<std::string> m = {"tr1-epick",   "tr1-double", "grid-epick",  "bvh-epick", "hybrid-epick", "auto-epick",
+                                             "auto-double", "grid-dda",   "boost-rtree", "embree3",   "embree3-quads"};
   return m;
 }
 // staircast's own columns are METHOD-KERNEL; the rest are peers.
 bool own_method(const std::string& m)
 {
-  return m.rfind("tr1-", 0) == 0 || m.rfind("grid-epick", 0) == 0 || m.rfind("hybrid-", 0) == 0 || m.rfind("auto-", 0) == 0;
+  return m.rfind("tr1-", 0) == 0 || m.rfind("grid-epick", 0) == 0 || m.rfind("bvh-", 0) == 0 || m.rfind("hybrid-", 0) == 0 ||
+         m.rfind("auto-", 0) == 0;
 }
 const std::vector<std::string>& float_peers()
 {
@@ -942,14 +943,18 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
        << "- **grid-epick**: staircast's exact uniform grid (docs/grid.md) under epick: about n cells, rectangles listed in "
           "every closed cell they meet, the walk decided by the side of each cell's far corner, the candidates by TR2's exact "
           "tests, the stop by an exact comparison of the best entry with the cell's exit line.\n"
+       << "- **bvh-epick**: staircast's exact bounding-box hierarchy (docs/bvh.md) under epick: a four-wide tree over the "
+          "Morton order of the rectangles' centres, node boxes rounded outwards to floats and culled by a conservative "
+          "single-precision filter, every rectangle whose box passes decided by TR2's exact tests.\n"
        << "- **hybrid-epick**: the paper's section 5 proposal, the staircase partition inside the cells of a conventional "
           "subdivision: the exact grid with about one cell per 16 rectangles, whose cells listing 32 or more carry TR1 on "
           "their rectangles clipped to the cell (docs/grid.md, \"Local partitions\"); the cell names how many. Not built on W4 "
           "G = 256: there the cells are full of crossing rectangles and their partitions would take 3.2 GB (11 GB with n "
           "cells) against the lists' 6 MB, measured once by hand with this configuration.\n"
        << "- **auto-epick**, **auto-double**: `Auto_tracer_2`, the default of `trace`, `simulate` and `Ray_shooting_2`: the "
-          "smaller of the grid and TR1 by their sizes estimated before building (docs/manual.md, \"Choosing a method\"); the "
-          "method it chose is named in the cell.\n"
+          "hierarchy when a ray is expected to cross many grid cells before its first hit, else the smaller of the grid and TR1 "
+          "by their sizes estimated before building (docs/manual.md, \"Choosing a method\"); the method it chose is named in "
+          "the cell.\n"
        << "- **grid-dda**: uniform grid of about n cells over the box, rectangles listed in every cell they meet, "
           "Amanatides-Woo walk, double slab tests, stops when the cell boundary passes the best hit.\n"
        << "- **boost-rtree**: Boost.Geometry R*-tree (at most 8 per node, bulk-loaded: of 4 to 16, 4-8 was the fastest) of the rectangles; the query is "
@@ -971,8 +976,11 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
           "the tracer's copy of the scene included).\n\n" << targets.str() << "\n"
        << "### Where TR1's time goes\n\n"
        << "On W1 a ray travels a distance independent of n (section 4), so TR1 crosses 0.38 sqrt(n) regions and the grid "
-          "walk crosses about as many cells: both are Theta(sqrt n) per ray, while Embree's BVH visits O(log n) nodes. "
-          "The comparison is then one of constants: the cost per region crossed (paper workload, epick, from section 2):\n\n"
+          "walk crosses about as many cells: both are Theta(sqrt n) per ray. A bounding-box hierarchy (Embree's, or "
+          "staircast's bvh) is Theta(sqrt n) too on such a ray, since a line crosses about sqrt(m) of the m boxes of one "
+          "level, but with a smaller constant: near the leaves its boxes hug their rectangles, so that most of them are "
+          "skipped by the test in their parent, four at a time. The comparison is then one of constants: the cost per "
+          "region crossed (paper workload, epick, from section 2):\n\n"
        << where.str() << '\n'
        << "A region step is a binary search of a few candidate edges (exact side tests) and the wall test; the candidates "
           "come from the crossed edge's own record (its span: the ranges of its Mf pieces together), so a step reads the "
