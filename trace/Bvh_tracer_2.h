@@ -161,8 +161,9 @@ class Bvh_tracer_2 {
         continue;
       }
       const internal::Bvh_wide_node_2& node = nodes_[word >> 4];
-      for (int c = 0; c < 4; ++c)
-        if (node.child[c] != 0 && may_contain(node.bounds[c], node.bounds[4 + c], node.bounds[8 + c], node.bounds[12 + c])) stack[top++] = node.child[c];
+      for (int c = 0; c < width; ++c)
+        if (node.child[c] != 0 && may_contain(node.bounds[c], node.bounds[width + c], node.bounds[2 * width + c], node.bounds[3 * width + c]))
+          stack[top++] = node.child[c];
     }
   }
 
@@ -170,8 +171,9 @@ class Bvh_tracer_2 {
   using Query = internal::Canonical_query_2<Traits>;
   using Filter = internal::Ray_box_filter_2;
   static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of position
-  // Each level of the wide tree pushes at most three children; its depth is at most the binary tree's.
-  static constexpr std::size_t stack_size = 3 * internal::Bvh_build_2::max_depth + 1;
+  static constexpr int width = internal::Bvh_wide_node_2::width;
+  // Each level of the wide tree pushes at most width - 1 children; its depth is at most the binary tree's.
+  static constexpr std::size_t stack_size = (width - 1) * internal::Bvh_build_2::max_depth + 1;
   // For double input the rectangles are their own boxes; other number types keep outward double boxes.
   static constexpr bool own_boxes = std::is_same<FT, double>::value;
 
@@ -220,10 +222,9 @@ class Bvh_tracer_2 {
     for (;;) {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = nodes_[current >> 4];
-        float key[4];
-        unsigned mask = f.meets4(node.bounds, h, key);
-        mask &= static_cast<unsigned>(node.child[0] != 0) | static_cast<unsigned>(node.child[1] != 0) << 1 |
-                static_cast<unsigned>(node.child[2] != 0) << 2 | static_cast<unsigned>(node.child[3] != 0) << 3;
+        float key[width];
+        unsigned mask = f.meets_wide<width>(node.bounds, h, key);
+        for (int c = 0; c < width; ++c) mask &= ~(static_cast<unsigned>(node.child[c] == 0) << c);
         if (mask != 0) {
           const int a = first_bit(mask);
           mask &= mask - 1;

@@ -26,12 +26,15 @@ namespace internal {
 // index; never 0, which is the root), else a leaf of `count` rectangles from position ref in leaf order;
 // the word 0 marks an empty slot.
 struct alignas(16) Bvh_wide_node_2 {
-  float bounds[16];  // child c's box: xmin at c, ymin at 4 + c, xmax at 8 + c, ymax at 12 + c
-  std::uint32_t child[4];
+  // Four children: their boxes fill one cache line (eight: docs/bvh.md, "The tree").
+  static constexpr int width = 4;
+  float bounds[4 * width];  // child c's box: xmin at c, ymin at width + c, xmax at 2 width + c, ymax at 3 width + c
+  std::uint32_t child[width];
 };
 
 class Bvh_build_2 {
  public:
+  static constexpr int width = Bvh_wide_node_2::width;
   static constexpr std::size_t max_depth = 128;        // of the implicit binary tree; bounds the wide one's
   static constexpr std::size_t parallel_from = 1 << 16;  // rectangles from which the tree is built on two threads
   static constexpr int grid_bits = 21;                 // per axis of the Morton grid: 42-bit codes
@@ -65,11 +68,11 @@ class Bvh_build_2 {
     wide.clear();
     if (n == 1) return 1u;  // one leaf of one rectangle at position 0
     wide.reserve(n / 2 + 1);
-    Range part[4];
+    Range part[width];
     const int count = parts(0, n, part);
     wide.emplace_back();
-    std::uint32_t words[4] = {0, 0, 0, 0};
-    Double_box_2 boxes[4];
+    std::uint32_t words[width] = {};
+    Double_box_2 boxes[width];
     if (n >= parallel_from) {
       // The root's children on two threads, each into nodes of its own, joined after.
       Large_vector<Bvh_wide_node_2> other, mine;
@@ -145,13 +148,13 @@ class Bvh_build_2 {
 #endif
   }
 
-  // A node's parts of range [begin, end) (at least two): its halves, the largest halved again, up to four.
+  // A node's parts of range [begin, end) (at least two): its halves, the largest halved again, up to `width`.
   int parts(std::size_t begin, std::size_t end, Range* part) const
   {
     const std::size_t m = middle(begin, end);
     part[0] = Range{begin, m}, part[1] = Range{m, end};
     int count = 2;
-    while (count < 4) {
+    while (count < width) {
       int largest = 0;
       for (int c = 1; c < count; ++c)
         if (part[c].size() > part[largest].size()) largest = c;
@@ -169,12 +172,12 @@ class Bvh_build_2 {
   std::pair<std::uint32_t, Double_box_2> make(Range r, Leaf_box& leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
   {
     if (r.size() == 1) return {static_cast<std::uint32_t>(r.begin) << 4 | 1u, leaf_box(r.begin)};
-    Range part[4];
+    Range part[width];
     const int count = parts(r.begin, r.end, part);
     const auto me = static_cast<std::uint32_t>(wide.size());
     wide.emplace_back();
-    std::uint32_t words[4] = {0, 0, 0, 0};
-    Double_box_2 boxes[4];
+    std::uint32_t words[width] = {};
+    Double_box_2 boxes[width];
     for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, wide);
     fill(wide[me], count, words, boxes);
     Double_box_2 all = boxes[0];
@@ -185,12 +188,12 @@ class Bvh_build_2 {
 
   static void fill(Bvh_wide_node_2& node, int count, const std::uint32_t* words, const Double_box_2* boxes)
   {
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < width; ++c) {
       const bool used = c < count;
       node.bounds[c] = used ? float_toward_minus_infinity(boxes[c].xmin) : 0.0f;
-      node.bounds[4 + c] = used ? float_toward_minus_infinity(boxes[c].ymin) : 0.0f;
-      node.bounds[8 + c] = used ? float_toward_plus_infinity(boxes[c].xmax) : 0.0f;
-      node.bounds[12 + c] = used ? float_toward_plus_infinity(boxes[c].ymax) : 0.0f;
+      node.bounds[width + c] = used ? float_toward_minus_infinity(boxes[c].ymin) : 0.0f;
+      node.bounds[2 * width + c] = used ? float_toward_plus_infinity(boxes[c].xmax) : 0.0f;
+      node.bounds[3 * width + c] = used ? float_toward_plus_infinity(boxes[c].ymax) : 0.0f;
       node.child[c] = used ? words[c] : 0;
     }
   }

@@ -122,23 +122,29 @@ class Ray_box_filter_2 {
     single_ = both_sound_ && scene_magnitude <= single_range && std::fabs(x_.o) <= single_range && std::fabs(y_.o) <= single_range &&
               std::fabs(x_.inv) <= single_range && std::fabs(y_.inv) <= single_range;
     if (single_) {
-      sx_ = make_single(x_, scene_magnitude, 0, 8);
-      sy_ = make_single(y_, scene_magnitude, 4, 12);
+      sx_ = make_single(x_, scene_magnitude, 0, 2);  // the kinds of coordinate: xmin, ymin, xmax, ymax
+      sy_ = make_single(y_, scene_magnitude, 1, 3);
     }
 #endif
   }
 
-  // The same for the four boxes of a node, `boxes` their xmin[4], ymin[4], xmax[4], ymax[4] in single
-  // precision: bit c of the result for box c, key[c] its key (a lower bound of its first parameter).
-  STAIRCAST_ALWAYS_INLINE unsigned meets4(const float* boxes, double h, float* key) const
+  // The same for the W boxes of a node (W a multiple of 4), `boxes` their xmin[W], ymin[W], xmax[W], ymax[W]
+  // in single precision: bit c of the result for box c, key[c] its key (a lower bound of its first parameter).
+  template <int W>
+  STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float* key) const
   {
 #if defined(__GNUC__)
-    if (single_) return meets4_single(boxes, h, key);
+    if (single_) {
+      const float hf = float_toward_plus_infinity(h);
+      unsigned mask = 0;
+      for (int q = 0; q < W; q += 4) mask |= meets4_single<W>(boxes + q, hf, key + q) << q;
+      return mask;
+    }
 #endif
     unsigned mask = 0;
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < W; ++c) {
       double k = 0;
-      if (meets_general(boxes[c], boxes[4 + c], boxes[8 + c], boxes[12 + c], h, k)) mask |= 1u << c;
+      if (meets_general(boxes[c], boxes[W + c], boxes[2 * W + c], boxes[3 * W + c], h, k)) mask |= 1u << c;
       key[c] = float_toward_minus_infinity(k);
     }
     return mask;
@@ -282,8 +288,8 @@ class Ray_box_filter_2 {
   static Double_pair widen_down(Double_pair t, const Double_pair& slack) { return t - (magnitude(t) * relative + slack); }
   static Double_pair widen_up(Double_pair t, const Double_pair& slack) { return t + (magnitude(t) * relative + slack); }
   // One axis of the single-precision node test: a box's lower bound of t on this axis is
-  // b_near * low - low_offset, its upper bound b_far * high - high_offset, with b_near, b_far read at the
-  // node's arrays `near` and `far` (float indices: 0 xmin, 4 ymin, 8 xmax, 12 ymax). `low` is 1 / d shrunk by
+  // b_near * low - low_offset, its upper bound b_far * high - high_offset, with b_near, b_far read from the
+  // node's arrays of kind `near` and `far` (0 xmin, 1 ymin, 2 xmax, 3 ymax). `low` is 1 / d shrunk by
   // the relative margin, `high` grown by it; the offsets carry o / d and the absolute margin A, which
   // bounds every rounding of the float products relative to the coordinates' magnitude and the origin's
   // rounding to a double (docs/bvh.md, "The node test in single precision").
@@ -294,7 +300,7 @@ class Ray_box_filter_2 {
   // Rounding the four numbers to the nearest float is covered by the margins: |low| stays below
   // |1 / d| (1 - 2^-21), |high| above |1 / d| (1 + 2^-21), and each offset within 2^-24 of its magnitude,
   // at most a sixteenth of the margin, of its double value.
-  static Single_axis make_single(const Axis& a, double magnitude, int min_index, int max_index)
+  static Single_axis make_single(const Axis& a, double magnitude, int min_kind, int max_kind)
   {
     const double m = std::fabs(a.inv);
     const double margin = 2 * (single_relative * (magnitude + std::fabs(a.o)) * m + 2 * a.uncertainty * m) + 0x1p-100;
@@ -303,17 +309,19 @@ class Ray_box_filter_2 {
     s.high = static_cast<float>(a.inv * (1 + single_relative));
     s.low_offset = static_cast<float>(static_cast<double>(s.low) * a.o + margin);
     s.high_offset = static_cast<float>(static_cast<double>(s.high) * a.o - 2 * margin);
-    s.near = a.inv > 0 ? min_index : max_index;
-    s.far = a.inv > 0 ? max_index : min_index;
+    s.near = a.inv > 0 ? min_kind : max_kind;
+    s.far = a.inv > 0 ? max_kind : min_kind;
     return s;
   }
-  unsigned meets4_single(const float* boxes, double h, float* key) const
+  // Four boxes of a node of width W, from `boxes` (the first of them in each array).
+  template <int W>
+  unsigned meets4_single(const float* boxes, float hf, float* key) const
   {
-    const Float_quad nx = load4(boxes + sx_.near), fx = load4(boxes + sx_.far), ny = load4(boxes + sy_.near), fy = load4(boxes + sy_.far);
+    const Float_quad nx = load4(boxes + sx_.near * W), fx = load4(boxes + sx_.far * W), ny = load4(boxes + sy_.near * W),
+                     fy = load4(boxes + sy_.far * W);
     const Float_quad lx = nx * sx_.low - sx_.low_offset, hx = fx * sx_.high - sx_.high_offset;
     const Float_quad ly = ny * sy_.low - sy_.low_offset, hy = fy * sy_.high - sy_.high_offset;
     const Float_quad zero{0, 0, 0, 0};
-    const float hf = float_toward_plus_infinity(h);
     const Float_quad bound{hf, hf, hf, hf};
     Float_quad k = lx < ly ? ly : lx;
     k = k < zero ? zero : k;
