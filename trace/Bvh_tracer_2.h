@@ -43,13 +43,7 @@ class Bvh_tracer_2 {
     const internal::Double_box_2 box = internal::enclosing_box(scene_.box());
     magnitude_ = std::max(std::max(std::fabs(box.xmin), std::fabs(box.xmax)), std::max(std::fabs(box.ymin), std::fabs(box.ymax)));
     const internal::Bvh_build_2 build(n, [&](std::size_t i) { return internal::enclosing_box(in[i]); }, box, id_);
-    rects_.reserve(n);
-    for (std::uint32_t i : id_) rects_.push_back(in[i]);
-    if constexpr (!own_boxes) {
-      boxes_.reserve(n);
-      for (const auto& rect : rects_) boxes_.push_back(internal::enclosing_box(rect));
-    }
-    root_ = build.tree([this](std::size_t k) { return box_of(k); }, nodes_);
+    root_ = build.tree([&](std::size_t k) { return internal::enclosing_box(in[id_[k]]); }, nodes_);
     nodes_.shrink_to_fit();
   }
 
@@ -64,14 +58,13 @@ class Bvh_tracer_2 {
   static std::size_t estimated_bytes(const Scene& scene)
   {
     const std::size_t n = scene.size();
-    return (n - 1) * sizeof(internal::Bvh_wide_node_2) + n * (sizeof(Rectangle_2<FT>) + sizeof(std::uint32_t) + (own_boxes ? 0 : sizeof(internal::Double_box_2)));
+    return (n - 1) * sizeof(internal::Bvh_wide_node_2) + n * sizeof(std::uint32_t);
   }
   // ... and at the build's peak: the sort's records and their scratch copy (16 bytes each), then the codes.
   static std::size_t estimated_build_bytes(const Scene& scene) { return estimated_bytes(scene) + scene.size() * 32; }
   std::size_t bytes() const
   {
-    return nodes_.capacity() * sizeof(internal::Bvh_wide_node_2) + rects_.capacity() * sizeof(Rectangle_2<FT>) + id_.capacity() * sizeof(std::uint32_t) +
-           boxes_.capacity() * sizeof(internal::Double_box_2);
+    return nodes_.capacity() * sizeof(internal::Bvh_wide_node_2) + id_.capacity() * sizeof(std::uint32_t);
   }
 
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
@@ -88,7 +81,7 @@ class Bvh_tracer_2 {
     traverse(f, h, [&](std::size_t k) {
       const std::size_t i = id_[k];
       if (skip(i)) return false;
-      const Rectangle_2<FT>& r = rects_[k];
+      const Rectangle_2<FT>& r = scene_.rectangles()[i];
       if (q.origin_in(r)) {
         if (mode == Origin_mode::closed && i < inside) {
           inside = i;
@@ -130,7 +123,7 @@ class Bvh_tracer_2 {
     double h = f.upper_of_parameter(t_max);
     bool found = false;
     traverse(f, h, [&](std::size_t k) {
-      const Rectangle_2<FT>& r = rects_[k];
+      const Rectangle_2<FT>& r = scene_.rectangles()[id_[k]];
       if (q.origin_in(r)) return found = mode == Origin_mode::closed;
       const internal::Entry<FT> e = q.entry(r, id_[k]);
       return found = e.valid() && internal::entry_not_after(q, compare_t, e, t_max);
@@ -148,7 +141,7 @@ class Bvh_tracer_2 {
     };
     const auto leaf = [&](std::uint32_t word) {
       for (std::size_t k = word >> 4; k < (word >> 4) + (word & 15); ++k)
-        if (rects_[k].contains(x, y)) f(static_cast<std::size_t>(id_[k]));
+        if (scene_.rectangles()[id_[k]].contains(x, y)) f(static_cast<std::size_t>(id_[k]));
     };
     if (!scene_.box().contains(x, y)) return;
     std::uint32_t stack[stack_size];
@@ -174,36 +167,22 @@ class Bvh_tracer_2 {
   static constexpr int width = internal::Bvh_wide_node_2::width;
   // Each level of the wide tree pushes at most width - 1 children; its depth is at most the binary tree's.
   static constexpr std::size_t stack_size = (width - 1) * internal::Bvh_build_2::max_depth + 1;
-  // For double input the rectangles are their own boxes; other number types keep outward double boxes.
-  static constexpr bool own_boxes = std::is_same<FT, double>::value;
-
-  internal::Double_box_2 box_of(std::size_t k) const
+  static int first_bit(unsigned mask)  // mask != 0
   {
-    if constexpr (own_boxes) {
-      const auto& r = rects_[k];
-      return {r.xmin, r.ymin, r.xmax, r.ymax};
-    } else {
-      return boxes_[k];
-    }
+#if defined(__GNUC__)
+    return __builtin_ctz(mask);
+#else
+    int c = 0;
+    while ((mask >> c & 1) == 0) ++c;
+    return c;
+#endif
   }
 
-  static int first_bit(unsigned mask) { return __builtin_ctz(mask); }
-
-  // Asks the memory of the child `word` names (a node, or a leaf's rectangles) into the cache.
+  // Asks the memory of the node that `word` names into the cache (a leaf's: its entry of id_).
   void prefetch(std::uint32_t word) const
   {
     if ((word & 15) == 0) internal::prefetch(&nodes_[word >> 4]);
-    else internal::prefetch(box_pointer(word >> 4));
-  }
-
-  // Rectangle k's box as the filter reads it (xmin, ymin, xmax, ymax).
-  const double* box_pointer(std::size_t k) const
-  {
-    if constexpr (own_boxes) {
-      static_assert(sizeof(Rectangle_2<double>) == sizeof(internal::Double_box_2) && std::is_standard_layout<Rectangle_2<double>>::value);
-      return reinterpret_cast<const double*>(&rects_[k]);  // read through memcpy: the object's representation
-    }
-    else return &boxes_[k].xmin;
+    else internal::prefetch(&id_[word >> 4]);
   }
 
   // Visits, nearest box first, every rectangle k (leaf order) whose box the filter passes against the bound
@@ -247,14 +226,8 @@ class Bvh_tracer_2 {
           current = node.child[near];
           continue;
         }
-      } else {
-        const std::size_t first = current >> 4, end = first + (current & 15);
-        if (end == first + 1) {  // a rectangle alone: its node's box was its own, rounded outwards
-          if (visit(first)) return;
-        } else for (std::size_t k = first; k < end; ++k) {
-          double key;
-          if (f.meets(box_pointer(k), h, key) && visit(k)) return;
-        }
+      } else if (visit(current >> 4)) {  // a leaf: one rectangle, whose box passed as part of its parent's node
+        return;
       }
       do {
         if (top == 0) return;
@@ -269,9 +242,7 @@ class Bvh_tracer_2 {
   double magnitude_ = 0;  // the largest coordinate of the scene box in magnitude (its enclosing doubles)
   std::uint32_t root_ = 0;  // the root's word (Bvh_wide_node_2)
   internal::Large_vector<internal::Bvh_wide_node_2> nodes_;
-  internal::Large_vector<Rectangle_2<FT>> rects_;  // in leaf order
-  internal::Large_vector<std::uint32_t> id_;        // the scene's index of rects_[k]
-  internal::Large_vector<internal::Double_box_2> boxes_;  // outward boxes of rects_ (empty for double input)
+  internal::Large_vector<std::uint32_t> id_;  // the scene's index of the k-th rectangle in leaf order
 };
 
 }  // namespace staircast

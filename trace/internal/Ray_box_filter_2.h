@@ -29,22 +29,17 @@
 namespace staircast {
 namespace internal {
 
-// An axis-parallel box of doubles, closed; laid out as Rectangle_2<double> is (the filter reads either).
+// An axis-parallel box of doubles, closed.
 struct Double_box_2 {
   double xmin, ymin, xmax, ymax;
 };
 
 #if defined(__GNUC__)
-// Two doubles, (x, y), as one vector (GCC and Clang vector extensions: SSE2 on x86-64).
-typedef double Double_pair __attribute__((vector_size(16)));
-typedef std::int64_t Integer_pair __attribute__((vector_size(16)));
-typedef float Float_pair __attribute__((vector_size(8)));
+// Four floats as one vector (GCC and Clang vector extensions: one SSE register on x86-64).
 typedef float Float_quad __attribute__((vector_size(16)));  // a node's four boxes' coordinates of one kind
 typedef std::int32_t Integer_quad __attribute__((vector_size(16)));
 #endif
 
-// v rounded to single precision in a chosen direction (the ends of the float range stand for what lies
-// beyond them only as far as the direction allows: 1e300 rounds down to FLT_MAX, up to +infinity).
 // The float next to f (not NaN, not the end of the range stepped beyond it) towards +infinity (`up`) or
 // -infinity, by its bits: the float line is ordered as the integers of sign and magnitude.
 inline float float_step(float f, bool up)
@@ -56,6 +51,8 @@ inline float float_step(float f, bool up)
   std::memcpy(&f, &bits, sizeof f);
   return f;
 }
+// v rounded to single precision in a chosen direction (the ends of the float range stand for what lies
+// beyond them only as far as the direction allows: 1e300 rounds down to FLT_MAX, up to +infinity).
 inline float float_toward_minus_infinity(double v)
 {
   const float f = static_cast<float>(v);
@@ -113,12 +110,6 @@ class Ray_box_filter_2 {
     y_ = make_axis(oy, dy, ray.dy_lo, CGAL::sign(ray.dy), in_range);
     both_sound_ = x_.sound && y_.sound;
 #if defined(__GNUC__)
-    o_ = Double_pair{x_.o, y_.o};
-    inv_ = Double_pair{x_.inv, y_.inv};
-    slack_ = Double_pair{x_.slack, y_.slack};
-    ox2_ = Double_pair{x_.o, x_.o}, oy2_ = Double_pair{y_.o, y_.o};
-    ix2_ = Double_pair{x_.inv, x_.inv}, iy2_ = Double_pair{y_.inv, y_.inv};
-    ax2_ = Double_pair{x_.slack, x_.slack}, ay2_ = Double_pair{y_.slack, y_.slack};
     single_ = both_sound_ && scene_magnitude <= single_range && std::fabs(x_.o) <= single_range && std::fabs(y_.o) <= single_range &&
               std::fabs(x_.inv) <= single_range && std::fabs(y_.inv) <= single_range;
     if (single_) {
@@ -149,16 +140,6 @@ class Ray_box_filter_2 {
     }
     return mask;
   }
-
-  // May the ray meet the closed box at some 0 <= t <= h (h in the filter's units)? `key` receives a lower
-  // bound of the first such t, for ordering.
-  // `box` points to xmin, ymin, xmax, ymax.
-  bool meets(const double* box, double h, double& key) const
-  {
-    if (both_sound_) return meets_sound(box, h, key);  // the common case: no reachability tests (implied by t >= 0)
-    return meets_general(box[0], box[1], box[2], box[3], h, key);
-  }
-  bool meets(const Double_box_2& b, double h, double& key) const { return meets(&b.xmin, h, key); }
 
   // An upper bound, in the filter's units, of the parameter at which the ray crosses the vertical line
   // x = c (`vertical`) or the horizontal line y = c; +infinity when that axis is not sound.
@@ -239,60 +220,13 @@ class Ray_box_filter_2 {
     return a;
   }
 
-  // Both axes sound: the two axes as the lanes of one vector, without branches.
-  bool meets_sound(const double* box, double h, double& key) const
-  {
 #if defined(__GNUC__)
-    Double_pair lo, hi;
-    std::memcpy(&lo, box, sizeof lo);
-    std::memcpy(&hi, box + 2, sizeof hi);
-    const Double_pair t0 = (lo - o_) * inv_, t1 = (hi - o_) * inv_;
-    Double_pair near = t0 < t1 ? t0 : t1, far = t0 < t1 ? t1 : t0;
-    near -= magnitude(near) * relative + slack_;
-    far += magnitude(far) * relative + slack_;
-    key = std::max(std::max(near[0], near[1]), 0.0);
-    return key <= std::min(std::min(far[0], far[1]), h);
-#else
-    double lx, hx, ly, hy;
-    x_.interval(box[0], box[2], lx, hx);
-    y_.interval(box[1], box[3], ly, hy);
-    key = std::max(std::max(lx, ly), 0.0);
-    return key <= std::min(std::min(hx, hy), h);
-#endif
-  }
-#if defined(__GNUC__)
-  // Boxes c and c + 1 of four given by their coordinate arrays: bits 0 and 1, keys key[0] and key[1]. Each
-  // lane holds one box; every operation is one SSE2 instruction on x86-64.
-  unsigned meets_pair(const float* xmin, const float* ymin, const float* xmax, const float* ymax, double h, double* key) const
-  {
-    const Double_pair x0 = t2(xmin, ox2_, ix2_), x1 = t2(xmax, ox2_, ix2_), y0 = t2(ymin, oy2_, iy2_), y1 = t2(ymax, oy2_, iy2_);
-    // Near and far: the smaller and the larger parameter of each axis, then enlarged.
-    const Double_pair lx = widen_down(x0 < x1 ? x0 : x1, ax2_), hx = widen_up(x0 < x1 ? x1 : x0, ax2_);
-    const Double_pair ly = widen_down(y0 < y1 ? y0 : y1, ay2_), hy = widen_up(y0 < y1 ? y1 : y0, ay2_);
-    const Double_pair zero{0, 0}, bound{h, h};
-    Double_pair k = lx < ly ? ly : lx;
-    k = k < zero ? zero : k;
-    Double_pair lim = hx < hy ? hx : hy;
-    lim = lim < bound ? lim : bound;
-    const Integer_pair m = k <= lim;
-    std::memcpy(key, &k, sizeof k);
-    return static_cast<unsigned>((m[0] & 1) | (m[1] & 2));
-  }
-  // The two parameters (v - o) * inv at two single-precision coordinates v of one kind.
-  static Double_pair t2(const float* v, const Double_pair& o, const Double_pair& inv)
-  {
-    Float_pair f;
-    std::memcpy(&f, v, sizeof f);
-    return (__builtin_convertvector(f, Double_pair) - o) * inv;
-  }
-  static Double_pair widen_down(Double_pair t, const Double_pair& slack) { return t - (magnitude(t) * relative + slack); }
-  static Double_pair widen_up(Double_pair t, const Double_pair& slack) { return t + (magnitude(t) * relative + slack); }
   // One axis of the single-precision node test: a box's lower bound of t on this axis is
   // b_near * low - low_offset, its upper bound b_far * high - high_offset, with b_near, b_far read from the
   // node's arrays of kind `near` and `far` (0 xmin, 1 ymin, 2 xmax, 3 ymax). `low` is 1 / d shrunk by
   // the relative margin, `high` grown by it; the offsets carry o / d and the absolute margin A, which
   // bounds every rounding of the float products relative to the coordinates' magnitude and the origin's
-  // rounding to a double (docs/bvh.md, "The node test in single precision").
+  // rounding to a double (docs/bvh.md, "The filter", nodes).
   struct Single_axis {
     float low, low_offset, high, high_offset;
     int near, far;
@@ -338,11 +272,6 @@ class Ray_box_filter_2 {
     return v;
   }
 
-  static Double_pair magnitude(Double_pair v)
-  {
-    const Integer_pair mask{0x7fffffffffffffff, 0x7fffffffffffffff};
-    return reinterpret_cast<Double_pair>(reinterpret_cast<Integer_pair>(v) & mask);
-  }
 #endif
 
   bool meets_general(double xmin, double ymin, double xmax, double ymax, double h, double& key) const
@@ -359,8 +288,6 @@ class Ray_box_filter_2 {
 
   Axis x_, y_;
 #if defined(__GNUC__)
-  Double_pair o_, inv_, slack_;
-  Double_pair ox2_, oy2_, ix2_, iy2_, ax2_, ay2_;  // each the one axis's in both lanes
   Single_axis sx_, sy_;
   bool single_ = false;  // the node test runs in single precision
 #endif
