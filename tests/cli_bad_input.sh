@@ -86,6 +86,8 @@ awk 'BEGIN { print "ox,oy,dx,dy"; for (i = 0; i < 200; i++) dx = (i % 7) - 3; dy
   && cmp -s "$dir/auto.csv" "$dir/tr2.csv" || { echo "FAIL auto on the mesh within the budget"; failures=$((failures+1)); }
 expect grid_budget "$dir/mesh.csv: the grid's cell lists would need about" -- \
   "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method grid --memory-budget 0.0001
+expect bvh_budget "$dir/mesh.csv: the bounding-box hierarchy would need about" -- \
+  "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method bvh --memory-budget 0.0001
 # An allocation that fails anyway (an address-space limit below the estimate's reach) gets one line too, from
 # any thread. Not under AddressSanitizer, which reserves more address space than any such limit.
 if ! ldd "$cli" 2> /dev/null | grep -q libasan; then
