@@ -241,10 +241,7 @@ class Ray_shooting_2 {
     if constexpr (internal::has_trace_batch<Tracer>::value) {
       hits = tracer_->trace_batch(rays, Origin_mode::closed, threads);
     } else {
-      hits.assign(rays.size(), Hit::make_miss());
-      internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) hits[i] = tracer_->first_hit(rays[i]);
-      });
+      hits = internal::first_hits(*tracer_, rays, Origin_mode::closed, threads, 1024);
     }
   }
 

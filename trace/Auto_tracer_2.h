@@ -154,12 +154,7 @@ class Auto_tracer_2 {
     if (const Tr1* tr1 = std::get_if<Tr1>(&tracer_)) return tr1->trace_batch(rays, mode, threads);
     if (const Grid* grid = std::get_if<Grid>(&tracer_)) return grid->trace_batch(rays, mode, threads);
     if (const Bvh* bvh = std::get_if<Bvh>(&tracer_)) return bvh->trace_batch(rays, mode, threads);
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<Hit> out(rays.size(), Hit::make_miss());
-    internal::for_chunks(rays.size(), threads, 256, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode);
-    });
-    return out;
+    return internal::first_hits(*this, rays, mode, threads, 256);
   }
 
   // The chosen tracer itself.

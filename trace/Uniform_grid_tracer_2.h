@@ -193,12 +193,7 @@ class Uniform_grid_tracer_2 {
   // The rays' first hits on `threads` threads (0: all cores).
   std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<Hit> out(rays.size(), Hit::make_miss());
-    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) out[i] = first_hit(rays[i], mode);
-    });
-    return out;
+    return internal::first_hits(*this, rays, mode, threads, 1024);
   }
 
   // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// for_chunks: a batch of independent queries split over threads, exceptions carried back to the caller.
+// for_chunks: a batch of independent queries split over threads, exceptions carried back to the caller;
+// first_hits: a tracer's batch of rays that way.
 #ifndef STAIRCAST_KERNEL_INTERNAL_PARALLEL_CHUNKS_H
 #define STAIRCAST_KERNEL_INTERNAL_PARALLEL_CHUNKS_H
 
@@ -46,6 +47,19 @@ void for_chunks(std::size_t n, unsigned threads, std::size_t chunk, Work work)
   for (unsigned t = started; t < threads; ++t) part(t);
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
+}
+
+// The first hits of `rays` by tracer.first_hit(ray, mode), in order, on `threads` threads (0: all cores),
+// in chunks of `chunk` rays.
+template <class Tracer, class Ray, class Mode>
+auto first_hits(const Tracer& tracer, const std::vector<Ray>& rays, Mode mode, unsigned threads, std::size_t chunk)
+{
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<typename Tracer::Hit> out(rays.size(), Tracer::Hit::make_miss());
+  for_chunks(rays.size(), threads, chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) out[i] = tracer.first_hit(rays[i], mode);
+  });
+  return out;
 }
 
 }  // namespace internal
