@@ -60,8 +60,9 @@ class Bvh_tracer_2 {
     const std::size_t n = scene.size();
     return (n - 1) * sizeof(internal::Bvh_wide_node_2) + n * sizeof(std::uint32_t);
   }
-  // ... and at the build's peak: the sort's records and their scratch copy (16 bytes each), then the codes.
-  static std::size_t estimated_build_bytes(const Scene& scene) { return estimated_bytes(scene) + scene.size() * 32; }
+  // ... and a bound of the build's peak: the nodes twice (arrays that grow by doubling, and the join of the
+  // two threads' parts), and 40 bytes per rectangle (the sort's records and their scratch copy; then the codes).
+  static std::size_t estimated_build_bytes(const Scene& scene) { return 2 * estimated_bytes(scene) + scene.size() * 40; }
   std::size_t bytes() const
   {
     return nodes_.capacity() * sizeof(internal::Bvh_wide_node_2) + id_.capacity() * sizeof(std::uint32_t);
