@@ -1,8 +1,8 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The exact bounding-box hierarchy (docs/bvh.md): a binary tree of boxes traversed nearest child first, the
-// boxes culled by a conservative floating-point filter and every rectangle decided by TR2's exact
-// predicates. Models RayTracer_2; name "bvh".
+// The exact bounding-box hierarchy (docs/bvh.md): a four-wide tree of boxes over the Morton order of the
+// rectangles, traversed nearest child first, the boxes culled by a conservative floating-point filter and
+// every rectangle decided by TR2's exact predicates. Models RayTracer_2; name "bvh".
 #ifndef STAIRCAST_TRACE_BVH_TRACER_2_H
 #define STAIRCAST_TRACE_BVH_TRACER_2_H
 
@@ -18,8 +18,6 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
-#include <thread>
-#include <type_traits>
 #include <vector>
 
 namespace staircast {
