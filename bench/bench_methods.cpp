@@ -1,14 +1,20 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The exact methods against the double grid walk of the report's peers, on the report's workloads: ns per
-// ray of TR1 (trace_batch on one thread), the exact grid (docs/grid.md) under epick and double, and the
-// double grid + DDA peer. Every pass traces a fresh ray set of the same kind (a new seed), and the methods
+// ray of TR1 (trace_batch on one thread), the exact grid (docs/grid.md) and the hierarchy (docs/bvh.md) under
+// epick and double one ray at a time, the hierarchy's batch (trace_batch on one thread), the double grid +
+// DDA peer and Embree when it is installed. Every pass traces a fresh ray set of the same kind (a new seed), and the methods
 // are interleaved within each round, so that neither a tracer that learns its rays nor a drifting machine
 // favours one. Prints medians and the median of the per-round ratios to the peer, plus build time and bytes.
 //
-//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME]
+//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME] [--side-scale S]
+//
+// --side-scale sets W1's rectangle sides (generate_paper_scene's side_scale, 2.5 the paper's): with it the
+// cells a ray crosses before its first hit, K (Auto_tracer_2's number, printed with the workload), vary at
+// a fixed n, which is how auto's threshold on K is measured (docs/manual.md, "Choosing a method").
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Auto_tracer_2.h>
 #include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/validate/generators.h>
@@ -22,6 +28,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -79,6 +86,26 @@ Method exact_method(const Scene_2<double>& s0, const char* name)
   return m;
 }
 
+// The same tracer, the rays traced as one batch on one thread (trace_batch: the report's timing).
+template <template <class> class Tracer, class K>
+Method batch_method(const Scene_2<double>& s0, const char* name)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename K::FT;
+  auto scene = convert_scene<FT>(s0);
+  const auto a = Clock::now();
+  auto tracer = std::make_shared<Tracer<Traits>>(std::move(scene));
+  Method m{name, seconds_since(a), tracer->bytes(), {}};
+  m.pass = [tracer](const std::vector<Query_ray_2<double>>& rays) {
+    std::vector<Query_ray_2<FT>> converted;
+    for (const auto& r : rays) converted.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+    return ns_per_ray(rays.size(), [&] {
+      for (const auto& h : tracer->trace_batch(converted, Origin_mode::closed, 1)) sink += h.is_hit();
+    });
+  };
+  return m;
+}
+
 Method tr1_method(const Scene_2<double>& s0)
 {
   using Traits = Ray_shooting_traits_2<Kernel_epick>;
@@ -131,6 +158,7 @@ void run(const Workload& w, int rounds)
   methods.push_back(exact_method<Uniform_grid_tracer_2, Kernel_double>(w.scene, "grid-double"));
   methods.push_back(exact_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-epick"));
   methods.push_back(exact_method<Bvh_tracer_2, Kernel_double>(w.scene, "bvh-double"));
+  methods.push_back(batch_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-batch"));
   if (staircast_peers::Embree_tracer::available()) methods.push_back(embree_method(w.scene));
   if (only_method.empty() || only_method == "tr1-epick") methods.push_back(tr1_method(w.scene));
   if (!only_method.empty())  // the peers stay as the baselines of the ratios
@@ -163,17 +191,21 @@ int main(int argc, char** argv)
 {
   std::size_t max_n = 1000000, min_n = 1000;
   int rounds = 9;
+  double side_scale = 2.5;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max-n")) max_n = std::stoul(argv[i + 1]);
     if (!std::strcmp(argv[i], "--min-n")) min_n = std::stoul(argv[i + 1]);
     if (!std::strcmp(argv[i], "--rounds")) rounds = std::stoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--workload")) only_workload = argv[i + 1];
     if (!std::strcmp(argv[i], "--method")) only_method = argv[i + 1];
+    if (!std::strcmp(argv[i], "--side-scale")) side_scale = std::stod(argv[i + 1]);
   }
   std::cout << "workload              n        method            ns/ray   / dda     build    memory beyond the scene\n";
   for (std::size_t n = min_n; n <= max_n; n *= 10) {
-    const auto s = generate_paper_scene(n, 11);
-    run({"W1 paper", s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 100 + seed, Ray_quadrants::all); }}, rounds);
+    const auto s = generate_paper_scene(n, 11, side_scale);
+    std::ostringstream name;
+    name << "W1 K=" << std::setprecision(3) << cells_per_free_path(s);
+    run({name.str(), s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 100 + seed, Ray_quadrants::all); }}, rounds);
   }
   for (std::size_t n = min_n; n <= max_n; n *= 10) {
     const auto s = generate_dense_scene(n, 13);

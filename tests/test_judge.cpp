@@ -139,12 +139,16 @@ void check_exact_methods_on_hard_families()
     const Staircase_tracer_2<Traits> tr1(scene);
     const Uniform_grid_tracer_2<Traits> grid(scene);
     const Bvh_tracer_2<Traits> bvh(scene);
-    std::size_t differ[3] = {0, 0, 0};
-    for (const auto& r : f.rays) {
+    std::size_t differ[4] = {0, 0, 0, 0};
+    std::vector<Query_ray_2<FT>> rays;
+    for (const auto& r : f.rays) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+    const auto batch = bvh.trace_batch(rays, Origin_mode::closed, 1);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const auto& r = f.rays[i];
       const auto want = oracle.first_hit(Query_ray_2<Q>(Q(r.ox), Q(r.oy), Q(r.dx), Q(r.dy)));
-      const Query_ray_2<FT> ray(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+      const Query_ray_2<FT>& ray = rays[i];
       int k = 0;
-      for (const auto& h : {tr1.first_hit(ray), grid.first_hit(ray), bvh.first_hit(ray)}) {
+      for (const auto& h : {tr1.first_hit(ray), grid.first_hit(ray), bvh.first_hit(ray), batch[i]}) {
         if (h.kind() != want.kind() || h.feature() != want.feature() || (h.is_hit() && h.rectangle() != want.rectangle())) ++differ[k];
         ++k;
       }
@@ -152,6 +156,7 @@ void check_exact_methods_on_hard_families()
     CHECK(differ[0] == 0);  // tr1
     CHECK(differ[1] == 0);  // grid
     CHECK(differ[2] == 0);  // bvh
+    CHECK(differ[3] == 0);  // bvh, the batch's lanes
   }
 }
 

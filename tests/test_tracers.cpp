@@ -156,14 +156,23 @@ void check_against_oracle(const Scene_2<double>& scene0, const std::vector<Query
   using Traits = Ray_shooting_traits_2<K>;
   const Three_tracers<K> tracers(scene0, rays0);
   const auto& rays = tracers.rays;
+  const std::vector<Ray_hit_2<typename Traits::FT>> batch[2] = {tracers.bvh.trace_batch(rays, Origin_mode::closed, 1),
+                                                                 tracers.bvh.trace_batch(rays, Origin_mode::exclude_origin, 1)};
   for (std::size_t i = 0; i < rays.size(); ++i) {
     for (int m = 0; m < 2; ++m) {
       const Origin_mode mode = m == 0 ? Origin_mode::closed : Origin_mode::exclude_origin;
       const auto& want = oracle[i][m];
       int method = 0;
       for (const auto& h : {tracers.tr2.first_hit(rays[i], mode), tracers.tr3.first_hit(rays[i], mode), tracers.tr1.first_hit(rays[i], mode),
-                            tracers.grid.first_hit(rays[i], mode), tracers.hybrid.first_hit(rays[i], mode), tracers.bvh.first_hit(rays[i], mode)}) {
-        const char* method_name = method == 0 ? "tr2" : method == 1 ? "tr3" : method == 2 ? "tr1" : method == 3 ? "grid" : method == 4 ? "hybrid" : "bvh";
+                            tracers.grid.first_hit(rays[i], mode), tracers.hybrid.first_hit(rays[i], mode), tracers.bvh.first_hit(rays[i], mode),
+                            batch[m][i]}) {
+        const char* method_name = method == 0   ? "tr2"
+                                  : method == 1 ? "tr3"
+                                  : method == 2 ? "tr1"
+                                  : method == 3 ? "grid"
+                                  : method == 4 ? "hybrid"
+                                  : method == 5 ? "bvh"
+                                                : "bvh batch";
         ++method;
         const bool same = h.kind() == want.kind && h.feature() == want.feature &&
                           (!h.is_hit() || h.rectangle() == want.rect);
@@ -303,8 +312,12 @@ TEMPLATE_LIST_TEST_CASE("TR1, TR3, the grid and the bvh equal TR2 on thousands o
     // The section 5 hybrid: every cell listing two rectangles or more traced by its own staircase partition.
     const Uniform_grid_tracer_2<Traits> hybrid(scene, Traits(), 1.0, 2), fine_hybrid(scene, Traits(), 16.0, 2);
     const Bvh_tracer_2<Traits> bvh(scene);
-    for (const auto& ray : convert_rays<FT>(r0))
+    const std::vector<Query_ray_2<FT>> rays = convert_rays<FT>(r0);
+    // The batch interleaves the rays' traversals in lanes: another order of the same visits.
+    const std::vector<Ray_hit_2<FT>> batch[2] = {bvh.trace_batch(rays, Origin_mode::closed, 1), bvh.trace_batch(rays, Origin_mode::exclude_origin, 1)};
+    for (std::size_t j = 0; j < rays.size(); ++j)
       for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+        const Query_ray_2<FT>& ray = rays[j];
         const auto a = tr2.first_hit(ray, mode), b = tr3.first_hit(ray, mode), c = tr1.first_hit(ray, mode);
         const auto d = tr1_pieces.first_hit(ray, mode);
         for (const auto* g : {&grid, &fine_grid, &hybrid, &fine_hybrid}) {
@@ -322,6 +335,12 @@ TEMPLATE_LIST_TEST_CASE("TR1, TR3, the grid and the bvh equal TR2 on thousands o
                                                        << to_string(a.feature()) << " rect " << (a.is_hit() ? (long long)a.rectangle() : -1LL) << " vs "
                                                        << to_string(f.feature()) << " rect " << (f.is_hit() ? (long long)f.rectangle() : -1LL));
         else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == f.t());
+        const auto& g = batch[mode == Origin_mode::closed ? 0 : 1][j];
+        if (!a.same_answer(g))
+          FAIL_CHECK("the bvh's batch differs from TR2: ray (" << ray.ox << "," << ray.oy << ") d (" << ray.dx << "," << ray.dy << ") mode " << int(mode)
+                                                               << ": " << to_string(a.feature()) << " rect " << (a.is_hit() ? (long long)a.rectangle() : -1LL)
+                                                               << " vs " << to_string(g.feature()) << " rect " << (g.is_hit() ? (long long)g.rectangle() : -1LL));
+        else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == g.t());
         if (!a.same_answer(d)) FAIL_CHECK("TR1 (Mf pieces) differs from TR2: " << to_string(a.feature()) << " vs " << to_string(d.feature()));
         else if (!a.is_miss() && Traits::has_exact_constructions) CHECK(a.t() == d.t());
         ++compared;

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The exact bounding-box hierarchy (docs/bvh.md): a four-wide tree of boxes over the Morton order of the
-// rectangles, traversed nearest child first, the boxes culled by a conservative floating-point filter and
-// every rectangle decided by TR2's exact predicates. Models RayTracer_2; name "bvh".
+// rectangles, traversed nearest child first (a batch: several rays' traversals interleaved), the boxes culled
+// by a conservative floating-point filter and every rectangle decided by TR2's exact predicates. Models
+// RayTracer_2; name "bvh".
 #ifndef STAIRCAST_TRACE_BVH_TRACER_2_H
 #define STAIRCAST_TRACE_BVH_TRACER_2_H
 
@@ -14,10 +15,14 @@
 #include <staircast/trace/internal/Ray_box_filter_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace staircast {
@@ -72,40 +77,22 @@ class Bvh_tracer_2 {
   template <class Skip>
   Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
   {
-    const Query q(traits_, ray, &scene_.box());
-    const Filter f(ray, magnitude_);
-    internal::Entry<FT> best;
-    std::size_t inside = Hit::no_rectangle;
-    double h = std::numeric_limits<double>::infinity();
-    traverse(f, h, [&](std::size_t k) {
-      const std::size_t i = id_[k];
-      if (skip(i)) return false;
-      const Rectangle_2<FT>& r = scene_.rectangles()[i];
-      if (q.origin_in(r)) {
-        if (mode == Origin_mode::closed && i < inside) {
-          inside = i;
-          h = 0;
-        }
-        return false;
-      }
-      if (inside != Hit::no_rectangle) return false;
-      const internal::Entry<FT> e = q.entry(r, i);
-      if (q.before(e, best)) {
-        best = e;
-        h = std::min(h, f.upper_at_line(e.vertical, *e.coordinate));
-      }
+    First_hit_search<Skip> search(*this, ray, mode, skip);
+    traverse(search.filter(), search.bound, [&](std::size_t k) {
+      search.visit(k);
       return false;
     });
-    if (inside != Hit::no_rectangle) return q.make_inside(inside);
-    if (best.valid()) return q.make_hit(best);
-    const internal::Entry<FT> exit = q.box_exit(scene_.box());
-    return exit.valid() ? q.make_hit(exit) : Hit::make_miss();
+    return search.answer();
   }
 
-  // The rays' first hits on `threads` threads (0: all cores).
+  // The rays' first hits on `threads` threads (0: all cores): in each thread, `lanes` rays' traversals
+  // interleaved a step at a time (docs/bvh.md, "Batches"). Precondition: no ray has a zero direction.
   std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
-    return internal::first_hits(*this, rays, mode, threads, 1024);
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<Hit> out(rays.size(), Hit::make_miss());
+    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) { trace_lanes(rays, begin, end, mode, out); });
+    return out;
   }
 
   // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.
@@ -114,9 +101,10 @@ class Bvh_tracer_2 {
     const Query q(traits_, ray, &scene_.box());
     const Filter f(ray, magnitude_);
     const auto compare_t = traits_.compare_ray_parameter_2_object();
-    double h = f.upper_of_parameter(t_max);
+    Bound bound;
+    bound.lower_to(f.upper_of_parameter(t_max));
     bool found = false;
-    traverse(f, h, [&](std::size_t k) {
+    traverse(f, bound, [&](std::size_t k) {
       const Rectangle_2<FT>& r = scene_.rectangles()[id_[k]];
       if (q.origin_in(r)) return found = mode == Origin_mode::closed;
       const internal::Entry<FT> e = q.entry(r, id_[k]);
@@ -157,6 +145,8 @@ class Bvh_tracer_2 {
  private:
   using Query = internal::Canonical_query_2<Traits>;
   using Filter = internal::Ray_box_filter_2;
+  // Rays whose traversals a batch interleaves in one thread (docs/bvh.md, "Batches").
+  static constexpr std::size_t lanes = 8;
   static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of position
   static constexpr int width = internal::Bvh_wide_node_2::width;
   // Each level of the wide tree pushes at most width - 1 children; its depth is at most the binary tree's.
@@ -172,18 +162,97 @@ class Bvh_tracer_2 {
 #endif
   }
 
-  // Asks the memory of the node that `word` names into the cache (a leaf's: its entry of id_).
+  // Asks the memory of the node that `word` names into the cache (both lines it may span; a leaf's: its
+  // entry of id_).
   void prefetch(std::uint32_t word) const
   {
-    if ((word & 15) == 0) internal::prefetch(&nodes_[word >> 4]);
-    else internal::prefetch(&id_[word >> 4]);
+    if ((word & 15) == 0) {
+      const char* node = reinterpret_cast<const char*>(&nodes_[word >> 4]);
+      internal::prefetch(node);
+      internal::prefetch(node + sizeof(internal::Bvh_wide_node_2) - 1);
+    } else {
+      internal::prefetch(&id_[word >> 4]);
+    }
   }
 
+  // The node's children that are not empty slots, as a bit mask.
+  static unsigned used_children(const internal::Bvh_wide_node_2& node)
+  {
+#if defined(__GNUC__)
+    static_assert(width == 4, "one integer vector of child words");
+    internal::Integer_quad words;
+    std::memcpy(&words, node.child, sizeof words);
+    return 15u & ~internal::lane_mask(words == internal::Integer_quad{0, 0, 0, 0});
+#else
+    unsigned mask = 0;
+    for (int c = 0; c < width; ++c) mask |= static_cast<unsigned>(node.child[c] != 0) << c;
+    return mask;
+#endif
+  }
+
+  // The bound h of a traversal (docs/bvh.md, "Why it is safe"), and h rounded up to a float.
+  struct Bound {
+    double h = std::numeric_limits<double>::infinity();
+    float hf = std::numeric_limits<float>::infinity();
+    void lower_to(double v)
+    {
+      if (v < h) h = v, hf = internal::float_toward_plus_infinity(v);
+    }
+  };
+
+  // One ray's first-hit query: steps 2 and 3 of docs/bvh.md, "One query", whatever the order of the visits.
+  template <class Skip>
+  class First_hit_search {
+   public:
+    First_hit_search(const Bvh_tracer_2& tree, const Ray& ray, Origin_mode mode, const Skip& skip)
+        : tree_(&tree), query_(tree.traits_, ray, &tree.scene_.box()), filter_(ray, tree.magnitude_), skip_(&skip), mode_(mode)
+    {
+    }
+    const Filter& filter() const { return filter_; }
+    // The rectangle at leaf position k, whose box passed.
+    void visit(std::size_t k)
+    {
+      const std::size_t i = tree_->id_[k];
+      if ((*skip_)(i)) return;
+      const Rectangle_2<FT>& r = tree_->scene_.rectangles()[i];
+      if (query_.origin_in(r)) {
+        if (mode_ == Origin_mode::closed && i < inside_) {
+          inside_ = i;
+          bound.lower_to(0);
+        }
+        return;
+      }
+      if (inside_ != Hit::no_rectangle) return;
+      const internal::Entry<FT> e = query_.entry(r, i);
+      if (query_.before(e, best_)) {
+        best_ = e;
+        bound.lower_to(filter_.upper_at_line(e.vertical, *e.coordinate));
+      }
+    }
+    Hit answer() const
+    {
+      if (inside_ != Hit::no_rectangle) return query_.make_inside(inside_);
+      if (best_.valid()) return query_.make_hit(best_);
+      const internal::Entry<FT> exit = query_.box_exit(tree_->scene_.box());
+      return exit.valid() ? query_.make_hit(exit) : Hit::make_miss();
+    }
+    Bound bound;
+
+   private:
+    const Bvh_tracer_2* tree_;
+    Query query_;
+    Filter filter_;
+    const Skip* skip_;
+    Origin_mode mode_;
+    internal::Entry<FT> best_;
+    std::size_t inside_ = Hit::no_rectangle;
+  };
+
   // Visits, nearest box first, every rectangle k (leaf order) whose box the filter passes against the bound
-  // h; visit(k) may lower h, and true ends the traversal. A box is dropped only when nothing in it can be
+  // h; visit(k) may lower the bound, and true ends the traversal. A box is dropped only when nothing in it can be
   // met at a parameter <= h (docs/bvh.md, "Why it is safe").
   template <class Visit>
-  void traverse(const Filter& f, double& h, Visit visit) const
+  void traverse(const Filter& f, Bound& bound, Visit visit) const
   {
     struct Pending {
       std::uint32_t word;
@@ -196,8 +265,7 @@ class Bvh_tracer_2 {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = nodes_[current >> 4];
         float key[width];
-        unsigned mask = f.meets_wide<width>(node.bounds, h, key);
-        for (int c = 0; c < width; ++c) mask &= ~(static_cast<unsigned>(node.child[c] == 0) << c);
+        unsigned mask = f.meets_wide<width>(node.bounds, bound.h, bound.hf, key) & used_children(node);
         if (mask != 0) {
           const int a = first_bit(mask);
           mask &= mask - 1;
@@ -226,8 +294,78 @@ class Bvh_tracer_2 {
       do {
         if (top == 0) return;
         --top;
-      } while (stack[top].key > h);
+      } while (stack[top].key > bound.h);
       current = stack[top].word;
+    }
+  }
+
+  // One ray of a batch in a lane: its query and its traversal, a node or a leaf a step. Every child that
+  // passes is pushed, in the filter's child order (the nearest, roughly, on top), without a branch on the
+  // test's outcome: interleaved with the other lanes' steps, a step's dependent reads and compares overlap
+  // theirs. It visits the same boxes as traverse() but in another order; the answer does not depend on it.
+  struct Lane {
+    Lane(const Bvh_tracer_2& tree, std::size_t ray_, const Ray& r, Origin_mode mode, const internal::No_skip& none)
+        : ray(ray_), search(tree, r, mode, none), order(search.filter().child_order()), current(tree.root_)
+    {
+    }
+    // Walks the current node or leaf and pops the next; false when nothing is left.
+    bool step(const Bvh_tracer_2& tree)
+    {
+      if ((current & 15) == 0) {
+        const internal::Bvh_wide_node_2& node = tree.nodes_[current >> 4];
+        float key[width];
+        const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key) & used_children(node);
+        for (int j = width - 1; j >= 0; --j) {  // the nearest last, on top
+          const int c = j ^ order;
+          stack[top] = Pending{node.child[c], key[c]};
+          top += mask >> c & 1;
+        }
+      } else {
+        search.visit(current >> 4);
+      }
+      do {
+        if (top == 0) return false;
+        --top;
+      } while (stack[top].key > search.bound.hf);
+      current = stack[top].word;
+      tree.prefetch(current);
+      return true;
+    }
+
+    struct Pending {
+      std::uint32_t word;
+      float key;
+    };
+    std::size_t ray;  // its position in the batch
+    First_hit_search<internal::No_skip> search;
+    int order;
+    std::uint32_t current;
+    std::size_t top = 0;
+    // Each node on the path leaves at most width - 1 children pushed; a step writes up to width slots.
+    Pending stack[stack_size + width];
+  };
+
+  // Rays [begin, end) of a batch into `out`, `lanes` at a time.
+  void trace_lanes(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
+  {
+    const internal::No_skip none;
+    std::array<std::optional<Lane>, lanes> lane;
+    std::size_t next = begin;
+    const auto fill = [&](std::optional<Lane>& l) {
+      l.reset();
+      if (next < end) l.emplace(*this, next, rays[next], mode, none), ++next;
+    };
+    for (auto& l : lane) fill(l);
+    for (bool any = true; any;) {
+      any = false;
+      for (auto& l : lane) {
+        if (!l) continue;
+        any = true;
+        if (!l->step(*this)) {
+          out[l->ray] = l->search.answer();
+          fill(l);
+        }
+      }
     }
   }
 

@@ -164,6 +164,7 @@ struct Checker {
     for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
       const int m = static_cast<int>(mode);
       const std::vector<Ray_hit_2<double>> batch = epick_ahead.trace_batch(rays, mode, 1);
+      const std::vector<Ray_hit_2<double>> bvh_batch = bvh.trace_batch(rays, mode, 1);  // the traversals in lanes
       for (std::size_t i = 0; i < rays.size(); ++i) {
         const Query_ray_2<double>& ray = rays[i];
         const Ray_hit_2<Q> want = oracle.first_hit(convert<Q>(ray), mode);
@@ -182,6 +183,7 @@ struct Checker {
         if (!same_answer(fine_grid.first_hit(ray, mode), want)) fail("fine grid epick differs", m, i);
         if (!same_answer(hybrid.first_hit(ray, mode), want)) fail("hybrid grid epick differs", m, i);
         if (!same_answer(bvh.first_hit(ray, mode), want)) fail("bvh epick differs", m, i);
+        if (!same_answer(bvh_batch[i], want)) fail("bvh epick trace_batch differs", m, i);
         if (!same_answer(bvh_epeck.first_hit(convert<Kernel_epeck::FT>(ray), mode), want)) fail("bvh epeck differs", m, i);
         const auto g = grid_epeck.first_hit(convert<Kernel_epeck::FT>(ray), mode);
         if (!same_answer(g, want)) fail("grid epeck differs", m, i);

@@ -60,7 +60,8 @@ class Bvh_build_2 {
 
   // The four-wide tree over the leaf order, leaf_box(k) the enclosing box of the k-th rectangle; returns the
   // root's word. A range of the order is halved where the highest bit of its codes changes (in the middle
-  // when all are equal); a node takes a range's halves and halves its largest part until it has four.
+  // when all are equal); a node takes a range's halves and halves its largest part until it has four, and
+  // keeps them in leaf order (what the batches' order of visits relies on: docs/bvh.md, "Batches").
   template <class Leaf_box>
   std::uint32_t tree(Leaf_box leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
   {
@@ -148,7 +149,8 @@ class Bvh_build_2 {
 #endif
   }
 
-  // A node's parts of range [begin, end) (at least two): its halves, the largest halved again, up to `width`.
+  // A node's parts of range [begin, end) (at least two), in leaf order: its halves, the largest halved again,
+  // up to `width`.
   int parts(std::size_t begin, std::size_t end, Range* part) const
   {
     const std::size_t m = middle(begin, end);
@@ -161,8 +163,10 @@ class Bvh_build_2 {
       if (part[largest].size() < 2) break;
       const Range r = part[largest];
       const std::size_t mid = middle(r.begin, r.end);
+      for (int c = count; c > largest + 1; --c) part[c] = part[c - 1];  // the parts stay in leaf order
       part[largest] = Range{r.begin, mid};
-      part[count++] = Range{mid, r.end};
+      part[largest + 1] = Range{mid, r.end};
+      ++count;
     }
     return count;
   }

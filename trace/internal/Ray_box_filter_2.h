@@ -38,6 +38,17 @@ struct Double_box_2 {
 // Four floats as one vector (GCC and Clang vector extensions: one SSE register on x86-64).
 typedef float Float_quad __attribute__((vector_size(16)));  // a node's four boxes' coordinates of one kind
 typedef std::int32_t Integer_quad __attribute__((vector_size(16)));
+
+// Bit c set when lane c of a comparison's result is true (all ones).
+inline unsigned lane_mask(Integer_quad m)
+{
+#if defined(__SSE__)
+  typedef float Sse_quad __attribute__((vector_size(16)));
+  return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<Sse_quad>(m)));
+#else
+  return static_cast<unsigned>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+#endif
+}
 #endif
 
 // The float next to f (not NaN, not the end of the range stepped beyond it) towards +infinity (`up`) or
@@ -109,12 +120,15 @@ class Ray_box_filter_2 {
     x_ = make_axis(ox, dx, ray.dx_lo, CGAL::sign(ray.dx), in_range);
     y_ = make_axis(oy, dy, ray.dy_lo, CGAL::sign(ray.dy), in_range);
     both_sound_ = x_.sound && y_.sound;
+    order_ = (CGAL::sign(ray.dx) == CGAL::NEGATIVE ? 1 : 0) | (CGAL::sign(ray.dy) == CGAL::NEGATIVE ? 2 : 0);
 #if defined(__GNUC__)
     single_ = both_sound_ && scene_magnitude <= single_range && std::fabs(x_.o) <= single_range && std::fabs(y_.o) <= single_range &&
               std::fabs(x_.inv) <= single_range && std::fabs(y_.inv) <= single_range;
     if (single_) {
       sx_ = make_single(x_, scene_magnitude, 0, 2);  // the kinds of coordinate: xmin, ymin, xmax, ymax
       sy_ = make_single(y_, scene_magnitude, 1, 3);
+      qx_ = spread(sx_);
+      qy_ = spread(sy_);
     }
 #endif
   }
@@ -124,9 +138,14 @@ class Ray_box_filter_2 {
   template <int W>
   STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float* key) const
   {
+    return meets_wide<W>(boxes, h, float_toward_plus_infinity(h), key);
+  }
+  // The same with hf = float_toward_plus_infinity(h) given.
+  template <int W>
+  STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float hf, float* key) const
+  {
 #if defined(__GNUC__)
     if (single_) {
-      const float hf = float_toward_plus_infinity(h);
       unsigned mask = 0;
       for (int q = 0; q < W; q += 4) mask |= meets4_single<W>(boxes + q, hf, key + q) << q;
       return mask;
@@ -140,6 +159,11 @@ class Ray_box_filter_2 {
     }
     return mask;
   }
+
+  // A node's children lie in leaf order, Morton order in the ideal case: lower y before upper y, and within
+  // each, lower x before upper x. Child c ^ child_order() is then roughly the c-th nearest for this ray
+  // (the order reversed along each axis on which the ray moves towards -infinity).
+  int child_order() const { return order_; }
 
   // An upper bound, in the filter's units, of the parameter at which the ray crosses the vertical line
   // x = c (`vertical`) or the horizontal line y = c; +infinity when that axis is not sound.
@@ -231,6 +255,15 @@ class Ray_box_filter_2 {
     float low, low_offset, high, high_offset;
     int near, far;
   };
+  // The same four numbers, each in every lane (the node test's operands, set once per ray).
+  struct Quad_axis {
+    Float_quad low, low_offset, high, high_offset;
+  };
+  static Quad_axis spread(const Single_axis& a)
+  {
+    return Quad_axis{Float_quad{a.low, a.low, a.low, a.low}, Float_quad{a.low_offset, a.low_offset, a.low_offset, a.low_offset},
+                     Float_quad{a.high, a.high, a.high, a.high}, Float_quad{a.high_offset, a.high_offset, a.high_offset, a.high_offset}};
+  }
   // Rounding the four numbers to the nearest float is covered by the margins: |low| stays below
   // |1 / d| (1 - 2^-21), |high| above |1 / d| (1 + 2^-21), and each offset within 2^-24 of its magnitude,
   // at most a sixteenth of the margin, of its double value.
@@ -253,8 +286,8 @@ class Ray_box_filter_2 {
   {
     const Float_quad nx = load4(boxes + sx_.near * W), fx = load4(boxes + sx_.far * W), ny = load4(boxes + sy_.near * W),
                      fy = load4(boxes + sy_.far * W);
-    const Float_quad lx = nx * sx_.low - sx_.low_offset, hx = fx * sx_.high - sx_.high_offset;
-    const Float_quad ly = ny * sy_.low - sy_.low_offset, hy = fy * sy_.high - sy_.high_offset;
+    const Float_quad lx = nx * qx_.low - qx_.low_offset, hx = fx * qx_.high - qx_.high_offset;
+    const Float_quad ly = ny * qy_.low - qy_.low_offset, hy = fy * qy_.high - qy_.high_offset;
     const Float_quad zero{0, 0, 0, 0};
     const Float_quad bound{hf, hf, hf, hf};
     Float_quad k = lx < ly ? ly : lx;
@@ -263,7 +296,7 @@ class Ray_box_filter_2 {
     lim = lim < bound ? lim : bound;
     const Integer_quad m = k <= lim;
     std::memcpy(key, &k, sizeof k);
-    return static_cast<unsigned>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+    return lane_mask(m);
   }
   static Float_quad load4(const float* p)
   {
@@ -289,9 +322,11 @@ class Ray_box_filter_2 {
   Axis x_, y_;
 #if defined(__GNUC__)
   Single_axis sx_, sy_;
+  Quad_axis qx_, qy_;
   bool single_ = false;  // the node test runs in single precision
 #endif
   bool both_sound_ = false;
+  int order_ = 0;  // child_order()
   int scale_exponent_ = 0;
   double scale_ = 1;  // 2^-scale_exponent_, or 0 when that is not a normal double
 };
