@@ -7,7 +7,7 @@
 // are interleaved within each round, so that neither a tracer that learns its rays nor a drifting machine
 // favours one. Prints medians and the median of the per-round ratios to the peer, plus build time and bytes.
 //
-//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME] [--side-scale S]
+//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME,...] [--side-scale S]
 //
 // --side-scale sets W1's rectangle sides (generate_paper_scene's side_scale, 2.5 the paper's): with it the
 // cells a ray crosses before its first hit, K (Auto_tracer_2's number, printed with the workload), vary at
@@ -147,7 +147,12 @@ Method dda_method(const Scene_2<double>& s0)
   return m;
 }
 
-std::string only_workload, only_method;
+std::string only_workload, only_method;  // only_method: names separated by commas
+
+bool chosen(const std::string& name)
+{
+  return only_method.empty() || ("," + only_method + ",").find("," + name + ",") != std::string::npos;
+}
 
 void run(const Workload& w, int rounds)
 {
@@ -160,10 +165,10 @@ void run(const Workload& w, int rounds)
   methods.push_back(exact_method<Bvh_tracer_2, Kernel_double>(w.scene, "bvh-double"));
   methods.push_back(batch_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-batch"));
   if (staircast_peers::Embree_tracer::available()) methods.push_back(embree_method(w.scene));
-  if (only_method.empty() || only_method == "tr1-epick") methods.push_back(tr1_method(w.scene));
-  if (!only_method.empty())  // the peers stay as the baselines of the ratios
-    methods.erase(std::remove_if(methods.begin() + 1, methods.end(), [](const Method& m) { return m.name != only_method && m.name != "embree3"; }),
-                  methods.end());
+  if (chosen("tr1-epick")) methods.push_back(tr1_method(w.scene));
+  // The peers stay as the baselines of the ratios.
+  methods.erase(std::remove_if(methods.begin() + 1, methods.end(), [](const Method& m) { return !chosen(m.name) && m.name != "embree3"; }),
+               methods.end());
   const auto embree = std::find_if(methods.begin(), methods.end(), [](const Method& m) { return m.name == "embree3"; });
   const std::size_t peer = embree == methods.end() ? 0 : static_cast<std::size_t>(embree - methods.begin());
   std::vector<std::vector<double>> ns(methods.size()), ratio(methods.size()), to_peer(methods.size());

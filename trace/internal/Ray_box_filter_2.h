@@ -119,16 +119,22 @@ class Ray_box_filter_2 {
     const bool in_range = scene_in_range && std::isfinite(larger) && larger > 0 && within_range(ox) && within_range(oy);
     x_ = make_axis(ox, dx, ray.dx_lo, CGAL::sign(ray.dx), in_range);
     y_ = make_axis(oy, dy, ray.dy_lo, CGAL::sign(ray.dy), in_range);
-    both_sound_ = x_.sound && y_.sound;
-    order_ = (CGAL::sign(ray.dx) == CGAL::NEGATIVE ? 1 : 0) | (CGAL::sign(ray.dy) == CGAL::NEGATIVE ? 2 : 0);
+    const CGAL::Sign sx = CGAL::sign(ray.dx), sy = CGAL::sign(ray.dy);
+    order_ = (sx == CGAL::NEGATIVE ? 1 : 0) | (sy == CGAL::NEGATIVE ? 2 : 0);
 #if defined(__GNUC__)
-    single_ = both_sound_ && scene_magnitude <= single_range && std::fabs(x_.o) <= single_range && std::fabs(y_.o) <= single_range &&
-              std::fabs(x_.inv) <= single_range && std::fabs(y_.inv) <= single_range;
-    if (single_) {
-      sx_ = make_single(x_, scene_magnitude, 0, 2);  // the kinds of coordinate: xmin, ymin, xmax, ymax
-      sy_ = make_single(y_, scene_magnitude, 1, 3);
-      qx_ = spread(sx_);
-      qy_ = spread(sy_);
+    // Single precision when both axes are sound, or one is and the ray does not move along the other.
+    const bool x_single = x_.sound && std::fabs(x_.o) <= single_range && std::fabs(x_.inv) <= single_range;
+    const bool y_single = y_.sound && std::fabs(y_.o) <= single_range && std::fabs(y_.inv) <= single_range;
+    const bool x_still = sx == CGAL::ZERO, y_still = sy == CGAL::ZERO;
+    if (scene_magnitude <= single_range && (x_single || x_still) && (y_single || y_still) && !(x_still && y_still)) {
+      single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
+      // The kinds of coordinate: xmin, ymin, xmax, ymax.
+      if (!x_still) qx_ = spread(make_single(x_, scene_magnitude, 0, 2), sx_);
+      if (!y_still) qy_ = spread(make_single(y_, scene_magnitude, 1, 3), sy_);
+      const Axis& still = x_still ? x_ : y_;  // its reach: the origin's interval on that axis
+      const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
+      still_lo_ = Float_quad{lo, lo, lo, lo};
+      still_hi_ = Float_quad{hi, hi, hi, hi};
     }
 #endif
   }
@@ -145,9 +151,14 @@ class Ray_box_filter_2 {
   STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float hf, float* key) const
   {
 #if defined(__GNUC__)
-    if (single_) {
+    if (single_ != Single::none) {
       unsigned mask = 0;
-      for (int q = 0; q < W; q += 4) mask |= meets4_single<W>(boxes + q, hf, key + q) << q;
+      if (single_ == Single::both)
+        for (int q = 0; q < W; q += 4) mask |= meets4_single<W, Single::both>(boxes + q, hf, key + q) << q;
+      else if (single_ == Single::x_still)
+        for (int q = 0; q < W; q += 4) mask |= meets4_single<W, Single::x_still>(boxes + q, hf, key + q) << q;
+      else
+        for (int q = 0; q < W; q += 4) mask |= meets4_single<W, Single::y_still>(boxes + q, hf, key + q) << q;
       return mask;
     }
 #endif
@@ -245,6 +256,9 @@ class Ray_box_filter_2 {
   }
 
 #if defined(__GNUC__)
+  // How the node test runs: in double precision (none), or in single with both axes sound, or with one
+  // sound and the ray still along the other.
+  enum class Single { none, both, x_still, y_still };
   // One axis of the single-precision node test: a box's lower bound of t on this axis is
   // b_near * low - low_offset, its upper bound b_far * high - high_offset, with b_near, b_far read from the
   // node's arrays of kind `near` and `far` (0 xmin, 1 ymin, 2 xmax, 3 ymax). `low` is 1 / d shrunk by
@@ -259,8 +273,9 @@ class Ray_box_filter_2 {
   struct Quad_axis {
     Float_quad low, low_offset, high, high_offset;
   };
-  static Quad_axis spread(const Single_axis& a)
+  static Quad_axis spread(const Single_axis& a, Single_axis& kept)
   {
+    kept = a;
     return Quad_axis{Float_quad{a.low, a.low, a.low, a.low}, Float_quad{a.low_offset, a.low_offset, a.low_offset, a.low_offset},
                      Float_quad{a.high, a.high, a.high, a.high}, Float_quad{a.high_offset, a.high_offset, a.high_offset, a.high_offset}};
   }
@@ -280,24 +295,41 @@ class Ray_box_filter_2 {
     s.far = a.inv > 0 ? max_kind : min_kind;
     return s;
   }
-  // Four boxes of a node of width W, from `boxes` (the first of them in each array).
-  template <int W>
+  // Four boxes of a node of width W, from `boxes` (the first of them in each array). On an axis the ray
+  // does not move along (`still`), the parameter interval is the whole line and the box must contain the
+  // origin's coordinate: its float interval, rounded outwards, meets the origin's, rounded outwards too.
+  template <int W, Single kind>
   unsigned meets4_single(const float* boxes, float hf, float* key) const
   {
-    const Float_quad nx = load4(boxes + sx_.near * W), fx = load4(boxes + sx_.far * W), ny = load4(boxes + sy_.near * W),
-                     fy = load4(boxes + sy_.far * W);
-    const Float_quad lx = nx * qx_.low - qx_.low_offset, hx = fx * qx_.high - qx_.high_offset;
-    const Float_quad ly = ny * qy_.low - qy_.low_offset, hy = fy * qy_.high - qy_.high_offset;
     const Float_quad zero{0, 0, 0, 0};
     const Float_quad bound{hf, hf, hf, hf};
-    Float_quad k = lx < ly ? ly : lx;
+    Float_quad k, lim;
+    Integer_quad reach{-1, -1, -1, -1};  // all lanes true
+    if (kind != Single::x_still) {
+      const Float_quad lx = load4(boxes + sx_.near * W) * qx_.low - qx_.low_offset, hx = load4(boxes + sx_.far * W) * qx_.high - qx_.high_offset;
+      k = lx, lim = hx;
+    } else {
+      reach = load4(boxes) <= still_hi_ && load4(boxes + 2 * W) >= still_lo_;
+    }
+    if (kind != Single::y_still) {
+      const Float_quad ly = load4(boxes + sy_.near * W) * qy_.low - qy_.low_offset, hy = load4(boxes + sy_.far * W) * qy_.high - qy_.high_offset;
+      if (kind == Single::both) {
+        k = lane_max(k, ly);
+        lim = lane_min(lim, hy);
+      } else {
+        k = ly, lim = hy;
+      }
+    } else {
+      reach = load4(boxes + W) <= still_hi_ && load4(boxes + 3 * W) >= still_lo_;
+    }
     k = k < zero ? zero : k;
-    Float_quad lim = hx < hy ? hx : hy;
     lim = lim < bound ? lim : bound;
-    const Integer_quad m = k <= lim;
+    const Integer_quad m = (k <= lim) & reach;
     std::memcpy(key, &k, sizeof k);
     return lane_mask(m);
   }
+  static Float_quad lane_max(Float_quad a, Float_quad b) { return a < b ? b : a; }
+  static Float_quad lane_min(Float_quad a, Float_quad b) { return a < b ? a : b; }
   static Float_quad load4(const float* p)
   {
     Float_quad v;
@@ -323,9 +355,9 @@ class Ray_box_filter_2 {
 #if defined(__GNUC__)
   Single_axis sx_, sy_;
   Quad_axis qx_, qy_;
-  bool single_ = false;  // the node test runs in single precision
+  Single single_ = Single::none;  // how the node test runs
+  Float_quad still_lo_{}, still_hi_{};  // single_ x_still or y_still: the origin's interval on that axis
 #endif
-  bool both_sound_ = false;
   int order_ = 0;  // child_order()
   int scale_exponent_ = 0;
   double scale_ = 1;  // 2^-scale_exponent_, or 0 when that is not a normal double
