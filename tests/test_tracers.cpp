@@ -395,6 +395,12 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
   using Traits = Ray_shooting_traits_2<Kernel_epick>;
   std::vector<std::pair<std::string, Scene_2<double>>> scenes;
   scenes.emplace_back("paper", generate_paper_scene(1000, 3));
+  // The dense workload: sides U(0, 0.5 / sqrt(n)) make P_sum = 2 (0.5 / sqrt(n)) n = sqrt(n) in a unit box,
+  // K = 4 sqrt(A n) / P_sum = 4, over the rule's 3.5; and with sides a third as long, K = 12.
+  scenes.emplace_back("dense", generate_dense_scene(4000, 7));
+  scenes.emplace_back("dense / 3", generate_paper_scene(4000, 7, 0.5 / 3 * std::sqrt(4000.0)));
+  // Sides three times as long: K = 4 / 3, under it.
+  scenes.emplace_back("dense x 3", generate_paper_scene(4000, 7, 1.5 * std::sqrt(4000.0)));
   // 2000 nested squares about the centre: the grid lists square k in about (45 (k + 1) / 2000)^2 of its
   // 45 x 45 cells, 1.35 million listings in all (5.4 MB), while nested squares never cross (TR1: 1.8 MB).
   std::vector<Rectangle_2<double>> nested;
@@ -412,9 +418,13 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
     const Method_choice c = choose_method<Traits>(scene);
     const std::size_t grid_bytes = Uniform_grid_tracer_2<Traits>(scene).bytes();
     CHECK(c.grid_bytes >= grid_bytes);  // the estimate covers the structure (and the build's cursors)
-    if (name == "paper") {
+    if (name == "dense" || name == "dense / 3" || name == "dense x 3") {
+      const double want = name == "dense" ? 4.0 : name == "dense / 3" ? 12.0 : 4.0 / 3;
+      CHECK(std::abs(c.cells_per_free_path - want) < 0.1 * want);  // the box grows by the sides that stick out
+      CHECK(c.method == (want > 3.5 ? Method_choice::bvh : Method_choice::grid));
+    } else if (name == "paper") {
       // Tiny rectangles far apart: K = 4 sqrt(A n) / P_sum with P_sum about 2 (2.5 + 2.5) / 2 = 5 and A about 1,
-      // about 25 cells before the first hit, over the rule's 3 at n = 1000.
+      // about 25 cells before the first hit, over the rule's 3.5.
       CHECK(c.cells_per_free_path > 15);
       CHECK(c.cells_per_free_path < 35);
       CHECK(c.method == Method_choice::bvh);

@@ -42,7 +42,7 @@ inline std::size_t default_memory_budget()
 struct Method_choice {
   enum Method { grid, tr1, tr3, bvh } method = grid;
   double cells_per_free_path = 0;  // K: grid cells a ray is expected to cross before its first hit
-  double bvh_from = 0;             // the K from which the hierarchy is chosen: 2 log2(n) - 17, at least 3
+  double bvh_from = 0;             // the K from which the hierarchy is chosen (hierarchy_from_cells)
   std::size_t grid_bytes = 0;
   std::size_t bvh_bytes = 0;
   std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)
@@ -73,6 +73,10 @@ double cells_per_free_path(const Scene_2<FT>& scene)
   return free_path * 4 / (pi * cell);
 }
 
+// The K from which the hierarchy is chosen: where its batches overtake the grid's on the paper's generator
+// (docs/manual.md, "Choosing a method").
+constexpr double hierarchy_from_cells = 3.5;
+
 // The rule (docs/manual.md, "Choosing a method"). O(n) when the grid is the smaller, else O(n log n) for the
 // crossing bounds.
 template <class Traits>
@@ -84,7 +88,7 @@ Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size
   Method_choice c;
   c.budget = budget;
   c.cells_per_free_path = cells_per_free_path(scene);
-  c.bvh_from = std::max(3.0, 2 * std::log2(static_cast<double>(scene.size())) - 17);
+  c.bvh_from = hierarchy_from_cells;
   c.bvh_bytes = Bvh::estimated_build_bytes(scene);
   c.grid_bytes = Grid::estimated_build_bytes(scene);
   const bool bvh_fits = c.bvh_bytes <= budget && Bvh::accepts(scene);
