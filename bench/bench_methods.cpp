@@ -69,26 +69,10 @@ double ns_per_ray(std::size_t count, F f)
   return seconds_since(a) * 1e9 / static_cast<double>(count);
 }
 
+// One ray at a time (first_hit), or the rays as one batch on one thread (`batch`: trace_batch, the report's
+// timing).
 template <template <class> class Tracer, class K>
-Method exact_method(const Scene_2<double>& s0, const char* name)
-{
-  using Traits = Ray_shooting_traits_2<K>;
-  using FT = typename K::FT;
-  auto scene = convert_scene<FT>(s0);
-  const auto a = Clock::now();
-  auto grid = std::make_shared<Tracer<Traits>>(std::move(scene));
-  Method m{name, seconds_since(a), grid->bytes(), {}};
-  m.pass = [grid](const std::vector<Query_ray_2<double>>& rays) {
-    return ns_per_ray(rays.size(), [&] {
-      for (const auto& r : rays) sink += grid->first_hit(Query_ray_2<FT>(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy))).is_hit();
-    });
-  };
-  return m;
-}
-
-// The same tracer, the rays traced as one batch on one thread (trace_batch: the report's timing).
-template <template <class> class Tracer, class K>
-Method batch_method(const Scene_2<double>& s0, const char* name)
+Method exact_method(const Scene_2<double>& s0, const char* name, bool batch = false)
 {
   using Traits = Ray_shooting_traits_2<K>;
   using FT = typename K::FT;
@@ -96,11 +80,14 @@ Method batch_method(const Scene_2<double>& s0, const char* name)
   const auto a = Clock::now();
   auto tracer = std::make_shared<Tracer<Traits>>(std::move(scene));
   Method m{name, seconds_since(a), tracer->bytes(), {}};
-  m.pass = [tracer](const std::vector<Query_ray_2<double>>& rays) {
+  m.pass = [tracer, batch](const std::vector<Query_ray_2<double>>& rays) {
     std::vector<Query_ray_2<FT>> converted;
     for (const auto& r : rays) converted.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
     return ns_per_ray(rays.size(), [&] {
-      for (const auto& h : tracer->trace_batch(converted, Origin_mode::closed, 1)) sink += h.is_hit();
+      if (batch)
+        for (const auto& h : tracer->trace_batch(converted, Origin_mode::closed, 1)) sink += h.is_hit();
+      else
+        for (const auto& r : converted) sink += tracer->first_hit(r).is_hit();
     });
   };
   return m;
@@ -163,7 +150,7 @@ void run(const Workload& w, int rounds)
   methods.push_back(exact_method<Uniform_grid_tracer_2, Kernel_double>(w.scene, "grid-double"));
   methods.push_back(exact_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-epick"));
   methods.push_back(exact_method<Bvh_tracer_2, Kernel_double>(w.scene, "bvh-double"));
-  methods.push_back(batch_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-batch"));
+  methods.push_back(exact_method<Bvh_tracer_2, Kernel_epick>(w.scene, "bvh-batch", true));
   if (staircast_peers::Embree_tracer::available()) methods.push_back(embree_method(w.scene));
   if (chosen("tr1-epick")) methods.push_back(tr1_method(w.scene));
   // The peers stay as the baselines of the ratios.
