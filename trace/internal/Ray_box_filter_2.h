@@ -117,9 +117,9 @@ class Ray_box_filter_2 {
     // components far smaller than the larger one, which are not sound anyway), else by ldexp.
     scale_ = scale_exponent_ > -1000 && scale_exponent_ < 1000 ? power_of_two(-scale_exponent_) : 0;
     const bool in_range = scene_in_range && std::isfinite(larger) && larger > 0 && within_range(ox) && within_range(oy);
-    x_ = make_axis(ox, dx, ray.dx_lo, CGAL::sign(ray.dx), in_range);
-    y_ = make_axis(oy, dy, ray.dy_lo, CGAL::sign(ray.dy), in_range);
     const CGAL::Sign sx = CGAL::sign(ray.dx), sy = CGAL::sign(ray.dy);
+    x_ = make_axis(ox, dx, ray.dx_lo, sx, in_range);
+    y_ = make_axis(oy, dy, ray.dy_lo, sy, in_range);
     order_ = (sx == CGAL::NEGATIVE ? 1 : 0) | (sy == CGAL::NEGATIVE ? 2 : 0);
 #if defined(__GNUC__)
     // Single precision when both axes are sound, or one is and the ray does not move along the other.
@@ -131,10 +131,12 @@ class Ray_box_filter_2 {
       // The kinds of coordinate: xmin, ymin, xmax, ymax.
       if (!x_still) qx_ = spread(make_single(x_, scene_magnitude, 0, 2), sx_);
       if (!y_still) qy_ = spread(make_single(y_, scene_magnitude, 1, 3), sy_);
-      const Axis& still = x_still ? x_ : y_;  // its reach: the origin's interval on that axis
-      const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
-      still_lo_ = Float_quad{lo, lo, lo, lo};
-      still_hi_ = Float_quad{hi, hi, hi, hi};
+      if (x_still || y_still) {
+        const Axis& still = x_still ? x_ : y_;  // its reach: the origin's interval on that axis
+        const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
+        still_lo_ = Float_quad{lo, lo, lo, lo};
+        still_hi_ = Float_quad{hi, hi, hi, hi};
+      }
     }
 #endif
   }
