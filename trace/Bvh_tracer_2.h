@@ -302,10 +302,10 @@ class Bvh_tracer_2 {
   // One ray of a batch in a lane: its query and its traversal, a node or a leaf a step. Every child that
   // passes is pushed, in the filter's child order (the nearest, roughly, on top), without a branch on the
   // test's outcome: interleaved with the other lanes' steps, a step's dependent reads and compares overlap
-  // theirs. It visits the same boxes as traverse() but in another order; the answer does not depend on it.
+  // theirs. Which boxes it visits depends on that order (the bound falls at other times); the answer does not.
   struct Lane {
     Lane(const Bvh_tracer_2& tree, std::size_t ray_, const Ray& r, Origin_mode mode, const internal::No_skip& none)
-        : ray(ray_), search(tree, r, mode, none), order(search.filter().child_order()), current(tree.root_)
+        : ray(ray_), search(tree, r, mode, none), current(tree.root_)
     {
     }
     // Walks the current node or leaf and pops the next; false when nothing is left.
@@ -316,7 +316,7 @@ class Bvh_tracer_2 {
         float key[width];
         const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key) & used_children(node);
         for (int j = width - 1; j >= 0; --j) {  // the nearest last, on top
-          const int c = j ^ order;
+          const int c = j ^ search.filter().child_order();
           stack[top] = Pending{node.child[c], key[c]};
           top += mask >> c & 1;
         }
@@ -338,7 +338,6 @@ class Bvh_tracer_2 {
     };
     std::size_t ray;  // its position in the batch
     First_hit_search<internal::No_skip> search;
-    int order;
     std::uint32_t current;
     std::size_t top = 0;
     // Each node on the path leaves at most width - 1 children pushed; a step writes up to width slots.

@@ -129,8 +129,8 @@ class Ray_box_filter_2 {
     if (scene_magnitude <= single_range && (x_single || x_still) && (y_single || y_still) && !(x_still && y_still)) {
       single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
       // The kinds of coordinate: xmin, ymin, xmax, ymax.
-      if (!x_still) qx_ = spread(make_single(x_, scene_magnitude, 0, 2), sx_);
-      if (!y_still) qy_ = spread(make_single(y_, scene_magnitude, 1, 3), sy_);
+      if (!x_still) sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
+      if (!y_still) sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
       if (x_still || y_still) {
         const Axis& still = x_still ? x_ : y_;  // its reach: the origin's interval on that axis
         const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
@@ -141,14 +141,9 @@ class Ray_box_filter_2 {
 #endif
   }
 
-  // The same for the W boxes of a node (W a multiple of 4), `boxes` their xmin[W], ymin[W], xmax[W], ymax[W]
-  // in single precision: bit c of the result for box c, key[c] its key (a lower bound of its first parameter).
-  template <int W>
-  STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float* key) const
-  {
-    return meets_wide<W>(boxes, h, float_toward_plus_infinity(h), key);
-  }
-  // The same with hf = float_toward_plus_infinity(h) given.
+  // Which of the W boxes of a node (W a multiple of 4) may be met no later than h (hf: h rounded up to a
+  // float), `boxes` their xmin[W], ymin[W], xmax[W], ymax[W] in single precision: bit c of the result for
+  // box c, key[c] its key (a lower bound of its first parameter).
   template <int W>
   STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float hf, float* key) const
   {
@@ -275,9 +270,8 @@ class Ray_box_filter_2 {
   struct Quad_axis {
     Float_quad low, low_offset, high, high_offset;
   };
-  static Quad_axis spread(const Single_axis& a, Single_axis& kept)
+  static Quad_axis spread(const Single_axis& a)
   {
-    kept = a;
     return Quad_axis{Float_quad{a.low, a.low, a.low, a.low}, Float_quad{a.low_offset, a.low_offset, a.low_offset, a.low_offset},
                      Float_quad{a.high, a.high, a.high, a.high}, Float_quad{a.high_offset, a.high_offset, a.high_offset, a.high_offset}};
   }
