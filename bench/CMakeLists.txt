@@ -6,6 +6,7 @@ foreach(b bench_facade bench_methods bench_partition bench_pieces bench_trace me
 endforeach()
 # bench/ab/ab_trace.sh builds its own binary from two revisions' headers (a same-process A/B of TR1).
 # bench_methods compares with Embree when it is there (the report's peer, apps/peers/Embree_tracer.cpp).
+target_compile_definitions(bench_methods PRIVATE STAIRCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_sources(bench_methods PRIVATE ${PROJECT_SOURCE_DIR}/apps/peers/Embree_tracer.cpp)
 find_package(embree 3 QUIET)
 if(embree_FOUND)

@@ -7,7 +7,10 @@
 // are interleaved within each round, so that neither a tracer that learns its rays nor a drifting machine
 // favours one. Prints medians and the median of the per-round ratios to the peer, plus build time and bytes.
 //
-//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W4] [--method NAME,...] [--side-scale S]
+//   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W3|W4] [--method NAME,...] [--side-scale S]
+//
+// W3 is the report's: the routed and placed layouts of scenes/real with corner-aimed, axis-parallel and
+// integer rays.
 //
 // --side-scale sets W1's rectangle sides (generate_paper_scene's side_scale, 2.5 the paper's): with it the
 // cells a ray crosses before its first hit, K (Auto_tracer_2's number, printed with the workload), vary at
@@ -18,6 +21,7 @@
 #include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/validate/generators.h>
+#include <staircast/io/scene_io.h>
 
 #include "../apps/peers/Embree_tracer.h"
 #include "../apps/peers/Grid_dda_tracer.h"
@@ -25,6 +29,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -136,6 +141,12 @@ Method dda_method(const Scene_2<double>& s0)
 
 std::string only_workload, only_method;  // only_method: names separated by commas
 
+// Whether --workload names this workload or family ("W3", "W3 asap7", "W1 K=25.6"): one is a prefix of the other.
+bool wanted(const std::string& workload)
+{
+  return only_workload.empty() || workload.rfind(only_workload, 0) == 0 || only_workload.rfind(workload, 0) == 0;
+}
+
 bool chosen(const std::string& name)
 {
   return only_method.empty() || ("," + only_method + ",").find("," + name + ",") != std::string::npos;
@@ -143,7 +154,7 @@ bool chosen(const std::string& name)
 
 void run(const Workload& w, int rounds)
 {
-  if (!only_workload.empty() && w.name.rfind(only_workload, 0) != 0) return;
+  if (!wanted(w.name)) return;
   std::vector<Method> methods;
   methods.push_back(dda_method(w.scene));
   methods.push_back(exact_method<Uniform_grid_tracer_2, Kernel_epick>(w.scene, "grid-epick"));
@@ -171,7 +182,7 @@ void run(const Workload& w, int rounds)
     }
   }
   for (std::size_t k = 0; k < methods.size(); ++k)
-    std::cout << std::left << std::setw(22) << w.name << std::setw(9) << w.scene.size() << std::setw(13) << methods[k].name << std::right
+    std::cout << std::left << std::setw(36) << w.name << std::setw(9) << w.scene.size() << std::setw(13) << methods[k].name << std::right
               << std::fixed << std::setprecision(0) << std::setw(9) << median(ns[k]) << " ns" << std::setprecision(2) << std::setw(8)
               << median(ratio[k]) << "x dda" << std::setw(8) << median(to_peer[k]) << (peer ? "x embree" : "x dda") << std::setprecision(1) << std::setw(10) << methods[k].build_seconds * 1e3 << " ms"
               << std::setw(9) << double(methods[k].bytes) / double(w.scene.size()) << " B/rect\n";
@@ -192,16 +203,25 @@ int main(int argc, char** argv)
     if (!std::strcmp(argv[i], "--method")) only_method = argv[i + 1];
     if (!std::strcmp(argv[i], "--side-scale")) side_scale = std::stod(argv[i + 1]);
   }
-  std::cout << "workload              n        method            ns/ray   / dda     build    memory beyond the scene\n";
-  for (std::size_t n = min_n; n <= max_n; n *= 10) {
+  std::cout << "workload                            n        method            ns/ray   / dda     build    memory beyond the scene\n";
+  for (std::size_t n = min_n; n <= max_n && wanted("W1"); n *= 10) {
     const auto s = generate_paper_scene(n, 11, side_scale);
     std::ostringstream name;
     name << "W1 K=" << std::setprecision(3) << cells_per_free_path(s);
     run({name.str(), s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 100 + seed, Ray_quadrants::all); }}, rounds);
   }
-  for (std::size_t n = min_n; n <= max_n; n *= 10) {
+  for (std::size_t n = min_n; n <= max_n && wanted("W2"); n *= 10) {
     const auto s = generate_dense_scene(n, 13);
     run({"W2 dense", s, [box = s.box()](std::uint64_t seed) { return generate_paper_rays(box, 45, 200 + seed, Ray_quadrants::all); }}, rounds);
+  }
+  std::vector<std::filesystem::path> layouts;
+  for (const auto& e : std::filesystem::directory_iterator(STAIRCAST_SOURCE_DIR "/scenes/real"))
+    if (e.path().extension() == ".csv") layouts.push_back(e.path());
+  std::sort(layouts.begin(), layouts.end());
+  for (const auto& path : layouts) {
+    if (!wanted("W3 " + path.stem().string())) continue;
+    const auto s = read_scene<double>(path.string());
+    run({"W3 " + path.stem().string(), s, [s](std::uint64_t seed) { return generate_corner_rays(s, 45, 15 + 1000 * seed); }}, rounds);
   }
   for (std::int64_t g : {64, 256}) {
     const std::size_t n = g == 64 ? 1000 : 10000;

@@ -475,6 +475,31 @@ TEST_CASE("the rule's cells per free path, worked by hand", "[auto]")
   CHECK(std::abs(cells_per_free_path(filled) - 6400 / (224 * std::sqrt(1600.0 / 17))) < 1e-9);
 }
 
+// The hierarchy's node slots (bit 0 towards larger x, bit 1 towards larger y), worked by hand: parts given out
+// of order, each part a box and the slot it must get.
+TEST_CASE("the hierarchy puts a node's children in slots by position", "[bvh]")
+{
+  using internal::Double_box_2;
+  const auto slots = [](std::vector<Double_box_2> parts) {
+    int slot[4] = {-1, -1, -1, -1};
+    internal::slots_by_position(static_cast<int>(parts.size()), parts.data(), slot);
+    return std::vector<int>(slot, slot + parts.size());
+  };
+  // Four unit squares at the corners of a 10 x 10 square: top right, bottom left, top left, bottom right.
+  CHECK(slots({{10, 10, 11, 11}, {0, 0, 1, 1}, {0, 10, 1, 11}, {10, 0, 11, 1}}) == std::vector<int>{3, 0, 2, 1});
+  // Two long vertical wires (a routed layer), the right one first: side by side along x.
+  CHECK(slots({{5, 0, 6, 100}, {0, 2, 1, 98}}) == std::vector<int>{1, 0});
+  // Two boxes one above the other, slightly apart in x too: the wider gap is along y.
+  CHECK(slots({{5, 10, 6, 11}, {4, 0, 5, 1}}) == std::vector<int>{2, 0});
+  // Three in an L (top left, bottom right, bottom left): the bottom pair by x, the top one above the left.
+  CHECK(slots({{0, 10, 1, 11}, {10, 0, 11, 1}, {0, 0, 1, 1}}) == std::vector<int>{2, 1, 0});
+  // Three in a column given middle, top, bottom: the widest gap lies below the top one, which gets the upper
+  // row alone; the other two share the lower row (their order along x is a tie).
+  const std::vector<int> column = slots({{0, 3, 1, 4}, {0, 10, 1, 11}, {0, 0, 1, 1}});
+  CHECK(column[1] == 2);
+  CHECK(column[0] + column[2] == 1);
+}
+
 // for_each_containing: the set of rectangles holding a point (closed), against a scan of all of them, at
 // corners, on sides and inside, for every tracer that answers it.
 TEMPLATE_LIST_TEST_CASE("for_each_containing finds exactly the rectangles holding the point", "[oracle]", Exact_predicates_kernels)

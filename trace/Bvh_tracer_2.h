@@ -113,7 +113,7 @@ class Bvh_tracer_2 {
     return found;
   }
 
-  // Calls f(i) for every rectangle i that contains the point (closed), in leaf order.
+  // Calls f(i) for every rectangle i that contains the point (closed), in the tree's order.
   template <class F>
   void for_each_containing(const FT& x, const FT& y, F f) const
   {
@@ -273,19 +273,18 @@ class Bvh_tracer_2 {
             current = node.child[a];
             continue;
           }
-          const int b = first_bit(mask);
-          mask &= mask - 1;
-          // The nearer of the first two is walked, the farther pushed; any others pushed first, unordered
-          // (they are rare, and a popped entry is dropped by its key).
-          for (; mask != 0; mask &= mask - 1) {
+          // Two or more: by key, the farthest first; all but the nearest pushed, the nearest walked.
+          int by_key[width] = {a};
+          int count = 1;
+          for (; mask != 0; mask &= mask - 1, ++count) {
             const int c = first_bit(mask);
-            stack[top++] = Pending{node.child[c], key[c]};
+            int j = count;
+            for (; j > 0 && key[by_key[j - 1]] < key[c]; --j) by_key[j] = by_key[j - 1];
+            by_key[j] = c;
           }
-          const bool b_nearer = key[b] < key[a];
-          const int near = b_nearer ? b : a, far = b_nearer ? a : b;
-          stack[top++] = Pending{node.child[far], key[far]};
-          prefetch(node.child[far]);  // its miss overlaps the walk below the nearer
-          current = node.child[near];
+          for (int j = 0; j + 1 < count; ++j) stack[top++] = Pending{node.child[by_key[j]], key[by_key[j]]};
+          prefetch(node.child[by_key[count - 2]]);  // the next nearest: its miss overlaps the walk below the nearest
+          current = node.child[by_key[count - 1]];
           continue;
         }
       } else if (visit(current >> 4)) {  // a leaf: one rectangle, whose box passed as part of its parent's node

@@ -32,6 +32,52 @@ struct alignas(16) Bvh_wide_node_2 {
   std::uint32_t child[width];
 };
 
+// The slots of a node's `count` parts (2 to 4), by their boxes' centres: bit 0 of a slot is set for a part
+// that lies towards larger x than the part in the slot without that bit, bit 1 likewise for y. The parts form
+// two groups along one axis (by their centres on that axis: the lower one or two, and the rest), each of one
+// part or of two ordered along the other axis; the axis and the split are those with the widest gap between
+// the groups. So child c XOR s is the c-th nearest, roughly, for a ray in quadrant s (docs/bvh.md, "Batches").
+inline void slots_by_position(int count, const Double_box_2* box, int* slot)
+{
+  constexpr int width = Bvh_wide_node_2::width;
+  if (count < 2) {
+    if (count == 1) slot[0] = 0;
+    return;
+  }
+  double cx[width], cy[width];
+  for (int p = 0; p < count; ++p) cx[p] = box[p].xmin / 2 + box[p].xmax / 2, cy[p] = box[p].ymin / 2 + box[p].ymax / 2;
+  // The slots with the groups along `major` (slot bit major_bit) and ordered within along `minor`
+  // (minor_bit); returns the gap between the groups.
+  const auto groups = [count](const double* major, const double* minor, int major_bit, int minor_bit, int* out) {
+    int by_major[width];
+    for (int p = 0; p < count; ++p) {  // insertion by major
+      int j = p;
+      for (; j > 0 && major[p] < major[by_major[j - 1]]; --j) by_major[j] = by_major[j - 1];
+      by_major[j] = p;
+    }
+    const auto gap = [&](int lower) { return major[by_major[lower]] - major[by_major[lower - 1]]; };
+    const int lower = count == 3 && gap(2) > gap(1) ? 2 : count / 2;  // parts in the lower group
+    const auto place = [&](int from, int to, int bits) {
+      if (to - from == 1) {
+        out[by_major[from]] = bits;
+        return;
+      }
+      const int a = by_major[from], b = by_major[from + 1];
+      const bool b_first = minor[b] < minor[a];
+      out[a] = bits | (b_first ? minor_bit : 0);
+      out[b] = bits | (b_first ? 0 : minor_bit);
+    };
+    place(0, lower, 0);
+    place(lower, count, major_bit);
+    return gap(lower);
+  };
+  int rows[width], columns[width];
+  const double rows_gap = groups(cy, cx, 2, 1, rows);
+  const double columns_gap = groups(cx, cy, 1, 2, columns);
+  const int* best = rows_gap >= columns_gap ? rows : columns;
+  std::copy(best, best + count, slot);
+}
+
 class Bvh_build_2 {
  public:
   static constexpr int width = Bvh_wide_node_2::width;
@@ -61,7 +107,8 @@ class Bvh_build_2 {
   // The four-wide tree over the leaf order, leaf_box(k) the enclosing box of the k-th rectangle; returns the
   // root's word. A range of the order is halved where the highest bit of its codes changes (in the middle
   // when all are equal); a node takes a range's halves and halves its largest part until it has four, and
-  // keeps them in leaf order (what the batches' order of visits relies on: docs/bvh.md, "Batches").
+  // puts each in a slot by its position among the others (slots_by_position(): what the batches' order of
+  // visits relies on, docs/bvh.md, "Batches").
   template <class Leaf_box>
   std::uint32_t tree(Leaf_box leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
   {
@@ -190,15 +237,20 @@ class Bvh_build_2 {
     return {me << 4, all};
   }
 
+  // A node's `count` parts (words and boxes) into the slots slots_by_position() gives them; the other slots
+  // empty.
   static void fill(Bvh_wide_node_2& node, int count, const std::uint32_t* words, const Double_box_2* boxes)
   {
-    for (int c = 0; c < width; ++c) {
-      const bool used = c < count;
-      node.bounds[c] = used ? float_toward_minus_infinity(boxes[c].xmin) : 0.0f;
-      node.bounds[width + c] = used ? float_toward_minus_infinity(boxes[c].ymin) : 0.0f;
-      node.bounds[2 * width + c] = used ? float_toward_plus_infinity(boxes[c].xmax) : 0.0f;
-      node.bounds[3 * width + c] = used ? float_toward_plus_infinity(boxes[c].ymax) : 0.0f;
-      node.child[c] = used ? words[c] : 0;
+    node = Bvh_wide_node_2{};
+    int slot[width];
+    slots_by_position(count, boxes, slot);
+    for (int p = 0; p < count; ++p) {
+      const int c = slot[p];
+      node.bounds[c] = float_toward_minus_infinity(boxes[p].xmin);
+      node.bounds[width + c] = float_toward_minus_infinity(boxes[p].ymin);
+      node.bounds[2 * width + c] = float_toward_plus_infinity(boxes[p].xmax);
+      node.bounds[3 * width + c] = float_toward_plus_infinity(boxes[p].ymax);
+      node.child[c] = words[p];
     }
   }
 

@@ -168,9 +168,9 @@ class Ray_box_filter_2 {
     return mask;
   }
 
-  // A node's children lie in leaf order, Morton order in the ideal case: lower y before upper y, and within
-  // each, lower x before upper x. Child c ^ child_order() is then roughly the c-th nearest for this ray
-  // (the order reversed along each axis on which the ray moves towards -infinity).
+  // A node's children sit in slots by position (Bvh_build_2::arrange): bit 0 of a slot towards larger x,
+  // bit 1 towards larger y. Child c ^ child_order() is then roughly the c-th nearest for this ray (the order
+  // reversed along each axis on which the ray moves towards -infinity).
   int child_order() const { return order_; }
 
   // An upper bound, in the filter's units, of the parameter at which the ray crosses the vertical line
