@@ -40,6 +40,7 @@ struct alignas(16) Bvh_wide_node_2 {
 inline void slots_by_position(int count, const Double_box_2* box, int* slot)
 {
   constexpr int width = Bvh_wide_node_2::width;
+  static_assert(width == 4, "a slot is two bits: x and y");
   if (count < 2) {
     if (count == 1) slot[0] = 0;
     return;
@@ -49,8 +50,8 @@ inline void slots_by_position(int count, const Double_box_2* box, int* slot)
   // The slots with the groups along `major` (slot bit major_bit) and ordered within along `minor`
   // (minor_bit); returns the gap between the groups.
   const auto groups = [count](const double* major, const double* minor, int major_bit, int minor_bit, int* out) {
-    int by_major[width];
-    for (int p = 0; p < count; ++p) {  // insertion by major
+    int by_major[width] = {0, 1, 2, 3};
+    for (int p = 1; p < count; ++p) {  // insertion by major
       int j = p;
       for (; j > 0 && major[p] < major[by_major[j - 1]]; --j) by_major[j] = by_major[j - 1];
       by_major[j] = p;
