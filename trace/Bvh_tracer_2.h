@@ -45,13 +45,14 @@ class Bvh_tracer_2 {
     if (n >= max_rectangles) throw std::length_error("the hierarchy takes fewer than 2^28 rectangles");
     const internal::Double_box_2 box = internal::enclosing_box(scene_.box());
     magnitude_ = std::max(std::max(std::fabs(box.xmin), std::fabs(box.xmax)), std::max(std::fabs(box.ymin), std::fabs(box.ymax)));
-    const internal::Bvh_build_2 build(n, [&](std::size_t i) { return internal::enclosing_box(in[i]); }, box, id_);
-    root_ = build.tree([&](std::size_t k) { return internal::enclosing_box(in[id_[k]]); }, nodes_);
+    internal::Large_vector<std::uint32_t> order;  // the scene's index of the k-th rectangle in leaf order
+    const internal::Bvh_build_2 build(n, [&](std::size_t i) { return internal::enclosing_box(in[i]); }, box, order);
+    root_ = build.tree([&](std::size_t k) { return internal::enclosing_box(in[order[k]]); }, [&](std::size_t k) { return order[k]; }, nodes_);
     nodes_.shrink_to_fit();
   }
 
   static constexpr const char* name() { return "bvh"; }
-  // Whether its leaf order can name the scene's rectangles (fewer than 2^28).
+  // Whether a child word can name every rectangle of the scene (fewer than 2^28).
   static bool accepts(const Scene& scene) { return scene.size() < max_rectangles; }
   const Scene& scene() const { return scene_; }
   std::size_t nodes() const { return nodes_.size(); }
@@ -61,15 +62,13 @@ class Bvh_tracer_2 {
   static std::size_t estimated_bytes(const Scene& scene)
   {
     const std::size_t n = scene.size();
-    return (n - 1) * sizeof(internal::Bvh_wide_node_2) + n * sizeof(std::uint32_t);
+    return (n - 1) * sizeof(internal::Bvh_wide_node_2);
   }
   // ... and a bound of the build's peak: the nodes twice (arrays that grow by doubling, and the join of the
-  // two threads' parts), and 40 bytes per rectangle (the sort's records and their scratch copy; then the codes).
-  static std::size_t estimated_build_bytes(const Scene& scene) { return 2 * estimated_bytes(scene) + scene.size() * 40; }
-  std::size_t bytes() const
-  {
-    return nodes_.capacity() * sizeof(internal::Bvh_wide_node_2) + id_.capacity() * sizeof(std::uint32_t);
-  }
+  // two threads' parts), and 44 bytes per rectangle (the sort's records and their scratch copy, then the
+  // codes; the leaf order).
+  static std::size_t estimated_build_bytes(const Scene& scene) { return 2 * estimated_bytes(scene) + scene.size() * 44; }
+  std::size_t bytes() const { return nodes_.capacity() * sizeof(internal::Bvh_wide_node_2); }
 
   Hit first_hit(const Ray& ray, Origin_mode mode = Origin_mode::closed) const { return first_hit(ray, mode, internal::No_skip()); }
 
@@ -78,8 +77,8 @@ class Bvh_tracer_2 {
   Hit first_hit(const Ray& ray, Origin_mode mode, const Skip& skip) const
   {
     First_hit_search<Skip> search(*this, ray, mode, skip);
-    traverse(search.filter(), search.bound, [&](std::size_t k) {
-      search.visit(k);
+    traverse(search.filter(), search.bound, [&](std::size_t i) {
+      search.visit(i);
       return false;
     });
     return search.answer();
@@ -104,10 +103,10 @@ class Bvh_tracer_2 {
     Bound bound;
     bound.lower_to(f.upper_of_parameter(t_max));
     bool found = false;
-    traverse(f, bound, [&](std::size_t k) {
-      const Rectangle_2<FT>& r = scene_.rectangles()[id_[k]];
+    traverse(f, bound, [&](std::size_t i) {
+      const Rectangle_2<FT>& r = scene_.rectangles()[i];
       if (q.origin_in(r)) return found = mode == Origin_mode::closed;
-      const internal::Entry<FT> e = q.entry(r, id_[k]);
+      const internal::Entry<FT> e = q.entry(r, i);
       return found = e.valid() && internal::entry_not_after(q, compare_t, e, t_max);
     });
     return found;
@@ -122,8 +121,8 @@ class Bvh_tracer_2 {
       return xmin <= xi.second && xi.first <= xmax && ymin <= yi.second && yi.first <= ymax;
     };
     const auto leaf = [&](std::uint32_t word) {
-      for (std::size_t k = word >> 4; k < (word >> 4) + (word & 15); ++k)
-        if (scene_.rectangles()[id_[k]].contains(x, y)) f(static_cast<std::size_t>(id_[k]));
+      for (std::size_t i = word >> 4; i < (word >> 4) + (word & 15); ++i)
+        if (scene_.rectangles()[i].contains(x, y)) f(i);
     };
     if (!scene_.box().contains(x, y)) return;
     std::uint32_t stack[stack_size];
@@ -163,7 +162,7 @@ class Bvh_tracer_2 {
   }
 
   // Asks the memory of the node that `word` names into the cache (both lines it may span; a leaf's: its
-  // entry of id_).
+  // rectangle).
   void prefetch(std::uint32_t word) const
   {
     if ((word & 15) == 0) {
@@ -171,7 +170,7 @@ class Bvh_tracer_2 {
       internal::prefetch(node);
       internal::prefetch(node + sizeof(internal::Bvh_wide_node_2) - 1);
     } else {
-      internal::prefetch(&id_[word >> 4]);
+      internal::prefetch(&scene_.rectangles()[word >> 4]);
     }
   }
 
@@ -209,10 +208,9 @@ class Bvh_tracer_2 {
     {
     }
     const Filter& filter() const { return filter_; }
-    // The rectangle at leaf position k, whose box passed.
-    void visit(std::size_t k)
+    // Rectangle i, whose box passed.
+    void visit(std::size_t i)
     {
-      const std::size_t i = tree_->id_[k];
       if ((*skip_)(i)) return;
       const Rectangle_2<FT>& r = tree_->scene_.rectangles()[i];
       if (query_.origin_in(r)) {
@@ -248,8 +246,8 @@ class Bvh_tracer_2 {
     std::size_t inside_ = Hit::no_rectangle;
   };
 
-  // Visits, nearest box first, every rectangle k (leaf order) whose box the filter passes against the bound
-  // h; visit(k) may lower the bound, and true ends the traversal. A box is dropped only when nothing in it can be
+  // Visits, nearest box first, every rectangle i (its index in the scene) whose box the filter passes against
+  // the bound h; visit(i) may lower the bound, and true ends the traversal. A box is dropped only when nothing in it can be
   // met at a parameter <= h (docs/bvh.md, "Why it is safe").
   template <class Visit>
   void traverse(const Filter& f, Bound& bound, Visit visit) const
@@ -372,7 +370,6 @@ class Bvh_tracer_2 {
   double magnitude_ = 0;  // the largest coordinate of the scene box in magnitude (its enclosing doubles)
   std::uint32_t root_ = 0;  // the root's word (Bvh_wide_node_2)
   internal::Large_vector<internal::Bvh_wide_node_2> nodes_;
-  internal::Large_vector<std::uint32_t> id_;  // the scene's index of the k-th rectangle in leaf order
 };
 
 }  // namespace staircast

@@ -23,8 +23,8 @@ namespace internal {
 
 // A node of the four-wide tree that queries walk: its children's boxes in single precision, rounded
 // outwards (one cache line), and a word per child, ref << 4 | count: count 0 an inner node (ref its
-// index; never 0, which is the root), else a leaf of `count` rectangles from position ref in leaf order;
-// the word 0 marks an empty slot.
+// index; never 0, which is the root), else a leaf of `count` rectangles, the first of them rectangle ref of
+// the scene (count is 1: a leaf is one rectangle); the word 0 marks an empty slot.
 struct alignas(16) Bvh_wide_node_2 {
   // Four children: their boxes fill one cache line (eight: docs/bvh.md, "The tree").
   static constexpr int width = 4;
@@ -105,17 +105,18 @@ class Bvh_build_2 {
     for (std::size_t k = 0; k < n; ++k) order[k] = records[k].id, codes_[k] = records[k].code;
   }
 
-  // The four-wide tree over the leaf order, leaf_box(k) the enclosing box of the k-th rectangle; returns the
+  // The four-wide tree over the leaf order, leaf_box(k) the enclosing box of the k-th rectangle and
+  // leaf_id(k) its index in the scene (which its leaf's word names); returns the
   // root's word. A range of the order is halved where the highest bit of its codes changes (in the middle
   // when all are equal); a node takes a range's halves and halves its largest part until it has four, and
   // puts each in a slot by its position among the others (slots_by_position(): what the batches' order of
   // visits relies on, docs/bvh.md, "Batches").
-  template <class Leaf_box>
-  std::uint32_t tree(Leaf_box leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
+  template <class Leaf_box, class Leaf_id>
+  std::uint32_t tree(Leaf_box leaf_box, Leaf_id leaf_id, Large_vector<Bvh_wide_node_2>& wide) const
   {
     const std::size_t n = codes_.size();
     wide.clear();
-    if (n == 1) return 1u;  // one leaf of one rectangle at position 0
+    if (n == 1) return leaf_id(0) << 4 | 1u;  // one leaf
     wide.reserve(n / 2 + 1);
     Range part[width];
     const int count = parts(0, n, part);
@@ -127,9 +128,9 @@ class Bvh_build_2 {
       Large_vector<Bvh_wide_node_2> other, mine;
       other.reserve(n / 4), mine.reserve(n / 4);  // about n / 6 nodes each
       std::thread t([&] {
-        for (int c = 0; c < count / 2; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, other);
+        for (int c = 0; c < count / 2; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, leaf_id, other);
       });
-      for (int c = count / 2; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, mine);
+      for (int c = count / 2; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, leaf_id, mine);
       t.join();
       const auto shift_other = static_cast<std::uint32_t>(wide.size()), shift_mine = static_cast<std::uint32_t>(wide.size() + other.size());
       append(wide, other, shift_other);
@@ -137,7 +138,7 @@ class Bvh_build_2 {
       for (int c = 0; c < count; ++c)  // an inner child's word names its index in its own vector (0 too)
         if (part[c].size() > 1) words[c] += (c < count / 2 ? shift_other : shift_mine) << 4;
     } else {
-      for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, wide);
+      for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, leaf_id, wide);
     }
     fill(wide[0], count, words, boxes);
     return 0;
@@ -220,17 +221,17 @@ class Bvh_build_2 {
   }
 
   // The subtree of a range into `wide` (indices local to it): its word and its box.
-  template <class Leaf_box>
-  std::pair<std::uint32_t, Double_box_2> make(Range r, Leaf_box& leaf_box, Large_vector<Bvh_wide_node_2>& wide) const
+  template <class Leaf_box, class Leaf_id>
+  std::pair<std::uint32_t, Double_box_2> make(Range r, Leaf_box& leaf_box, Leaf_id& leaf_id, Large_vector<Bvh_wide_node_2>& wide) const
   {
-    if (r.size() == 1) return {static_cast<std::uint32_t>(r.begin) << 4 | 1u, leaf_box(r.begin)};
+    if (r.size() == 1) return {leaf_id(r.begin) << 4 | 1u, leaf_box(r.begin)};
     Range part[width];
     const int count = parts(r.begin, r.end, part);
     const auto me = static_cast<std::uint32_t>(wide.size());
     wide.emplace_back();
     std::uint32_t words[width] = {};
     Double_box_2 boxes[width];
-    for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, wide);
+    for (int c = 0; c < count; ++c) std::tie(words[c], boxes[c]) = make(part[c], leaf_box, leaf_id, wide);
     fill(wide[me], count, words, boxes);
     Double_box_2 all = boxes[0];
     for (int c = 1; c < count; ++c)
