@@ -121,8 +121,8 @@ class Bvh_tracer_2 {
       return xmin <= xi.second && xi.first <= xmax && ymin <= yi.second && yi.first <= ymax;
     };
     const auto leaf = [&](std::uint32_t word) {
-      for (std::size_t i = word >> 4; i < (word >> 4) + (word & 15); ++i)
-        if (scene_.rectangles()[i].contains(x, y)) f(i);
+      const std::size_t i = word >> 4;
+      if (scene_.rectangles()[i].contains(x, y)) f(i);
     };
     if (!scene_.box().contains(x, y)) return;
     std::uint32_t stack[stack_size];
@@ -146,7 +146,7 @@ class Bvh_tracer_2 {
   using Filter = internal::Ray_box_filter_2;
   // Rays whose traversals a batch interleaves in one thread (docs/bvh.md, "Batches").
   static constexpr std::size_t lanes = 8;
-  static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of position
+  static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of reference
   static constexpr int width = internal::Bvh_wide_node_2::width;
   // Each level of the wide tree pushes at most width - 1 children; its depth is at most the binary tree's.
   static constexpr std::size_t stack_size = (width - 1) * internal::Bvh_build_2::max_depth + 1;

@@ -22,9 +22,9 @@ namespace staircast {
 namespace internal {
 
 // A node of the four-wide tree that queries walk: its children's boxes in single precision, rounded
-// outwards (one cache line), and a word per child, ref << 4 | count: count 0 an inner node (ref its
-// index; never 0, which is the root), else a leaf of `count` rectangles, the first of them rectangle ref of
-// the scene (count is 1: a leaf is one rectangle); the word 0 marks an empty slot.
+// outwards (one cache line), and a word per child, ref << 4 | kind: kind 0 an inner node (ref its index;
+// never 0, which is the root), kind 1 a leaf, the one rectangle ref of the scene; the word 0 marks an empty
+// slot.
 struct alignas(16) Bvh_wide_node_2 {
   // Four children: their boxes fill one cache line (eight: docs/bvh.md, "The tree").
   static constexpr int width = 4;
