@@ -27,7 +27,7 @@ class Quadrant_2 {
   template <class FT>
   static Quadrant_2 of(const Query_ray_2<FT>& r)
   {
-    return Quadrant_2(CGAL::sign(r.dx) == CGAL::NEGATIVE, CGAL::sign(r.dy) == CGAL::POSITIVE);
+    return Quadrant_2(internal::sign_of(r.dx) == CGAL::NEGATIVE, internal::sign_of(r.dy) == CGAL::POSITIVE);
   }
   static constexpr std::array<Quadrant_2, 4> all()
   {
@@ -45,7 +45,7 @@ class Quadrant_2 {
     return names[index()];
   }
   // The canonical side predicate equals the original one times this factor (det of the reflection).
-  constexpr int side_factor() const { return flip_x_ == flip_y_ ? 1 : -1; }
+  constexpr int side_factor() const { return 1 - 2 * (flip_x_ != flip_y_); }
 
   friend constexpr bool operator==(Quadrant_2 a, Quadrant_2 b) { return a.index() == b.index(); }
 

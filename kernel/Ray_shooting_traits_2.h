@@ -282,15 +282,16 @@ class Ray_shooting_traits_2 : public K {
   // y = c. The point's coordinate on the line is c itself, so it lies exactly on the side that was hit.
   // Precondition: the ray's component across the line is non-zero.
   struct Construct_hit_2 {
+    // The operands are chosen by the line, not the code: which line a hit is on is as random as the rays.
     void operator()(const Ray& r, bool vertical, const FT& c, FT& t, FT& x, FT& y) const
     {
-      if (vertical) {
-        construct(c, r.ox, r.dx, r.dx_lo, r.oy, r.dy, r.dy_lo, t, y);
-        x = c;
-      } else {
-        construct(c, r.oy, r.dy, r.dy_lo, r.ox, r.dx, r.dx_lo, t, x);
-        y = c;
-      }
+      const FT* const o[2] = {&r.ox, &r.oy};
+      const FT* const d[2] = {&r.dx, &r.dy};
+      const double d_lo[2] = {r.dx_lo, r.dy_lo};
+      FT* const out[2] = {&x, &y};
+      const int across = vertical ? 0 : 1, along = 1 - across;  // indices, not branches
+      construct(c, *o[across], *d[across], d_lo[across], *o[along], *d[along], d_lo[along], t, *out[along]);
+      *out[across] = c;
     }
 
    private:
@@ -318,11 +319,11 @@ class Ray_shooting_traits_2 : public K {
       } else if constexpr (side_evaluation != Side_evaluation::rounded) {
         if (d_lo != 0 || d_along_lo != 0) {
           t = (c - o) / (d + FT(d_lo));
-          along = CGAL::sign(d_along) == CGAL::ZERO ? o_along : FT(o_along + t * (d_along + FT(d_along_lo)));
+          along = internal::sign_of(d_along) == CGAL::ZERO ? o_along : FT(o_along + t * (d_along + FT(d_along_lo)));
           return;
         }
       }
-      along = CGAL::sign(d_along) == CGAL::ZERO ? o_along : FT(o_along + t * d_along);
+      along = internal::sign_of(d_along) == CGAL::ZERO ? o_along : FT(o_along + t * d_along);
     }
   };
   Construct_hit_2 construct_hit_2_object() const { return Construct_hit_2(); }

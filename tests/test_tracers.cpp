@@ -23,6 +23,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <random>
 
 using namespace staircast;
 using staircast_test::Q;
@@ -498,6 +500,61 @@ TEST_CASE("the hierarchy puts a node's children in slots by position", "[bvh]")
   const std::vector<int> column = slots({{0, 3, 1, 4}, {0, 10, 1, 11}, {0, 0, 1, 1}});
   CHECK(column[1] == 2);
   CHECK(column[0] + column[2] == 1);
+}
+
+// The filter's directed roundings to float, against nextafter: the nearest float on the chosen side of v.
+TEST_CASE("the hierarchy's filter rounds doubles to floats in the direction asked", "[bvh]")
+{
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, -0.1, 1e-45, -1e-45, 1e-300, -1e-300, 3.4028234663852886e38,
+                                3.5e38, -3.5e38, 1e300, -1e300, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-160, 140);
+  for (int i = 0; i < 2000; ++i) values.push_back(std::ldexp(mantissa(rng), exponent(rng)));
+  for (const double v : values) {
+    const float up = internal::float_toward_plus_infinity(v), down = internal::float_toward_minus_infinity(v);
+    CHECK(static_cast<double>(up) >= v);
+    CHECK(static_cast<double>(down) <= v);
+    if (std::isinf(v)) {  // each end of the line is its own rounding
+      CHECK(static_cast<double>(up) == v);
+      CHECK(static_cast<double>(down) == v);
+    } else {
+      CHECK(static_cast<double>(std::nextafter(up, -inf)) < v);
+      CHECK(static_cast<double>(std::nextafter(down, inf)) > v);
+    }
+  }
+}
+
+// For a double ray with an exact direction the filter takes a shortcut; whatever the ray, its numbers must be
+// those its general path computes from the same ray in lazy numbers (point intervals, exact signs).
+TEST_CASE("the hierarchy's filter sets the same numbers for a double ray as for its lazy twin", "[bvh]")
+{
+  using Lazy = CGAL::Epeck::FT;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-70, 70);
+  const auto pick = [&](int kind) {
+    switch (kind) {
+      case 0: return 0.0;
+      case 1: return std::ldexp(unit(rng), exponent(rng));
+      case 2: return std::ldexp(unit(rng), 10 * exponent(rng));  // beyond the single-precision range, or tiny
+      default: return std::round(100 * unit(rng));
+    }
+  };
+  int shortcut_kind = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int kinds = static_cast<int>(rng() % 256);
+    const double ox = pick(kinds & 3), oy = pick(kinds >> 2 & 3), dx = pick(kinds >> 4 & 3), dy = pick(kinds >> 6 & 3);
+    if (dx == 0 && dy == 0) continue;
+    const double magnitude = std::ldexp(1.0, exponent(rng));
+    const Query_ray_2<double> ray(ox, oy, dx, dy);
+    const Query_ray_2<Lazy> twin(ox, oy, dx, dy);
+    const internal::Ray_box_filter_2 a(ray, magnitude), b(twin, magnitude);
+    CHECK(a == b);
+    shortcut_kind += dx != 0 && dy != 0 && std::fabs(ox) < 0x1p60 && std::fabs(oy) < 0x1p60 && magnitude <= 0x1p60;
+  }
+  CHECK(shortcut_kind > 5000);  // the shortcut's rays are among them
 }
 
 // for_each_containing: the set of rectangles holding a point (closed), against a scan of all of them, at

@@ -162,16 +162,15 @@ class Bvh_tracer_2 {
   }
 
   // Asks the memory of the node that `word` names into the cache (both lines it may span; a leaf's: its
-  // rectangle).
+  // rectangle and the line after it). The address is selected by masks, not a branch: whether the next
+  // step is a node or a leaf is as random as the scene. It is only handed to a prefetch, never read.
   void prefetch(std::uint32_t word) const
   {
-    if ((word & 15) == 0) {
-      const char* node = reinterpret_cast<const char*>(&nodes_[word >> 4]);
-      internal::prefetch(node);
-      internal::prefetch(node + sizeof(internal::Bvh_wide_node_2) - 1);
-    } else {
-      internal::prefetch(&scene_.rectangles()[word >> 4]);
-    }
+    const std::uintptr_t node = -static_cast<std::uintptr_t>((word & 15) == 0), i = word >> 4;
+    const std::uintptr_t at = (node & (reinterpret_cast<std::uintptr_t>(nodes_.data()) + i * sizeof(internal::Bvh_wide_node_2))) |
+                              (~node & (reinterpret_cast<std::uintptr_t>(scene_.rectangles().data()) + i * sizeof(Rectangle_2<FT>)));
+    internal::prefetch(reinterpret_cast<const char*>(at));
+    internal::prefetch(reinterpret_cast<const char*>(at + sizeof(internal::Bvh_wide_node_2) - 1));
   }
 
   // The node's children that are not empty slots, as a bit mask.
@@ -308,23 +307,33 @@ class Bvh_tracer_2 {
     // Walks the current node or leaf and pops the next; false when nothing is left.
     bool step(const Bvh_tracer_2& tree)
     {
+      // Locals, not members: the stack's stores would otherwise make the compiler reload them.
+      std::size_t t = top;
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = tree.nodes_[current >> 4];
         float key[width];
+        std::uint32_t word[width];
+        std::memcpy(word, node.child, sizeof word);
         const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key) & used_children(node);
+        const int order = search.filter().child_order();
         for (int j = width - 1; j >= 0; --j) {  // the nearest last, on top
-          const int c = j ^ search.filter().child_order();
-          stack[top] = Pending{node.child[c], key[c]};
-          top += mask >> c & 1;
+          const int c = j ^ order;
+          stack[t] = Pending{word[c], key[c]};
+          t += mask >> c & 1;
         }
       } else {
         search.visit(current >> 4);
       }
+      const float hf = search.bound.hf;
       do {
-        if (top == 0) return false;
-        --top;
-      } while (stack[top].key > search.bound.hf);
-      current = stack[top].word;
+        if (t == 0) {
+          top = 0;
+          return false;
+        }
+        --t;
+      } while (stack[t].key > hf);
+      top = t;
+      current = stack[t].word;
       tree.prefetch(current);
       return true;
     }

@@ -12,6 +12,7 @@
 #include <staircast/kernel/Scene_2.h>
 
 #include <cstddef>
+#include <type_traits>
 
 namespace staircast {
 namespace internal {
@@ -51,7 +52,10 @@ class Canonical_query_2 {
       : ray_(ray), quadrant_(quadrant),
         prepared_(box ? traits.prepare_ray(ray, box->xmin, box->xmax, box->ymin, box->ymax) : traits.prepare_ray(ray)),
         side_(traits.side_of_prepared_ray_2_object()), count_negative_(traits.count_negative_sides_2_object()),
-        construct_(traits.construct_hit_2_object()), moves_x_(CGAL::sign(ray.dx) != CGAL::ZERO), moves_y_(CGAL::sign(ray.dy) != CGAL::ZERO)
+        construct_(traits.construct_hit_2_object()), moves_x_(internal::sign_of(ray.dx) != CGAL::ZERO), moves_y_(internal::sign_of(ray.dy) != CGAL::ZERO),
+        side_factor_(quadrant.side_factor()), x_factor_(1 - 2 * quadrant.flip_x()), y_factor_(1 - 2 * quadrant.flip_y()),
+        near_x_(quadrant.flip_x() ? &Rect::xmax : &Rect::xmin), far_x_(quadrant.flip_x() ? &Rect::xmin : &Rect::xmax),
+        near_y_(quadrant.flip_y() ? &Rect::ymin : &Rect::ymax), far_y_(quadrant.flip_y() ? &Rect::ymax : &Rect::ymin)
   {
   }
 
@@ -78,13 +82,25 @@ class Canonical_query_2 {
   {
     return count_negative_(prepared_, quadrant_.side_factor(), count, hx, hy);
   }
-  CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return canonical_compare_x(a, b, quadrant_); }
-  CGAL::Comparison_result compare_y(const FT& a, const FT& b) const { return canonical_compare_y(a, b, quadrant_); }
+  CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return compare_flipped(a, b, x_factor_); }
+  CGAL::Comparison_result compare_y(const FT& a, const FT& b) const { return compare_flipped(a, b, y_factor_); }
 
   // A side in original coordinates as a canonical one (the reflection flips it for some quadrants).
-  CGAL::Sign canonical(CGAL::Sign s) const { return quadrant_.side_factor() > 0 ? s : static_cast<CGAL::Sign>(-s); }
+  CGAL::Sign canonical(CGAL::Sign s) const { return static_cast<CGAL::Sign>(s * side_factor_); }
 
-  bool origin_in(const Rect& r) const { return r.contains(ray_.ox, ray_.oy); }
+  // The rectangle's canonical sides (Canonical_sides), read through members chosen once per query.
+  const FT& near_x(const Rect& r) const { return r.*near_x_; }
+  const FT& far_x(const Rect& r) const { return r.*far_x_; }
+  const FT& near_y(const Rect& r) const { return r.*near_y_; }
+  const FT& far_y(const Rect& r) const { return r.*far_y_; }
+
+  // For double all four comparisons at once (no branch between them).
+  bool origin_in(const Rect& r) const
+  {
+    if constexpr (std::is_same<FT, double>::value)
+      return (ray_.ox >= r.xmin) & (ray_.ox <= r.xmax) & (ray_.oy >= r.ymin) & (ray_.oy <= r.ymax);
+    else return r.contains(ray_.ox, ray_.oy);
+  }
 
   // docs/algorithm.md section 3 with the closed-set algebra: for a rectangle that does not contain the origin, the ray meets
   // it iff the rectangle is not behind the origin and the ray's line passes between the canonical corners
@@ -94,10 +110,10 @@ class Canonical_query_2 {
   Entry<FT> entry(const Rect& r, std::size_t index) const
   {
     Entry<FT> e;
-    const FT& nx = Sides::near_x(r, quadrant_);
-    const FT& fx = Sides::far_x(r, quadrant_);
-    const FT& ny = Sides::near_y(r, quadrant_);
-    const FT& fy = Sides::far_y(r, quadrant_);
+    const FT& nx = near_x(r);
+    const FT& fx = far_x(r);
+    const FT& ny = near_y(r);
+    const FT& fy = far_y(r);
     if (compare_x(fx, ray_.ox) == CGAL::SMALLER || compare_y(fy, ray_.oy) == CGAL::LARGER) return e;  // behind
     if (side(nx, fy) == CGAL::POSITIVE || side(fx, ny) == CGAL::NEGATIVE) return e;  // passes beside
     const CGAL::Sign at_p = side(nx, ny);
@@ -105,7 +121,7 @@ class Canonical_query_2 {
     e.index = index;
     e.at_near_corner = at_p == CGAL::ZERO;
     // At P either line gives the same t; use one whose crossing parameter is defined.
-    e.vertical = at_p == CGAL::POSITIVE || (at_p == CGAL::ZERO && moves_x_);
+    e.vertical = (at_p == CGAL::POSITIVE) | ((at_p == CGAL::ZERO) & moves_x_);
     e.coordinate = e.vertical ? &nx : &ny;
     return e;
   }
@@ -149,12 +165,12 @@ class Canonical_query_2 {
   Entry<FT> box_exit(const Rect& box) const
   {
     Entry<FT> e;
-    const FT& fx = Sides::far_x(box, quadrant_);
-    const FT& fy = Sides::far_y(box, quadrant_);
+    const FT& fx = far_x(box);
+    const FT& fy = far_y(box);
     if (compare_x(ray_.ox, fx) == CGAL::LARGER || compare_y(ray_.oy, fy) == CGAL::SMALLER) return e;
     if (!origin_in(box)) {
-      const FT& nx = Sides::near_x(box, quadrant_);
-      const FT& ny = Sides::near_y(box, quadrant_);
+      const FT& nx = near_x(box);
+      const FT& ny = near_y(box);
       if (side(nx, fy) == CGAL::POSITIVE || side(fx, ny) == CGAL::NEGATIVE) return e;
     }
     const CGAL::Sign at_o2 = side(fx, fy);
@@ -173,8 +189,7 @@ class Canonical_query_2 {
       if (e.vertical != moves_x_ && e.vertical == moves_y_) {
         e.vertical = !e.vertical;
         const bool box = e.index == Hit::no_rectangle;
-        e.coordinate = e.vertical ? (box ? &Sides::far_x(*e.rect, quadrant_) : &Sides::near_x(*e.rect, quadrant_))
-                            : (box ? &Sides::far_y(*e.rect, quadrant_) : &Sides::near_y(*e.rect, quadrant_));
+        e.coordinate = e.vertical ? (box ? &far_x(*e.rect) : &near_x(*e.rect)) : (box ? &far_y(*e.rect) : &near_y(*e.rect));
       }
     }
     FT t, x, y;
@@ -203,18 +218,26 @@ class Canonical_query_2 {
     if (r.ymax < y) y = r.ymax;
   }
 
+  // A corner if the ray passes through the side's other end: the canonical bottom-left corner V on the near
+  // x side, the top-right corner H on the near y side. The side's name is looked up, not branched on.
   Hit_feature feature_of(const Entry<FT>& e) const
   {
     if (e.at_near_corner) return Hit_feature::corner;
     const Rect& r = *e.rect;
-    if (e.vertical) {
-      // On the near x side: a corner if the ray passes through the canonical bottom-left corner V.
-      if (side(Sides::near_x(r, quadrant_), Sides::far_y(r, quadrant_)) == CGAL::ZERO) return Hit_feature::corner;
-      return quadrant_.flip_x() ? Hit_feature::right : Hit_feature::left;
-    }
-    // On the near y side: a corner if the ray passes through the canonical top-right corner H.
-    if (side(Sides::far_x(r, quadrant_), Sides::near_y(r, quadrant_)) == CGAL::ZERO) return Hit_feature::corner;
-    return quadrant_.flip_y() ? Hit_feature::bottom : Hit_feature::top;
+    const FT& cx = e.vertical ? near_x(r) : far_x(r);
+    const FT& cy = e.vertical ? far_y(r) : near_y(r);
+    if (side(cx, cy) == CGAL::ZERO) return Hit_feature::corner;
+    static constexpr Hit_feature by_side[4] = {Hit_feature::top, Hit_feature::bottom, Hit_feature::left, Hit_feature::right};
+    const bool flip = e.vertical ? quadrant_.flip_x() : quadrant_.flip_y();
+    return by_side[2 * e.vertical + flip];
+  }
+
+  // CGAL::compare(a, b), or (b, a) when `factor` is -1: for double by negating both (exact), without a branch
+  // on the quadrant, which differs from ray to ray of a batch.
+  static CGAL::Comparison_result compare_flipped(const FT& a, const FT& b, int factor)
+  {
+    if constexpr (std::is_same<FT, double>::value) return CGAL::compare(a * factor, b * factor);
+    else return factor > 0 ? CGAL::compare(a, b) : CGAL::compare(b, a);
   }
 
   const Ray& ray_;
@@ -224,6 +247,11 @@ class Canonical_query_2 {
   typename Traits::Count_negative_sides_2 count_negative_;
   typename Traits::Construct_hit_2 construct_;
   bool moves_x_, moves_y_;
+  int side_factor_, x_factor_, y_factor_;  // +1 or -1
+  FT Rect::*near_x_;
+  FT Rect::*far_x_;
+  FT Rect::*near_y_;
+  FT Rect::*far_y_;
 };
 
 }  // namespace internal

@@ -51,6 +51,18 @@ inline unsigned lane_mask(Integer_quad m)
 }
 #endif
 
+// a if `first`, else b, by the bits.
+inline float select_float(bool first, float a, float b)
+{
+  std::uint32_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  const std::uint32_t mask = -static_cast<std::uint32_t>(first);
+  x = (x & mask) | (y & ~mask);
+  std::memcpy(&a, &x, sizeof a);
+  return a;
+}
+
 // The float next to f (not NaN, not the end of the range stepped beyond it) towards +infinity (`up`) or
 // -infinity, by its bits: the float line is ordered as the integers of sign and magnitude.
 inline float float_step(float f, bool up)
@@ -58,21 +70,23 @@ inline float float_step(float f, bool up)
   if (f == 0) return up ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
   std::uint32_t bits;
   std::memcpy(&bits, &f, sizeof bits);
-  bits = (f > 0) == up ? bits + 1 : bits - 1;  // away from zero on the side of `up`, else towards it
+  bits += 2 * static_cast<std::uint32_t>((f > 0) == up) - 1;  // away from zero on the side of `up`, else towards it
   std::memcpy(&f, &bits, sizeof f);
   return f;
 }
 // v rounded to single precision in a chosen direction (the ends of the float range stand for what lies
 // beyond them only as far as the direction allows: 1e300 rounds down to FLT_MAX, up to +infinity).
+// The choice between f and its neighbour is made by a mask, not a branch: whether the nearest float lies
+// above or below v is as random as v, and a traversal lowers its bound to such a v at every better hit.
 inline float float_toward_minus_infinity(double v)
 {
   const float f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? float_step(f, false) : f;  // -infinity never rounds above v
+  return select_float(static_cast<double>(f) > v, float_step(f, false), f);  // -infinity never rounds above v
 }
 inline float float_toward_plus_infinity(double v)
 {
   const float f = static_cast<float>(v);
-  return static_cast<double>(f) < v ? float_step(f, true) : f;
+  return select_float(static_cast<double>(f) < v, float_step(f, true), f);
 }
 inline float float_toward_zero(double v) { return v < 0 ? float_toward_plus_infinity(v) : float_toward_minus_infinity(v); }
 inline float float_away_from_zero(double v) { return v < 0 ? float_toward_minus_infinity(v) : float_toward_plus_infinity(v); }
@@ -108,6 +122,11 @@ class Ray_box_filter_2 {
   template <class FT>
   Ray_box_filter_2(const Query_ray_2<FT>& ray, double scene_magnitude)
   {
+#if defined(__GNUC__)
+    if constexpr (std::is_same<FT, double>::value) {
+      if (!ray.has_residual() && set_moving_in_single_range(ray.ox, ray.oy, ray.dx, ray.dy, scene_magnitude)) return;
+    }
+#endif
     const bool scene_in_range = scene_magnitude <= range;
     const auto ox = enclosing_interval(ray.ox), oy = enclosing_interval(ray.oy);
     const auto dx = enclosing_interval(ray.dx), dy = enclosing_interval(ray.dy);
@@ -139,6 +158,27 @@ class Ray_box_filter_2 {
       }
     }
 #endif
+  }
+
+  // The same numbers, member by member (the constructor's shortcut is checked against its general path).
+  bool operator==(const Ray_box_filter_2& o) const
+  {
+    const auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    const auto same_axis = [&](const Axis& a, const Axis& b) {
+      return a.sound == b.sound && same(a.o, b.o) && same(a.inv, b.inv) && same(a.slack, b.slack) && same(a.uncertainty, b.uncertainty) &&
+             same(a.reach_lo, b.reach_lo) && same(a.reach_hi, b.reach_hi);
+    };
+    bool equal = same_axis(x_, o.x_) && same_axis(y_, o.y_) && order_ == o.order_ && scale_exponent_ == o.scale_exponent_ && same(scale_, o.scale_);
+#if defined(__GNUC__)
+    const auto same_single = [&](const Single_axis& a, const Single_axis& b) {
+      return same(a.low, b.low) && same(a.low_offset, b.low_offset) && same(a.high, b.high) && same(a.high_offset, b.high_offset) && a.near == b.near && a.far == b.far;
+    };
+    equal = equal && single_ == o.single_;
+    if (single_ != Single::none && single_ != Single::x_still) equal = equal && same_single(sx_, o.sx_) && same(qx_, o.qx_);
+    if (single_ != Single::none && single_ != Single::y_still) equal = equal && same_single(sy_, o.sy_) && same(qy_, o.qy_);
+    if (single_ == Single::x_still || single_ == Single::y_still) equal = equal && same(still_lo_, o.still_lo_) && same(still_hi_, o.still_hi_);
+#endif
+    return equal;
   }
 
   // Which of the W boxes of a node (W a multiple of 4) may be met no later than h (hf: h rounded up to a
@@ -178,10 +218,15 @@ class Ray_box_filter_2 {
   template <class FT>
   double upper_at_line(bool vertical, const FT& c) const
   {
-    const Axis& a = vertical ? x_ : y_;
+    const Axis* const axes[2] = {&x_, &y_};
+    const Axis& a = *axes[vertical ? 0 : 1];  // an index, not a branch: the line is as random as the rays
     if (!a.sound) return std::numeric_limits<double>::infinity();
-    const auto iv = enclosing_interval(c);
-    return std::max(a.upper((iv.first - a.o) * a.inv), a.upper((iv.second - a.o) * a.inv));
+    if constexpr (std::is_same<FT, double>::value) {
+      return a.upper((c - a.o) * a.inv);
+    } else {
+      const auto iv = enclosing_interval(c);
+      return std::max(a.upper((iv.first - a.o) * a.inv), a.upper((iv.second - a.o) * a.inv));
+    }
   }
   // An upper bound, in the filter's units, of the ray parameter t >= 0 given in the ray's own units.
   template <class FT>
@@ -253,6 +298,44 @@ class Ray_box_filter_2 {
   }
 
 #if defined(__GNUC__)
+  // The constructor for an exact double direction (no residual) whose components are both non-zero, when
+  // the general path would make both axes sound and take the single-precision test with them: the same
+  // numbers, without its intervals, its signs and its range checks (their outcome is known). False, with
+  // nothing set, for any other ray.
+  bool set_moving_in_single_range(double ox, double oy, double dx, double dy, double scene_magnitude)
+  {
+    const double larger = std::max(std::fabs(dx), std::fabs(dy));
+    if (!(scene_magnitude <= single_range && std::fabs(ox) <= single_range && std::fabs(oy) <= single_range &&
+          larger >= std::numeric_limits<double>::min() && larger <= std::numeric_limits<double>::max()))
+      return false;
+    const int e = exponent_of(larger);
+    if (!(e > -1000 && e < 1000)) return false;
+    const double scale = power_of_two(-e);
+    const double mx = dx * scale, my = dy * scale;  // exact: both are at least 2^-400 below
+    if (!(std::fabs(mx) >= 0x1p-400 && std::fabs(my) >= 0x1p-400)) return false;
+    const double ix = 1.0 / mx, iy = 1.0 / my;
+    if (!(std::fabs(ix) <= single_range && std::fabs(iy) <= single_range)) return false;
+    scale_exponent_ = e;
+    scale_ = scale;
+    x_ = exact_axis(ox, ix);
+    y_ = exact_axis(oy, iy);
+    order_ = (dx < 0 ? 1 : 0) | (dy < 0 ? 2 : 0);
+    single_ = Single::both;
+    sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
+    sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
+    return true;
+  }
+  // A sound axis of an origin and a direction known exactly (make_axis with point intervals).
+  static Axis exact_axis(double o, double inv)
+  {
+    Axis a;
+    a.sound = true;
+    a.o = o;
+    a.inv = inv;
+    a.slack = floor;
+    return a;
+  }
+
   // How the node test runs: in double precision (none), or in single with both axes sound, or with one
   // sound and the ray still along the other.
   enum class Single { none, both, x_still, y_still };
@@ -287,8 +370,9 @@ class Ray_box_filter_2 {
     s.high = static_cast<float>(a.inv * (1 + single_relative));
     s.low_offset = static_cast<float>(static_cast<double>(s.low) * a.o + margin);
     s.high_offset = static_cast<float>(static_cast<double>(s.high) * a.o - 2 * margin);
-    s.near = a.inv > 0 ? min_kind : max_kind;
-    s.far = a.inv > 0 ? max_kind : min_kind;
+    const int toward_minus = a.inv < 0;  // an index, not a branch: the sign is the ray's
+    s.near = toward_minus * max_kind + (1 - toward_minus) * min_kind;
+    s.far = toward_minus * min_kind + (1 - toward_minus) * max_kind;
     return s;
   }
   // Four boxes of a node of width W, from `boxes` (the first of them in each array). On an axis the ray
