@@ -90,7 +90,17 @@ class Bvh_tracer_2 {
   {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<Hit> out(rays.size(), Hit::make_miss());
-    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) { trace_lanes(rays, begin, end, mode, out); });
+    const std::vector<std::size_t> order = by_form(rays);
+    if (order.empty()) {
+      internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) { trace_lanes(rays, begin, end, mode, out); });
+      return out;
+    }
+    std::vector<Ray> sorted;
+    sorted.reserve(rays.size());
+    for (const std::size_t i : order) sorted.push_back(rays[i]);
+    std::vector<Hit> sorted_out(rays.size(), Hit::make_miss());
+    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) { trace_lanes(sorted, begin, end, mode, sorted_out); });
+    for (std::size_t k = 0; k < order.size(); ++k) out[order[k]] = std::move(sorted_out[k]);
     return out;
   }
 
@@ -349,6 +359,27 @@ class Bvh_tracer_2 {
     // Each node on the path leaves at most width - 1 children pushed; a step writes up to width slots.
     Pending stack[stack_size + width];
   };
+
+  // The batch's positions with the rays that move along both axes first, then those still along x, then
+  // along y; empty when the batch has rays of one form only. The node test takes a different form for each
+  // (docs/bvh.md, "The filter"), and lanes that alternated between forms would mispredict the choice at
+  // every step.
+  static std::vector<std::size_t> by_form(const std::vector<Ray>& rays)
+  {
+    const auto form = [](const Ray& r) {
+      const bool still_x = internal::sign_of(r.dx) == CGAL::ZERO, still_y = internal::sign_of(r.dy) == CGAL::ZERO;
+      return static_cast<int>(still_x) + 2 * static_cast<int>(!still_x & still_y);
+    };
+    std::size_t first[3] = {0, 0, 0};
+    for (const Ray& r : rays) ++first[form(r)];
+    if (std::max({first[0], first[1], first[2]}) == rays.size()) return {};
+    first[2] = first[0] + first[1];
+    first[1] = first[0];
+    first[0] = 0;
+    std::vector<std::size_t> order(rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) order[first[form(rays[i])]++] = i;
+    return order;
+  }
 
   // Rays [begin, end) of a batch into `out`, `lanes` at a time.
   void trace_lanes(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
