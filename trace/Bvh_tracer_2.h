@@ -305,6 +305,25 @@ class Bvh_tracer_2 {
     }
   }
 
+  // For a child order s and a mask of passing children, the children a lane pushes, first to last: those
+  // in the mask among c XOR s for c = 3, 2, 1, 0 (the nearest, roughly, last, on top), two bits each, and
+  // their count from bit 8.
+  static constexpr std::array<std::array<std::uint32_t, 16>, 4> make_push_plans()
+  {
+    std::array<std::array<std::uint32_t, 16>, 4> plans{};
+    for (unsigned s = 0; s < 4; ++s)
+      for (unsigned mask = 0; mask < 16; ++mask) {
+        std::uint32_t plan = 0, count = 0;
+        for (int j = width - 1; j >= 0; --j) {
+          const unsigned c = static_cast<unsigned>(j) ^ s;
+          if (mask >> c & 1) plan |= c << 2 * count++;
+        }
+        plans[s][mask] = plan | count << 8;
+      }
+    return plans;
+  }
+  static constexpr std::array<std::array<std::uint32_t, 16>, 4> push_plans = make_push_plans();
+
   // One ray of a batch in a lane: its query and its traversal, a node or a leaf a step. Every child that
   // passes is pushed, in the filter's child order (the nearest, roughly, on top), without a branch on the
   // test's outcome: interleaved with the other lanes' steps, a step's dependent reads and compares overlap
@@ -325,12 +344,14 @@ class Bvh_tracer_2 {
         std::uint32_t word[width];
         std::memcpy(word, node.child, sizeof word);
         const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key) & used_children(node);
-        const int order = search.filter().child_order();
-        for (int j = width - 1; j >= 0; --j) {  // the nearest last, on top
-          const int c = j ^ order;
-          stack[t] = Pending{word[c], key[c]};
-          t += mask >> c & 1;
+        // The passing children in their push order, looked up: all four slots written, the top moved by
+        // the count.
+        const std::uint32_t plan = push_plans[search.filter().child_order()][mask];
+        for (int j = 0; j < width; ++j) {
+          const unsigned c = plan >> 2 * j & 3;
+          stack[t + j] = Pending{word[c], key[c]};
         }
+        t += plan >> 8;
       } else {
         search.visit(current >> 4);
       }
