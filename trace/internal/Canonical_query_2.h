@@ -37,7 +37,6 @@ class Canonical_query_2 {
   using FT = typename Traits::FT;
   using Ray = Query_ray_2<FT>;
   using Rect = Rectangle_2<FT>;
-  using Sides = Canonical_sides<FT>;
   using Hit = Ray_hit_2<FT>;
 
   // The ray must outlive the query (it is kept by reference). With `box`, every point the query tests must
@@ -80,7 +79,7 @@ class Canonical_query_2 {
   template <class Hint_x, class Hint_y>
   int count_negative(int count, Hint_x hx, Hint_y hy) const
   {
-    return count_negative_(prepared_, quadrant_.side_factor(), count, hx, hy);
+    return count_negative_(prepared_, side_factor_, count, hx, hy);
   }
   CGAL::Comparison_result compare_x(const FT& a, const FT& b) const { return compare_flipped(a, b, x_factor_); }
   CGAL::Comparison_result compare_y(const FT& a, const FT& b) const { return compare_flipped(a, b, y_factor_); }

@@ -278,20 +278,26 @@ class Ray_box_filter_2 {
 
   static bool within_range(const std::pair<double, double>& iv) { return std::fabs(iv.first) <= range && std::fabs(iv.second) <= range; }
 
+  // A sound axis: the origin's lower end o, how far the true origin may lie above it, 1 / scaled d.
+  static Axis sound_axis(double o, double uncertainty, double inv)
+  {
+    Axis a;
+    a.sound = true;
+    a.o = o;
+    a.uncertainty = uncertainty;
+    a.inv = inv;
+    a.slack = uncertainty * std::fabs(inv) * (1 + 0x1p-30) + floor;
+    return a;
+  }
+
   Axis make_axis(const std::pair<double, double>& o, const std::pair<double, double>& d, double residual, CGAL::Sign s, bool in_range) const
   {
     Axis a;
     const double lo = scaled(d.first), hi = scaled(d.second);
     const double mid = lo / 2 + hi / 2;
     const double uncertainty = (hi - lo) / 2 + std::fabs(scaled(residual));
-    if (in_range && s != CGAL::ZERO && std::fabs(mid) >= 0x1p-400 && uncertainty <= 0x1p-40 * std::fabs(mid)) {
-      a.sound = true;
-      a.o = o.first;
-      a.uncertainty = o.second - o.first;
-      a.inv = 1.0 / mid;
-      a.slack = (o.second - o.first) * std::fabs(a.inv) * (1 + 0x1p-30) + floor;
-      return a;
-    }
+    if (in_range && s != CGAL::ZERO && std::fabs(mid) >= 0x1p-400 && uncertainty <= 0x1p-40 * std::fabs(mid))
+      return sound_axis(o.first, o.second - o.first, 1.0 / mid);
     if (s != CGAL::NEGATIVE) a.reach_lo = o.first;   // moving up (or not at all): the box must not lie below
     if (s != CGAL::POSITIVE) a.reach_hi = o.second;  // moving down (or not at all): the box must not lie above
     return a;
@@ -317,23 +323,13 @@ class Ray_box_filter_2 {
     if (!(std::fabs(ix) <= single_range && std::fabs(iy) <= single_range)) return false;
     scale_exponent_ = e;
     scale_ = scale;
-    x_ = exact_axis(ox, ix);
-    y_ = exact_axis(oy, iy);
+    x_ = sound_axis(ox, 0, ix);
+    y_ = sound_axis(oy, 0, iy);
     order_ = (dx < 0 ? 1 : 0) | (dy < 0 ? 2 : 0);
     single_ = Single::both;
     sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
     sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
     return true;
-  }
-  // A sound axis of an origin and a direction known exactly (make_axis with point intervals).
-  static Axis exact_axis(double o, double inv)
-  {
-    Axis a;
-    a.sound = true;
-    a.o = o;
-    a.inv = inv;
-    a.slack = floor;
-    return a;
   }
 
   // How the node test runs: in double precision (none), or in single with both axes sound, or with one
