@@ -424,6 +424,7 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
       const double want = name == "dense" ? 4.0 : name == "dense / 3" ? 12.0 : 4.0 / 3;
       CHECK(std::abs(c.cells_per_free_path - want) < 0.1 * want);  // the box grows by the sides that stick out
       CHECK(c.method == (want > 3.5 ? Method_choice::bvh : Method_choice::grid));
+      CHECK(c.probe == (want < 3.5));  // 1 <= K < 3.5 and n = 4000: the grid is timed against the hierarchy
     } else if (name == "paper") {
       // Tiny rectangles far apart: K = 4 sqrt(A n) / P_sum with P_sum about 2 (2.5 + 2.5) / 2 = 5 and A about 1,
       // about 25 cells before the first hit, over the rule's 3.5.
@@ -438,13 +439,25 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
       CHECK(c.grid_bytes > 5000000);
       CHECK(c.tr1_bytes < c.grid_bytes);
     } else {
-      CHECK(c.cells_per_free_path < c.bvh_from);
+      CHECK(c.cells_per_free_path < probe_from_cells);  // the mesh: K about 0.08
       CHECK(c.method == Method_choice::grid);
       CHECK(c.tr1_bytes == 0);  // decided without counting crossings
     }
+    if (name != "dense x 3") CHECK(!c.probe);
     CHECK(choose_method<Traits>(scene, 1000).method == Method_choice::tr3);  // nothing fits 1000 bytes
     const Auto_tracer_2<Traits> chosen(scene);
-    CHECK(std::string(chosen.method()) == c.name());
+    if (c.probe) {
+      // Both timed; the faster kept, the grid on a tie.
+      const Method_choice& p = chosen.choice();
+      CHECK(p.probe_grid_ns > 0);
+      CHECK(p.probe_bvh_ns > 0);
+      CHECK(p.method == (p.probe_bvh_ns < p.probe_grid_ns ? Method_choice::bvh : Method_choice::grid));
+      CHECK(std::string(chosen.method()) == p.name());
+    } else {
+      CHECK(std::string(chosen.method()) == c.name());
+    }
+    // Within a budget that holds one of the two but not both, nothing is timed.
+    if (c.probe) CHECK(!choose_method<Traits>(scene, c.grid_bytes + c.bvh_bytes - 1).probe);
     const Brute_force_tracer_2<Traits> tr2(scene);
     const Auto_tracer_2<Traits> small(scene, Traits(), 1000);
     const auto rays = generate_paper_rays(scene.box(), 12, 5, Ray_quadrants::all);
@@ -456,6 +469,26 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
         CHECK(want.same_answer(small.first_hit(rays[i], mode)));
         if (mode == Origin_mode::exclude_origin) CHECK(want.same_answer(batch[i]));
       }
+  }
+}
+
+// The probe's rays: side * side of them, origins inside the box on a shifted lattice, row by row, non-zero
+// directions of unit length, the same for the same set and different for another.
+TEST_CASE("the rule's probe rays", "[auto]")
+{
+  const Rectangle_2<double> box{-3, 2, 5, 4};
+  const auto a = internal::probe_rays(box, 1, 8), again = internal::probe_rays(box, 1, 8), other = internal::probe_rays(box, 2, 8);
+  REQUIRE(a.size() == 64);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    CHECK(box.contains(a[k].ox, a[k].oy));
+    CHECK(std::abs(a[k].dx * a[k].dx + a[k].dy * a[k].dy - 1) < 1e-12);
+    CHECK((a[k].ox == again[k].ox && a[k].oy == again[k].oy && a[k].dx == again[k].dx && a[k].dy == again[k].dy));
+    CHECK((a[k].ox != other[k].ox || a[k].dx != other[k].dx));
+    // Row by row: rays k and k + 1 of a row share their y, and x grows along the row by a lattice step.
+    if (k % 8 != 7) {
+      CHECK(a[k].oy == a[k + 1].oy);
+      CHECK(std::abs(a[k + 1].ox - a[k].ox - 1.0) < 1e-12);
+    }
   }
 }
 
@@ -542,7 +575,7 @@ TEST_CASE("the hierarchy's filter sets the same numbers for a double ray as for 
       default: return std::round(100 * unit(rng));
     }
   };
-  int shortcut_kind = 0;
+  int shortcut_moving = 0, shortcut_still = 0;
   for (int i = 0; i < 20000; ++i) {
     const int kinds = static_cast<int>(rng() % 256);
     const double ox = pick(kinds & 3), oy = pick(kinds >> 2 & 3), dx = pick(kinds >> 4 & 3), dy = pick(kinds >> 6 & 3);
@@ -552,9 +585,13 @@ TEST_CASE("the hierarchy's filter sets the same numbers for a double ray as for 
     const Query_ray_2<Lazy> twin(ox, oy, dx, dy);
     const internal::Ray_box_filter_2 a(ray, magnitude), b(twin, magnitude);
     CHECK(a == b);
-    shortcut_kind += dx != 0 && dy != 0 && std::fabs(ox) < 0x1p60 && std::fabs(oy) < 0x1p60 && magnitude <= 0x1p60;
+    const bool in_range = std::fabs(ox) < 0x1p60 && std::fabs(oy) < 0x1p60 && magnitude <= 0x1p60;
+    shortcut_moving += in_range && dx != 0 && dy != 0;
+    shortcut_still += in_range && (dx == 0 || dy == 0);
   }
-  CHECK(shortcut_kind > 5000);  // the shortcut's rays are among them
+  // The shortcut's rays are among them, those still along an axis too.
+  CHECK(shortcut_moving > 5000);
+  CHECK(shortcut_still > 2000);
 }
 
 // for_each_containing: the set of rectangles holding a point (closed), against a scan of all of them, at

@@ -1,11 +1,12 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Auto_tracer_2: the exact method chosen for the scene before anything is built, by the rule of
-// docs/manual.md ("Choosing a method"): the bounding-box hierarchy (docs/bvh.md) when a ray is expected to
-// cross many grid cells before its first hit; else the smaller of the exact grid (docs/grid.md) and TR1's
-// four quadrant structures, by their sizes known in advance, among those whose build fits the memory budget;
-// the hierarchy (O(n)) when neither fits, TR3 when not even it does. Models RayTracer_2; name "auto",
-// method() the one chosen.
+// Auto_tracer_2: the exact method chosen for the scene by the rule of docs/manual.md ("Choosing a method"):
+// the bounding-box hierarchy (docs/bvh.md) when a ray is expected to cross many grid cells before its first
+// hit; else the smaller of the exact grid (docs/grid.md) and TR1's four quadrant structures, by their sizes
+// known in advance, among those whose build fits the memory budget; the hierarchy (O(n)) when neither fits,
+// TR3 when not even it does. Where the grid is chosen but the hierarchy may be the faster (a small scene in
+// the band of K where the two cross), both are built and timed on probe batches, and the faster kept.
+// Models RayTracer_2; name "auto", method() the one chosen.
 #ifndef STAIRCAST_TRACE_AUTO_TRACER_2_H
 #define STAIRCAST_TRACE_AUTO_TRACER_2_H
 
@@ -14,11 +15,13 @@
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
+#include <staircast/trace/internal/Method_probe.h>
 
 #include <cmath>
 #include <cstddef>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <variant>
 #include <vector>
 
@@ -48,6 +51,8 @@ struct Method_choice {
   std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)
   std::size_t tr1_crossings = 0;   // the largest crossing bound of the four quadrants, when estimated
   std::size_t budget = 0;
+  bool probe = false;            // the grid to be timed against the hierarchy (step 3 of the rule)
+  double probe_grid_ns = 0, probe_bvh_ns = 0;  // their ns per ray on the probe batches, once timed
 
   const char* name() const { return method == grid ? "grid" : method == tr1 ? "tr1" : method == bvh ? "bvh" : "tr3"; }
 };
@@ -77,8 +82,17 @@ double cells_per_free_path(const Scene_2<FT>& scene)
 // (docs/manual.md, "Choosing a method").
 constexpr double hierarchy_from_cells = 3.5;
 
-// The rule (docs/manual.md, "Choosing a method"). O(n) when the grid is the smaller, else O(n log n) for the
-// crossing bounds.
+// The band of step 3 of the rule: from this K, on scenes of probe_from to probe_up_to rectangles, the grid is
+// timed against the hierarchy. Below that K the grid wins at every n measured; below that size the probe
+// would cost more than building and tracing take, and above it the two builds cost more than a probe is
+// worth to most callers, and step 1 alone decides.
+constexpr double probe_from_cells = 1.0;
+constexpr std::size_t probe_from = 512;
+constexpr std::size_t probe_up_to = std::size_t(1) << 17;
+
+// The rule (docs/manual.md, "Choosing a method") as far as it is decided before building: c.probe says that
+// Auto_tracer_2 is to time the grid against the hierarchy. O(n) when the grid is the smaller, else
+// O(n log n) for the crossing bounds.
 template <class Traits>
 Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size_t budget = default_memory_budget())
 {
@@ -96,7 +110,10 @@ Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size
   if (bvh_fits && c.cells_per_free_path >= c.bvh_from) return c;  // long free paths: the hierarchy
   c.method = Method_choice::grid;
   const bool grid_fits = c.grid_bytes <= budget;
-  if (grid_fits && c.grid_bytes <= Tr1::least_build_bytes(scene.size())) return c;  // TR1 cannot be smaller
+  if (grid_fits && c.grid_bytes <= Tr1::least_build_bytes(scene.size())) {  // TR1 cannot be smaller
+    c.probe = bvh_fits && c.cells_per_free_path >= probe_from_cells && scene.size() >= probe_from && scene.size() <= probe_up_to && c.grid_bytes + c.bvh_bytes <= budget;
+    return c;
+  }
   c.tr1_bytes = Tr1::estimated_build_bytes(scene, &c.tr1_crossings);
   const bool tr1_fits = c.tr1_bytes <= budget;
   if (tr1_fits && (!grid_fits || c.tr1_bytes < c.grid_bytes)) c.method = Method_choice::tr1;
@@ -167,12 +184,28 @@ class Auto_tracer_2 {
 
  private:
   using Variant = std::variant<Grid, Tr1, Tr3, Bvh>;
-  static Variant make(Scene&& scene, const Traits& traits, const Method_choice& c)
+  static Variant make(Scene&& scene, const Traits& traits, Method_choice& c)
   {
+    if (c.probe) return probed(std::move(scene), traits, c);
     if (c.method == Method_choice::grid) return Variant(std::in_place_type<Grid>, std::move(scene), traits);
     if (c.method == Method_choice::tr1) return Variant(std::in_place_type<Tr1>, std::move(scene), traits);
     if (c.method == Method_choice::bvh) return Variant(std::in_place_type<Bvh>, std::move(scene), traits);
     return Variant(std::in_place_type<Tr3>, std::move(scene), traits);
+  }
+
+  // Step 3 of the rule: the grid and the hierarchy both built, timed on the same probe batches, the faster
+  // kept (the grid on a tie).
+  static Variant probed(Scene&& scene, const Traits& traits, Method_choice& c)
+  {
+    Grid grid(scene, traits);
+    Bvh bvh(std::move(scene), traits);
+    std::tie(c.probe_grid_ns, c.probe_bvh_ns) = internal::probe_batches(grid, bvh);
+    if (c.probe_bvh_ns < c.probe_grid_ns) {
+      c.method = Method_choice::bvh;
+      return Variant(std::in_place_type<Bvh>, std::move(bvh));
+    }
+    c.method = Method_choice::grid;
+    return Variant(std::in_place_type<Grid>, std::move(grid));
   }
 
   Method_choice choice_;

@@ -91,16 +91,10 @@ class Bvh_tracer_2 {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<Hit> out(rays.size(), Hit::make_miss());
     const std::vector<std::size_t> order = by_form(rays);
-    if (order.empty()) {
-      internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) { trace_lanes(rays, begin, end, mode, out); });
-      return out;
-    }
-    std::vector<Ray> sorted;
-    sorted.reserve(rays.size());
-    for (const std::size_t i : order) sorted.push_back(rays[i]);
-    std::vector<Hit> sorted_out(rays.size(), Hit::make_miss());
-    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) { trace_lanes(sorted, begin, end, mode, sorted_out); });
-    for (std::size_t k = 0; k < order.size(); ++k) out[order[k]] = std::move(sorted_out[k]);
+    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) {
+      if (order.empty()) trace_lanes(rays, [](std::size_t k) { return k; }, begin, end, mode, out);
+      else trace_lanes(rays, [&order](std::size_t k) { return order[k]; }, begin, end, mode, out);
+    });
     return out;
   }
 
@@ -402,26 +396,44 @@ class Bvh_tracer_2 {
     return order;
   }
 
-  // Rays [begin, end) of a batch into `out`, `lanes` at a time.
-  void trace_lanes(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
-  {
-    const internal::No_skip none;
-    std::array<std::optional<Lane>, lanes> lane;
-    std::size_t next = begin;
-    const auto fill = [&](std::optional<Lane>& l) {
+  // The lanes' supply of rays: position(k) for k in [begin, end) of a batch, answers into `out`.
+  template <class Position>
+  struct Lane_feed {
+    const Bvh_tracer_2& tree;
+    const std::vector<Ray>& rays;
+    Position position;
+    std::size_t next, end;
+    Origin_mode mode;
+    std::vector<Hit>& out;
+    internal::No_skip none;
+
+    void start(std::optional<Lane>& l)
+    {
+      if (next == end) return;
+      const std::size_t i = position(next++);
+      l.emplace(tree, i, rays[i], mode, none);
+    }
+    // Out of line: once a ray, and the lanes' loop keeps its registers for the steps.
+    [[gnu::noinline]] void finish(std::optional<Lane>& l)
+    {
+      out[l->ray] = l->search.answer();
       l.reset();
-      if (next < end) l.emplace(*this, next, rays[next], mode, none), ++next;
-    };
-    for (auto& l : lane) fill(l);
+      start(l);
+    }
+  };
+
+  template <class Position>
+  void trace_lanes(const std::vector<Ray>& rays, Position position, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
+  {
+    Lane_feed<Position> feed{*this, rays, position, begin, end, mode, out, {}};
+    std::array<std::optional<Lane>, lanes> lane;
+    for (auto& l : lane) feed.start(l);
     for (bool any = true; any;) {
       any = false;
       for (auto& l : lane) {
         if (!l) continue;
         any = true;
-        if (!l->step(*this)) {
-          out[l->ray] = l->search.answer();
-          fill(l);
-        }
+        if (!l->step(*this)) feed.finish(l);
       }
     }
   }

@@ -124,7 +124,7 @@ class Ray_box_filter_2 {
   {
 #if defined(__GNUC__)
     if constexpr (std::is_same<FT, double>::value) {
-      if (!ray.has_residual() && set_moving_in_single_range(ray.ox, ray.oy, ray.dx, ray.dy, scene_magnitude)) return;
+      if (!ray.has_residual() && set_exact_in_single_range(ray.ox, ray.oy, ray.dx, ray.dy, scene_magnitude)) return;
     }
 #endif
     const bool scene_in_range = scene_magnitude <= range;
@@ -150,12 +150,7 @@ class Ray_box_filter_2 {
       // The kinds of coordinate: xmin, ymin, xmax, ymax.
       if (!x_still) sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
       if (!y_still) sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
-      if (x_still || y_still) {
-        const Axis& still = x_still ? x_ : y_;  // its reach: the origin's interval on that axis
-        const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
-        still_lo_ = Float_quad{lo, lo, lo, lo};
-        still_hi_ = Float_quad{hi, hi, hi, hi};
-      }
+      if (x_still || y_still) set_still_reach(x_still ? x_ : y_);
     }
 #endif
   }
@@ -290,6 +285,14 @@ class Ray_box_filter_2 {
     return a;
   }
 
+  // The axis of a ray that does not move along it from o: a box must contain o on it.
+  static Axis still_axis(double o)
+  {
+    Axis a;
+    a.reach_lo = a.reach_hi = o;
+    return a;
+  }
+
   Axis make_axis(const std::pair<double, double>& o, const std::pair<double, double>& d, double residual, CGAL::Sign s, bool in_range) const
   {
     Axis a;
@@ -304,11 +307,11 @@ class Ray_box_filter_2 {
   }
 
 #if defined(__GNUC__)
-  // The constructor for an exact double direction (no residual) whose components are both non-zero, when
-  // the general path would make both axes sound and take the single-precision test with them: the same
-  // numbers, without its intervals, its signs and its range checks (their outcome is known). False, with
-  // nothing set, for any other ray.
-  bool set_moving_in_single_range(double ox, double oy, double dx, double dy, double scene_magnitude)
+  // The constructor for an exact double direction (no residual) when the general path would take the
+  // single-precision test with both axes sound, or with one sound and the ray still along the other: the
+  // same numbers, without its intervals, its signs and its range checks (their outcome is known). False,
+  // with nothing set, for any other ray.
+  bool set_exact_in_single_range(double ox, double oy, double dx, double dy, double scene_magnitude)
   {
     const double larger = std::max(std::fabs(dx), std::fabs(dy));
     if (!(scene_magnitude <= single_range && std::fabs(ox) <= single_range && std::fabs(oy) <= single_range &&
@@ -317,19 +320,29 @@ class Ray_box_filter_2 {
     const int e = exponent_of(larger);
     if (!(e > -1000 && e < 1000)) return false;
     const double scale = power_of_two(-e);
-    const double mx = dx * scale, my = dy * scale;  // exact: both are at least 2^-400 below
-    if (!(std::fabs(mx) >= 0x1p-400 && std::fabs(my) >= 0x1p-400)) return false;
-    const double ix = 1.0 / mx, iy = 1.0 / my;
-    if (!(std::fabs(ix) <= single_range && std::fabs(iy) <= single_range)) return false;
+    const double mx = dx * scale, my = dy * scale;  // exact: both are at least 2^-400 below, or zero
+    const bool x_still = dx == 0, y_still = dy == 0;  // not both: the larger is normal
+    if (!((x_still || std::fabs(mx) >= 0x1p-400) && (y_still || std::fabs(my) >= 0x1p-400))) return false;
+    const double ix = 1.0 / (x_still ? 1.0 : mx), iy = 1.0 / (y_still ? 1.0 : my);  // unused on a still axis
+    if (!((x_still || std::fabs(ix) <= single_range) && (y_still || std::fabs(iy) <= single_range))) return false;
     scale_exponent_ = e;
     scale_ = scale;
-    x_ = sound_axis(ox, 0, ix);
-    y_ = sound_axis(oy, 0, iy);
     order_ = (dx < 0 ? 1 : 0) | (dy < 0 ? 2 : 0);
-    single_ = Single::both;
-    sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
-    sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
+    single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
+    if (x_still) x_ = still_axis(ox);
+    else x_ = sound_axis(ox, 0, ix), sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
+    if (y_still) y_ = still_axis(oy);
+    else y_ = sound_axis(oy, 0, iy), sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
+    if (x_still || y_still) set_still_reach(x_still ? x_ : y_);
     return true;
+  }
+
+  // The single-precision test's reach on the still axis: the origin's interval on it, rounded outwards.
+  void set_still_reach(const Axis& still)
+  {
+    const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
+    still_lo_ = Float_quad{lo, lo, lo, lo};
+    still_hi_ = Float_quad{hi, hi, hi, hi};
   }
 
   // How the node test runs: in double precision (none), or in single with both axes sound, or with one
