@@ -418,8 +418,9 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
   for (const auto& [name, scene] : scenes) {
     INFO(name);
     const Method_choice c = choose_method<Traits>(scene);
-    const std::size_t grid_bytes = Uniform_grid_tracer_2<Traits>(scene).bytes();
-    CHECK(c.grid_bytes >= grid_bytes);  // the estimate covers the structure (and the build's cursors)
+    // The estimate covers the structure (and the build's cursors); it is not made when K chose the hierarchy.
+    if (c.method == Method_choice::bvh) CHECK(c.grid_bytes == 0);
+    else CHECK(c.grid_bytes >= Uniform_grid_tracer_2<Traits>(scene).bytes());
     if (name == "dense" || name == "dense / 3" || name == "dense x 3") {
       const double want = name == "dense" ? 4.0 : name == "dense / 3" ? 12.0 : 4.0 / 3;
       CHECK(std::abs(c.cells_per_free_path - want) < 0.1 * want);  // the box grows by the sides that stick out

@@ -46,7 +46,7 @@ struct Method_choice {
   enum Method { grid, tr1, tr3, bvh } method = grid;
   double cells_per_free_path = 0;  // K: grid cells a ray is expected to cross before its first hit
   double bvh_from = 0;             // the K from which the hierarchy is chosen (hierarchy_from_cells)
-  std::size_t grid_bytes = 0;
+  std::size_t grid_bytes = 0;     // 0: not estimated (the hierarchy was chosen by K)
   std::size_t bvh_bytes = 0;
   std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)
   std::size_t tr1_crossings = 0;   // the largest crossing bound of the four quadrants, when estimated
@@ -91,8 +91,8 @@ constexpr std::size_t probe_from = 512;
 constexpr std::size_t probe_up_to = std::size_t(1) << 17;
 
 // The rule (docs/manual.md, "Choosing a method") as far as it is decided before building: c.probe says that
-// Auto_tracer_2 is to time the grid against the hierarchy. O(n) when the grid is the smaller, else
-// O(n log n) for the crossing bounds.
+// Auto_tracer_2 is to time the grid against the hierarchy. O(n) (K, then the grid's size unless K chose the
+// hierarchy), or O(n log n) when the crossing bounds are needed.
 template <class Traits>
 Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size_t budget = default_memory_budget())
 {
@@ -104,10 +104,10 @@ Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size
   c.cells_per_free_path = cells_per_free_path(scene);
   c.bvh_from = hierarchy_from_cells;
   c.bvh_bytes = Bvh::estimated_build_bytes(scene);
-  c.grid_bytes = Grid::estimated_build_bytes(scene);
   const bool bvh_fits = c.bvh_bytes <= budget && Bvh::accepts(scene);
   c.method = Method_choice::bvh;
   if (bvh_fits && c.cells_per_free_path >= c.bvh_from) return c;  // long free paths: the hierarchy
+  c.grid_bytes = Grid::estimated_build_bytes(scene);
   c.method = Method_choice::grid;
   const bool grid_fits = c.grid_bytes <= budget;
   if (grid_fits && c.grid_bytes <= Tr1::least_build_bytes(scene.size())) {  // TR1 cannot be smaller

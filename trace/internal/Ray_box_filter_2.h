@@ -141,6 +141,7 @@ class Ray_box_filter_2 {
     y_ = make_axis(oy, dy, ray.dy_lo, sy, in_range);
     order_ = (sx == CGAL::NEGATIVE ? 1 : 0) | (sy == CGAL::NEGATIVE ? 2 : 0);
 #if defined(__GNUC__)
+    single_ = Single::none;
     // Single precision when both axes are sound, or one is and the ray does not move along the other.
     const bool x_single = x_.sound && std::fabs(x_.o) <= single_range && std::fabs(x_.inv) <= single_range;
     const bool y_single = y_.sound && std::fabs(y_.o) <= single_range && std::fabs(y_.inv) <= single_range;
@@ -148,8 +149,8 @@ class Ray_box_filter_2 {
     if (scene_magnitude <= single_range && (x_single || x_still) && (y_single || y_still) && !(x_still && y_still)) {
       single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
       // The kinds of coordinate: xmin, ymin, xmax, ymax.
-      if (!x_still) sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
-      if (!y_still) sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
+      if (!x_still) sx_ = make_single(x_, scene_magnitude, 0), qx_ = spread(sx_);
+      if (!y_still) sy_ = make_single(y_, scene_magnitude, 1), qy_ = spread(sy_);
       if (x_still || y_still) set_still_reach(x_still ? x_ : y_);
     }
 #endif
@@ -330,9 +331,9 @@ class Ray_box_filter_2 {
     order_ = (dx < 0 ? 1 : 0) | (dy < 0 ? 2 : 0);
     single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
     if (x_still) x_ = still_axis(ox);
-    else x_ = sound_axis(ox, 0, ix), sx_ = make_single(x_, scene_magnitude, 0, 2), qx_ = spread(sx_);
+    else x_ = sound_axis(ox, 0, ix), sx_ = make_single(x_, scene_magnitude, 0), qx_ = spread(sx_);
     if (y_still) y_ = still_axis(oy);
-    else y_ = sound_axis(oy, 0, iy), sy_ = make_single(y_, scene_magnitude, 1, 3), qy_ = spread(sy_);
+    else y_ = sound_axis(oy, 0, iy), sy_ = make_single(y_, scene_magnitude, 1), qy_ = spread(sy_);
     if (x_still || y_still) set_still_reach(x_still ? x_ : y_);
     return true;
   }
@@ -370,7 +371,8 @@ class Ray_box_filter_2 {
   // Rounding the four numbers to the nearest float is covered by the margins: |low| stays below
   // |1 / d| (1 - 2^-21), |high| above |1 / d| (1 + 2^-21), and each offset within 2^-24 of its magnitude,
   // at most a sixteenth of the margin, of its double value.
-  static Single_axis make_single(const Axis& a, double magnitude, int min_kind, int max_kind)
+  // `min_kind`: the axis's lower coordinate kind (0 for x, 1 for y); its upper one is min_kind + 2.
+  static Single_axis make_single(const Axis& a, double magnitude, int min_kind)
   {
     const double m = std::fabs(a.inv);
     const double margin = 2 * (single_relative * (magnitude + std::fabs(a.o)) * m + 2 * a.uncertainty * m) + 0x1p-100;
@@ -380,8 +382,8 @@ class Ray_box_filter_2 {
     s.low_offset = static_cast<float>(static_cast<double>(s.low) * a.o + margin);
     s.high_offset = static_cast<float>(static_cast<double>(s.high) * a.o - 2 * margin);
     const int toward_minus = a.inv < 0;  // an index, not a branch: the sign is the ray's
-    s.near = toward_minus * max_kind + (1 - toward_minus) * min_kind;
-    s.far = toward_minus * min_kind + (1 - toward_minus) * max_kind;
+    s.near = min_kind + 2 * toward_minus;
+    s.far = min_kind + 2 - 2 * toward_minus;
     return s;
   }
   // Four boxes of a node of width W, from `boxes` (the first of them in each array). On an axis the ray
@@ -444,12 +446,13 @@ class Ray_box_filter_2 {
 #if defined(__GNUC__)
   Single_axis sx_, sy_;
   Quad_axis qx_, qy_;
-  Single single_ = Single::none;  // how the node test runs
-  Float_quad still_lo_{}, still_hi_{};  // single_ x_still or y_still: the origin's interval on that axis
+  Single single_;  // how the node test runs
+  Float_quad still_lo_, still_hi_;  // single_ x_still or y_still: the origin's interval on that axis
 #endif
-  int order_ = 0;  // child_order()
-  int scale_exponent_ = 0;
-  double scale_ = 1;  // 2^-scale_exponent_, or 0 when that is not a normal double
+  // Every constructor path sets these and single_; the rest only where its test reads them.
+  int order_;  // child_order()
+  int scale_exponent_;
+  double scale_;  // 2^-scale_exponent_, or 0 when that is not a normal double
 };
 
 }  // namespace internal
