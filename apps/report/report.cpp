@@ -717,6 +717,9 @@ const std::vector<std::string>& float_peers()
 // A workload's rays: the set judged (seed 0) and fresh sets of the same kind for the timed passes.
 using Ray_sets = std::function<Rays(std::uint64_t)>;
 
+// Rays of another fresh set each method traces, untimed, just before each timed pass.
+constexpr std::size_t warm_up_rays = 256;
+
 // Every method built first, the judged rays traced once by each (the warm-up; their answers judged against
 // the oracle), then `reps` rounds: each round a fresh ray set, traced by every method in turn, so that a
 // method that learns its rays gains nothing from repetition and the machine's drift spreads over all of them.
@@ -752,8 +755,13 @@ Peer_row peer_row(Context& c, const std::string& workload, const Scene_2<double>
   for (int round = 1; round <= c.level.reps; ++round) {
     c.progress("peers: round " + std::to_string(round) + " on " + workload + " n = " + std::to_string(scene.size()));
     const Rays fresh = ray_sets(static_cast<std::uint64_t>(round));
+    Rays warm = ray_sets(static_cast<std::uint64_t>(1000 + round));
+    warm.resize(std::min<std::size_t>(warm.size(), warm_up_rays));
     for (std::size_t k = 0; k < prepared.size(); ++k)
-      if (prepared[k]) ns[k].push_back(prepared[k]->trace(fresh, false));
+      if (prepared[k]) {
+        prepared[k]->trace(warm, false);  // untimed: the structure as warm as its own rays leave it
+        ns[k].push_back(prepared[k]->trace(fresh, false));
+      }
   }
   for (std::size_t k = 0; k < prepared.size(); ++k) {
     if (!prepared[k]) {
@@ -932,7 +940,9 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
        << "One thread, pinned to one core. Every method is built first; each traces the workload's judged rays once (the "
           "warm-up, whose answers are judged); then " << c.level.reps << " rounds, each a fresh ray set of the same kind (a new "
           "seed) traced by every method in turn, so that a method that learns its rays (caches, branch predictors) gains "
-          "nothing from repetition and the machine's drift spreads over all methods alike. Each cell: ns per ray (the median "
+          "nothing from repetition and the machine's drift spreads over all methods alike. Just before its timed pass each "
+          "method traces, untimed, " << warm_up_rays << " rays of yet another fresh set, so that it is timed with its "
+          "structure as warm as its own work leaves it, whichever method ran before it. Each cell: ns per ray (the median "
           "of the rounds), build time, memory (heap growth across the build; Embree: its memory monitor when larger), and "
           "wrong answers against the exact oracle (TR2 under `epick`: exact predicates, the test suite checks it equal to TR2 "
           "under exact rationals). A peer names only a rectangle: it is right when the ray reaches that rectangle exactly at "
