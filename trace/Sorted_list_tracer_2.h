@@ -108,8 +108,6 @@ class Sorted_list_tracer_2 {
   }
 
  private:
-  using Sides = Canonical_sides<FT>;
-
   // The least (t, index) entry among rectangles that do not contain the origin, starting from `bound` (the
   // box exit, or nothing). Only rectangles whose near x side is strictly ahead of the origin can be entered
   // through it, and likewise for y, so neither scan ever sees a rectangle that contains the origin.
@@ -123,10 +121,10 @@ class Sorted_list_tracer_2 {
     if (q.moves_x()) {
       const std::vector<std::uint32_t>& list = quad.flip_x() ? by_xmax_descending_ : by_xmin_ascending_;
       auto it = std::partition_point(list.begin(), list.end(), [&](std::uint32_t i) {
-        return q.compare_x(Sides::near_x(rects[i], quad), ray.ox) != CGAL::LARGER;
+        return q.compare_x(q.near_x(rects[i]), ray.ox) != CGAL::LARGER;
       });
       for (; it != list.end(); ++it) {
-        const FT& near_x = Sides::near_x(rects[*it], quad);
+        const FT& near_x = q.near_x(rects[*it]);
         if (best.valid() && !q.vertical_line_not_after(near_x, best)) break;  // early exit: t only grows
         if (skip(*it)) continue;
         if (examined) ++*examined;
@@ -137,10 +135,10 @@ class Sorted_list_tracer_2 {
     if (q.moves_y()) {
       const std::vector<std::uint32_t>& list = quad.flip_y() ? by_ymin_ascending_ : by_ymax_descending_;
       auto it = std::partition_point(list.begin(), list.end(), [&](std::uint32_t i) {
-        return q.compare_y(Sides::near_y(rects[i], quad), ray.oy) != CGAL::SMALLER;
+        return q.compare_y(q.near_y(rects[i]), ray.oy) != CGAL::SMALLER;
       });
       for (; it != list.end(); ++it) {
-        const FT& near_y = Sides::near_y(rects[*it], quad);
+        const FT& near_y = q.near_y(rects[*it]);
         if (best.valid() && !q.horizontal_line_not_after(near_y, best)) break;
         if (skip(*it)) continue;
         if (examined) ++*examined;

@@ -243,7 +243,6 @@ class Uniform_grid_tracer_2 {
  private:
   using Query = internal::Canonical_query_2<Traits>;
   using Axis = internal::Grid_axis_2<FT>;
-  using Sides = Canonical_sides<FT>;
   static constexpr std::size_t parallel_from = 1 << 16;  // rectangles from which the build uses two threads
 
   // f(i, c0, c1, r0, r1) for every rectangle: the columns c0..c1 and rows r0..r1 it meets.

@@ -140,13 +140,12 @@ struct Region_walk {
   static Entry<FT> wall_entry(const Query& q, const Partition& p, const Scene_2<FT>& scene, Index pos, Index owner)
   {
     const Rectangle_2<FT>& r = scene.rectangle(static_cast<std::size_t>(owner));
-    using Sides = Canonical_sides<FT>;
     Entry<FT> e;
     e.rect = &r;
     e.index = static_cast<std::size_t>(owner);
     e.vertical = p.lower_edge_is_vertical(pos);
-    e.coordinate = e.vertical ? &Sides::near_x(r, q.quadrant()) : &Sides::near_y(r, q.quadrant());
-    e.at_near_corner = q.side(Sides::near_x(r, q.quadrant()), Sides::near_y(r, q.quadrant())) == CGAL::ZERO;
+    e.coordinate = e.vertical ? &q.near_x(r) : &q.near_y(r);
+    e.at_near_corner = q.side(q.near_x(r), q.near_y(r)) == CGAL::ZERO;
     return e;
   }
 };
