@@ -83,9 +83,9 @@ double cells_per_free_path(const Scene_2<FT>& scene)
 constexpr double hierarchy_from_cells = 3.5;
 
 // The band of step 3 of the rule: from this K, on scenes of probe_from to probe_up_to rectangles, the grid is
-// timed against the hierarchy. Below that K the grid wins at every n measured; below that size the probe
-// would cost more than building and tracing take, and above it the two builds cost more than a probe is
-// worth to most callers, and step 1 alone decides.
+// timed against the hierarchy. Below that K a ray stops within about one cell, where the grid's walk is the
+// shorter (docs/manual.md); on smaller scenes a probe costs more than building and tracing; on larger ones
+// the second build costs more than a probe is worth to most callers, and step 1 alone decides.
 constexpr double probe_from_cells = 1.0;
 constexpr std::size_t probe_from = 512;
 constexpr std::size_t probe_up_to = std::size_t(1) << 17;

@@ -147,11 +147,7 @@ class Ray_box_filter_2 {
     const bool y_single = y_.sound && std::fabs(y_.o) <= single_range && std::fabs(y_.inv) <= single_range;
     const bool x_still = sx == CGAL::ZERO, y_still = sy == CGAL::ZERO;
     if (scene_magnitude <= single_range && (x_single || x_still) && (y_single || y_still) && !(x_still && y_still)) {
-      single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
-      // The kinds of coordinate: xmin, ymin, xmax, ymax.
-      if (!x_still) sx_ = make_single(x_, scene_magnitude, 0), qx_ = spread(sx_);
-      if (!y_still) sy_ = make_single(y_, scene_magnitude, 1), qy_ = spread(sy_);
-      if (x_still || y_still) set_still_reach(x_still ? x_ : y_);
+      set_single(x_still, y_still, scene_magnitude);
     }
 #endif
   }
@@ -329,21 +325,26 @@ class Ray_box_filter_2 {
     scale_exponent_ = e;
     scale_ = scale;
     order_ = (dx < 0 ? 1 : 0) | (dy < 0 ? 2 : 0);
-    single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
-    if (x_still) x_ = still_axis(ox);
-    else x_ = sound_axis(ox, 0, ix), sx_ = make_single(x_, scene_magnitude, 0), qx_ = spread(sx_);
-    if (y_still) y_ = still_axis(oy);
-    else y_ = sound_axis(oy, 0, iy), sy_ = make_single(y_, scene_magnitude, 1), qy_ = spread(sy_);
-    if (x_still || y_still) set_still_reach(x_still ? x_ : y_);
+    x_ = x_still ? still_axis(ox) : sound_axis(ox, 0, ix);
+    y_ = y_still ? still_axis(oy) : sound_axis(oy, 0, iy);
+    set_single(x_still, y_still, scene_magnitude);
     return true;
   }
 
-  // The single-precision test's reach on the still axis: the origin's interval on it, rounded outwards.
-  void set_still_reach(const Axis& still)
+  // The single-precision test from the axes x_ and y_, the ray still along at most one of them: each moving
+  // axis's constants (coordinate kinds xmin 0, ymin 1, xmax 2, ymax 3), and on a still axis the origin's
+  // interval rounded outwards.
+  void set_single(bool x_still, bool y_still, double scene_magnitude)
   {
-    const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
-    still_lo_ = Float_quad{lo, lo, lo, lo};
-    still_hi_ = Float_quad{hi, hi, hi, hi};
+    single_ = x_still ? Single::x_still : y_still ? Single::y_still : Single::both;
+    if (!x_still) sx_ = make_single(x_, scene_magnitude, 0), qx_ = spread(sx_);
+    if (!y_still) sy_ = make_single(y_, scene_magnitude, 1), qy_ = spread(sy_);
+    if (x_still || y_still) {
+      const Axis& still = x_still ? x_ : y_;
+      const float lo = float_toward_minus_infinity(still.reach_lo), hi = float_toward_plus_infinity(still.reach_hi);
+      still_lo_ = Float_quad{lo, lo, lo, lo};
+      still_hi_ = Float_quad{hi, hi, hi, hi};
+    }
   }
 
   // How the node test runs: in double precision (none), or in single with both axes sound, or with one
