@@ -9,9 +9,8 @@
 #include <staircast/partition/Staircase_partition_2.h>
 #include <staircast/kernel/Ray_hit_2.h>
 #include <staircast/kernel/Scene_2.h>
+#include <staircast/trace/Memory_budget.h>
 #include <staircast/validate/Arrangement_check_report.h>
-
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -30,20 +29,24 @@ struct Trace_args {
   double memory_budget_gb = 0;  // refuse (tr1, grid) or avoid (auto) a structure that would need more (0: half the physical memory)
 };
 
-// The memory budget in bytes: `gb` GiB, or half of the physical memory when gb is 0.
+// The memory budget in bytes: `gb` GiB, or the library's default (half of the physical memory) when gb is 0.
 inline std::size_t memory_budget_bytes(double gb)
 {
-  if (gb > 0) return static_cast<std::size_t>(gb * 1073741824.0);
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2 : std::size_t(8) << 30;
+  return gb > 0 ? static_cast<std::size_t>(gb * 1073741824.0) : staircast::default_memory_budget();
 }
-// Bytes as GiB with one decimal, for messages.
-inline std::string gibibytes(std::size_t bytes)
+// Bytes for messages, in the largest binary unit that keeps the number at least 1 (one decimal from KiB up):
+// "512 bytes", "3.4 MiB", "12.0 GiB".
+inline std::string readable_bytes(std::size_t bytes)
 {
+  static const char* const units[] = {"KiB", "MiB", "GiB", "TiB"};
+  if (bytes < 1024) return std::to_string(bytes) + " bytes";
+  double v = static_cast<double>(bytes) / 1024;
+  int u = 0;
+  for (; v >= 1024 && u < 3; ++u) v /= 1024;
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(1);
-  s << static_cast<double>(bytes) / 1073741824.0;
+  s << v << ' ' << units[u];
   return s.str();
 }
 

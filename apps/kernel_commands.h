@@ -164,8 +164,8 @@ int run_trace(const Trace_args& a)
   };
   const std::size_t budget = memory_budget_bytes(a.memory_budget_gb);
   const auto over_budget = [&](const std::string& structure, std::size_t need, const std::string& instead) {
-    return staircast::Input_error(a.scene, 0, structure + " would need about " + gibibytes(need) + " GiB for " + std::to_string(scene.size()) +
-                                                  " rectangles, beyond the memory budget of " + gibibytes(budget) + " GiB: use " + instead +
+    return staircast::Input_error(a.scene, 0, structure + " would need about " + readable_bytes(need) + " for " + std::to_string(scene.size()) +
+                                                  " rectangles, beyond the memory budget of " + readable_bytes(budget) + ": use " + instead +
                                                   " or raise --memory-budget");
   };
   if (a.method == "tr1") {

@@ -88,6 +88,9 @@ expect grid_budget "$dir/mesh.csv: the grid's cell lists would need about" -- \
   "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method grid --memory-budget 0.0001
 expect bvh_budget "$dir/mesh.csv: the bounding-box hierarchy would need about" -- \
   "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method bvh --memory-budget 0.0001
+# Sizes in the unit that reads best: 0.0001 GiB is 107,374 bytes.
+expect budget_unit "beyond the memory budget of 104.9 KiB: use" -- \
+  "$cli" trace "$dir/mesh.csv" --rays "$dir/rays.csv" --out "$dir/out.csv" --method bvh --memory-budget 0.0001
 # An allocation that fails anyway (an address-space limit below the estimate's reach) gets one line too, from
 # any thread. Not under AddressSanitizer, which reserves more address space than any such limit.
 if ! ldd "$cli" 2> /dev/null | grep -q libasan; then

@@ -12,6 +12,7 @@
 
 #include <staircast/kernel/internal/Parallel_chunks.h>
 #include <staircast/trace/Bvh_tracer_2.h>
+#include <staircast/trace/Memory_budget.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
@@ -25,21 +26,7 @@
 #include <variant>
 #include <vector>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
-
 namespace staircast {
-
-// Half of the machine's physical memory (8 GiB where the system does not say): the default budget.
-inline std::size_t default_memory_budget()
-{
-#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  if (pages > 0 && page > 0) return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2;
-#endif
-  return std::size_t(8) << 30;
-}
 
 // What the rule decided, and the numbers it decided from (bytes each build needs at its peak).
 struct Method_choice {
