@@ -32,8 +32,9 @@ namespace staircast {
 ///         `Simple_cartesian<double>` rounds (docs/contract.md).
 /// \tparam Id what a query names a rectangle by: positions 0 .. n-1 by default, else what `id_map` gives.
 /// \tparam Tracer the method, a model of RayTracer_2 over `Ray_shooting_traits_2<K>`: by default `Auto_tracer_2`,
-///         which picks the exact uniform grid or the staircase tracer (TR1) for the rectangles by their sizes
-///         estimated before building (docs/manual.md, "Choosing a method"); `Staircase_tracer_2`,
+///         which picks the exact bounding-box hierarchy, the exact uniform grid or the staircase tracer (TR1)
+///         for the rectangles by a rule on their sizes and free paths, estimated before building, within a
+///         memory budget (docs/manual.md, "Choosing a method"); `Bvh_tracer_2`, `Staircase_tracer_2`,
 ///         `Uniform_grid_tracer_2`, `Brute_force_tracer_2` (TR2) and `Sorted_list_tracer_2` (TR3) plug in the same way.
 ///
 /// The first intersection of a ray is the least parameter at which it meets a rectangle, ties going to the
