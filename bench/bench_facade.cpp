@@ -5,15 +5,18 @@
 // timing ("prebuilt"), and made in the loop from the K::Ray_2's points with the K::Point_2 of the hit made
 // from its numbers ("from points": what a tool holding K::Ray_2 pays to call the tracer itself). On the
 // paper's scenes, rays in all quadrants; the three are timed in alternation, repetition after repetition,
-// in one process; medians and the medians of the per-pass ratios.
+// in one process; medians and the medians of the per-pass ratios. Then segments: do_intersect(K::Segment_2)
+// (the method's any_hit up to the target) against first_intersection(K::Segment_2) on the default method,
+// 20,000 segments of length L from random points in random directions, timed the same way.
 //
-//   bench_facade [--max-n N] [--reps R]
+//   bench_facade [--max-n N] [--reps R] [--segment-length L]
 #include <staircast/Ray_shooting_2.h>
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/validate/generators.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -85,15 +88,52 @@ void run(const char* name, const Scene_2<double>& scene, const std::vector<std::
             << std::setw(16) << median(over_a) << std::setw(18) << median(over_b) << '\n';
 }
 
+template <class K>
+void run_segments(const char* name, const Scene_2<double>& scene, double length, int reps)
+{
+  using P = typename K::Point_2;
+  std::vector<typename K::Iso_rectangle_2> boxes;
+  for (const auto& r : scene.rectangles()) boxes.emplace_back(P(r.xmin, r.ymin), P(r.xmax, r.ymax));
+  const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+  Random_source rng(9);
+  std::vector<typename K::Segment_2> segments;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = rng.uniform(), y = rng.uniform(), angle = 6.283185307179586 * rng.uniform();
+    segments.emplace_back(P(x, y), P(x + length * std::cos(angle), y + length * std::sin(angle)));
+  }
+  std::size_t met_first = 0, met_any = 0;
+  const auto first = [&] {
+    met_first = 0;
+    for (const auto& g : segments) met_first += shooter.first_intersection(g).has_value();
+  };
+  const auto any = [&] {
+    met_any = 0;
+    for (const auto& g : segments) met_any += shooter.do_intersect(g);
+  };
+  first();
+  any();
+  std::vector<double> a, b, ratio;
+  for (int r = 0; r < reps; ++r) {
+    a.push_back(ns_per_query(segments.size(), first));
+    b.push_back(ns_per_query(segments.size(), any));
+    ratio.push_back(b.back() / a.back());
+  }
+  std::cout << std::left << std::setw(8) << name << std::right << std::setw(9) << scene.size() << std::setw(8) << shooter.tracer().method()
+            << std::fixed << std::setprecision(0) << std::setw(20) << median(a) << std::setw(14) << median(b) << std::setprecision(3)
+            << std::setw(10) << median(ratio) << std::setw(8) << met_any << (met_any == met_first ? "" : "  (answers differ)") << '\n';
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
   std::size_t max_n = 1000000;
   int reps = 11;
+  double segment_length = 0.1;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max-n")) max_n = std::strtoull(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--segment-length")) segment_length = std::strtod(argv[i + 1], nullptr);
   }
   std::cout << "Ray_shooting_2::first_intersection(K::Ray_2) against Staircase_tracer_2::first_hit(Query_ray_2), the same\n"
             << "20000 rays (two random points of the box each, all quadrants); ns per query, median of " << reps
@@ -108,6 +148,15 @@ int main(int argc, char** argv)
     for (int i = 0; i < 40000; ++i) points.emplace_back(rng.uniform(), rng.uniform());
     run<Kernel_epick>("epick", scene, points, reps);
     run<Kernel_epeck>("epeck", scene, points, reps);
+  }
+  std::cout << "\nSegments of length " << segment_length << " on the default method: do_intersect (any_hit up to the target) against\n"
+            << "first_intersection(...).has_value(); ns per query, medians; met: segments that meet a rectangle\n\n";
+  std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(8) << "method" << std::setw(20)
+            << "first_intersection" << std::setw(14) << "do_intersect" << std::setw(10) << "ratio" << std::setw(8) << "met" << '\n';
+  for (std::size_t n = 1000; n <= max_n; n *= 10) {
+    const Scene_2<double> scene = generate_paper_scene(n, 1);
+    run_segments<Kernel_epick>("epick", scene, segment_length, reps);
+    run_segments<Kernel_epeck>("epeck", scene, segment_length, reps);
   }
   return sink == 42 ? 1 : 0;
 }

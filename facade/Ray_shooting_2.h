@@ -113,9 +113,18 @@ class Ray_shooting_2 {
     return id(h->rectangle());
   }
 
-  /// Whether the ray or segment meets a rectangle.
+  /// Whether the ray or segment meets a rectangle. A segment without a skip functor is asked as the
+  /// tracer's `any_hit` up to its target (t = 1), which may stop at any rectangle it meets, not the first.
   template <class Query>
-  bool do_intersect(const Query& query) const { return do_intersect(query, internal::No_skip()); }
+  bool do_intersect(const Query& query) const
+  {
+    if constexpr (std::is_same<Query, Segment_2>::value) {
+      const Query_ray_2<FT> q = query_of(query);
+      return tracer_ && tracer_->any_hit(q, FT(1));
+    } else {
+      return do_intersect(query, internal::No_skip());
+    }
+  }
   template <class Query, class Skip>
   bool do_intersect(const Query& query, const Skip& skip) const { return hit_of(query, skip).has_value(); }
 

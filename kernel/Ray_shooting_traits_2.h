@@ -266,14 +266,32 @@ class Ray_shooting_traits_2 : public K {
       if constexpr (side_evaluation == Side_evaluation::filtered_double)
         s = internal::filtered_sign_of_difference(c, o, t_max, d, d_lo);
       else if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
-        using ET = std::decay_t<decltype(CGAL::exact(d))>;
-        s = CGAL::sign((CGAL::exact(c) - CGAL::exact(o)) - CGAL::exact(t_max) * (CGAL::exact(d) + ET(d_lo)));
+        s = lazy_sign_of_difference(c, o, t_max, d, d_lo);
       } else if constexpr (side_evaluation == Side_evaluation::native_exact)
         s = CGAL::sign((c - o) - t_max * (d + FT(d_lo)));
       else
         s = CGAL::sign((c - o) - t_max * d);
       // (c - o)/d - t_max has the sign of ((c - o) - t_max*d) * sign(d).
       return static_cast<CGAL::Comparison_result>(CGAL::sign(d) == CGAL::NEGATIVE ? -s : s);
+    }
+
+   private:
+    // sign(a - b - t (d + d_lo)) for lazy numbers: on their doubles when each is one (the common case: input
+    // read as doubles, t a small integer), else an interval filter on their approximations, else exact.
+    static CGAL::Sign lazy_sign_of_difference(const FT& a, const FT& b, const FT& t, const FT& d, double d_lo)
+    {
+      const auto ia = CGAL::to_interval(a), ib = CGAL::to_interval(b), it = CGAL::to_interval(t), id = CGAL::to_interval(d);
+      if (ia.first == ia.second && ib.first == ib.second && it.first == it.second && id.first == id.second)
+        return internal::filtered_sign_of_difference(ia.first, ib.first, it.first, id.first, d_lo);
+      {
+        CGAL::Protect_FPU_rounding<true> protection;
+        using I = CGAL::Interval_nt<false>;
+        const I v = (I(ia.first, ia.second) - I(ib.first, ib.second)) - I(it.first, it.second) * (I(id.first, id.second) + I(d_lo));
+        if (v.inf() > 0) return CGAL::POSITIVE;
+        if (v.sup() < 0) return CGAL::NEGATIVE;
+      }
+      using ET = std::decay_t<decltype(CGAL::exact(d))>;
+      return CGAL::sign((CGAL::exact(a) - CGAL::exact(b)) - CGAL::exact(t) * (CGAL::exact(d) + ET(d_lo)));
     }
   };
   Compare_ray_parameter_2 compare_ray_parameter_2_object() const { return Compare_ray_parameter_2(); }

@@ -123,6 +123,8 @@ void require_same(const Answer& got, const std::optional<Expected>& want)
   }
 }
 
+bool skip_nothing_at_all(std::size_t) { return false; }
+
 template <class K, class Shooter>
 void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rectangle_2>& exact_rects, const std::vector<Shot>& shots,
                           const std::function<bool(std::size_t)>& skip)
@@ -140,6 +142,8 @@ void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rect
     require_same<K>(shooter.first_intersection(seg, skip_id), want_seg);
     REQUIRE(shooter.do_intersect(ray, skip_id) == want_ray.has_value());
     REQUIRE(shooter.do_intersect(seg, skip_id) == want_seg.has_value());
+    // Without a skip functor a segment is asked as any_hit up to its target.
+    REQUIRE(shooter.do_intersect(seg) == oracle(exact_rects, eseg, skip_nothing_at_all).has_value());
     const auto primitive = shooter.first_intersected_primitive(seg, skip_id);
     REQUIRE(primitive.has_value() == want_seg.has_value());
     if (primitive) REQUIRE(*primitive == want_seg->id);

@@ -236,6 +236,20 @@ void check_any_hit_against_oracle(const Scene_2<double>& scene0, const std::vect
         CHECK(tracers.hybrid.any_hit(rays[i], FT(b), mode) == expected);
         CHECK(tracers.bvh.any_hit(rays[i], FT(b), mode) == expected);
       }
+      // Under an exact number type, bounds that are not doubles: the hit parameter itself and a hair either
+      // side of it (a lazy bound is then decided by its interval, or exactly where that cannot).
+      if constexpr (!std::is_same<FT, double>::value) {
+        if (want.kind != Hit_kind::hit || !(want.t > 0)) continue;
+        const Q hair = want.t / Q(std::ldexp(1.0, 70));
+        for (const Q& b : std::vector<Q>{want.t, Q(want.t - hair), Q(want.t + hair)}) {
+          const bool expected = !(b < want.t);
+          CHECK(tracers.tr2.any_hit(rays[i], FT(b), mode) == expected);
+          CHECK(tracers.tr3.any_hit(rays[i], FT(b), mode) == expected);
+          CHECK(tracers.tr1.any_hit(rays[i], FT(b), mode) == expected);
+          CHECK(tracers.grid.any_hit(rays[i], FT(b), mode) == expected);
+          CHECK(tracers.bvh.any_hit(rays[i], FT(b), mode) == expected);
+        }
+      }
     }
   }
 }
