@@ -25,6 +25,7 @@ struct Trace_args {
   std::string scene, rays, out;
   std::string kernel = "epick", method = "auto", mode = "closed";
   bool exact_input = false;
+  bool explain = false;  // after the answers, one line on standard error: the method and why
   unsigned threads = 0;  // batches: 0 = all cores
   double memory_budget_gb = 0;  // refuse (tr1, grid) or avoid (auto) a structure that would need more (0: half the physical memory)
 };

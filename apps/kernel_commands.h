@@ -119,6 +119,25 @@ std::vector<typename Tracer::Hit> trace_all(const Tracer& tracer, const std::vec
   return hits;
 }
 
+// --explain for auto: the method its rule chose and the numbers it chose from (docs/manual.md, "Choosing a
+// method"); sizes are each build's peak, estimated before building ("-" where the rule did not need one).
+inline std::string explain_choice(const staircast::Method_choice& c)
+{
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  const auto size = [](std::size_t bytes) { return bytes == 0 ? std::string("-") : readable_bytes(bytes); };
+  s << "method auto chose " << c.name() << ": K = " << c.cells_per_free_path << " cells per free path (the hierarchy from "
+    << c.bvh_from << "), builds: hierarchy " << size(c.bvh_bytes) << ", grid " << size(c.grid_bytes) << ", tr1 " << size(c.tr1_bytes);
+  if (c.tr1_bytes != 0) s << " (up to " << c.tr1_crossings << " crossings per direction)";
+  s << ", budget " << readable_bytes(c.budget);
+  if (c.probe) {
+    s.precision(0);
+    s << "; probe: grid " << c.probe_grid_ns << " ns, hierarchy " << c.probe_bvh_ns << " ns per ray";
+  }
+  return s.str();
+}
+
 // Rays are read, traced and written a chunk at a time: memory does not grow with their number.
 constexpr std::size_t rays_per_chunk = std::size_t(1) << 16;
 
@@ -163,6 +182,11 @@ int run_trace(const Trace_args& a)
     return 0;
   };
   const std::size_t budget = memory_budget_bytes(a.memory_budget_gb);
+  // --explain for a method named on the command line: its name, after the answers.
+  const auto named = [&](int status) {
+    if (a.explain) std::fprintf(stderr, "method %s, as named by --method\n", a.method.c_str());
+    return status;
+  };
   const auto over_budget = [&](const std::string& structure, std::size_t need, const std::string& instead) {
     return staircast::Input_error(a.scene, 0, structure + " would need about " + readable_bytes(need) + " for " + std::to_string(scene.size()) +
                                                   " rectangles, beyond the memory budget of " + readable_bytes(budget) + ": use " + instead +
@@ -178,33 +202,35 @@ int run_trace(const Trace_args& a)
       throw over_budget("the staircase structures (up to " + std::to_string(crossings) + " crossings per direction)", need,
                         "--method auto (it picks a method that fits) or --method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
-    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); }));
   }
   if (a.method == "grid") {
     using Tracer = staircast::Uniform_grid_tracer_2<Traits>;
     const std::size_t need = Tracer::estimated_build_bytes(scene);
     if (need > budget) throw over_budget("the grid's cell lists", need, "--method auto or --method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
-    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); }));
   }
   if (a.method == "bvh") {
     using Tracer = staircast::Bvh_tracer_2<Traits>;
     const std::size_t need = Tracer::estimated_build_bytes(scene);
     if (need > budget) throw over_budget("the bounding-box hierarchy", need, "--method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
-    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); }));
   }
   if (a.method == "auto") {
     const staircast::Auto_tracer_2<Traits> tracer(std::move(scene), Traits(), budget);
-    return stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+    const int status = stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+    if (a.explain) std::fprintf(stderr, "%s\n", explain_choice(tracer.choice()).c_str());
+    return status;
   }
   if (a.method == "tr2") {
     const staircast::Brute_force_tracer_2<Traits> tracer(std::move(scene));
-    return stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); });
+    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); }));
   }
   if (a.method == "tr3") {
     const staircast::Sorted_list_tracer_2<Traits> tracer(std::move(scene));
-    return stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); });
+    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); }));
   }
   throw std::invalid_argument("unknown method '" + a.method + "'");
 }

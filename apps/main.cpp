@@ -171,6 +171,7 @@ int main(int argc, char** argv)
       ->capture_default_str();
   trace->add_option("--out", targs.out, "output CSV (default: stdout)");
   trace->add_flag("--exact-input", targs.exact_input, "read decimal and p/q literals exactly (epeck, exact)");
+  trace->add_flag("--explain", targs.explain, "after the answers, one line on standard error: the method used and, for auto, the numbers its rule decided from");
 
   CLI::App* generate = app.add_subcommand("generate", "generate scenes and rays");
   generate->require_subcommand(1);

@@ -42,4 +42,12 @@ done
 "$cli" trace "$dir/paper.csv" --rays "$dir/paper_rays.csv" --out "$dir/auto.csv"
 "$cli" trace "$dir/paper.csv" --rays "$dir/paper_rays.csv" --method tr2 --out "$dir/paper_tr2.csv"
 cmp -s "$dir/auto.csv" "$dir/paper_tr2.csv" || { echo "auto differs from tr2 on the paper scene"; diff "$dir/auto.csv" "$dir/paper_tr2.csv" | head; exit 1; }
-echo "tr1 == tr2 == tr3 == grid == bvh for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes; auto == tr2 on a paper scene; the method names agree"
+# --explain: the same answers, and one line on standard error saying what auto chose there and from what.
+"$cli" trace "$dir/paper.csv" --rays "$dir/paper_rays.csv" --out "$dir/explained.csv" --explain 2> "$dir/explain.txt"
+cmp -s "$dir/auto.csv" "$dir/explained.csv" || { echo "--explain changed the answers"; exit 1; }
+[ "$(wc -l < "$dir/explain.txt")" -eq 1 ] || { echo "--explain: expected one line, got:"; cat "$dir/explain.txt"; exit 1; }
+grep -q "^method auto chose bvh: K = .* (the hierarchy from 3.50), builds: hierarchy .* budget " "$dir/explain.txt" \
+  || { echo "--explain: unexpected line: $(cat "$dir/explain.txt")"; exit 1; }
+"$cli" trace "$dir/paper.csv" --rays "$dir/paper_rays.csv" --out "$dir/explained.csv" --method staircase --explain 2> "$dir/explain.txt"
+[ "$(cat "$dir/explain.txt")" = "method tr1, as named by --method" ] || { echo "--explain with --method: $(cat "$dir/explain.txt")"; exit 1; }
+echo "tr1 == tr2 == tr3 == grid == bvh for epick, epeck, exact on 5 grid scenes x 400 rays x 2 modes; auto == tr2 on a paper scene, --explain names its choice; the method names agree"

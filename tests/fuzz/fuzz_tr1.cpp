@@ -9,7 +9,7 @@
 //     rectangle; with local partitions in every cell of two rectangles or more), epeck and exact, and of the
 //     bounding-box hierarchy under epick and epeck;
 //   - t and the hit point: equal to the oracle's under epeck and exact, within a few ulps under epick;
-//   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it;
+//   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it, under epick and epeck;
 //   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box.
 // The input format: byte 0 gives the number of rectangles, then four numbers per rectangle and six for the
 // ray (table indices). Bytes after that extend the case without changing it: a second scene with more
@@ -216,6 +216,16 @@ struct Checker {
               fail("grid any_hit finds a hit before the first", m, i);
             if (want.t() > Q(0) && Q(t_down) < want.t() && t_down >= 0 && bvh.any_hit(ray, t_down, mode))
               fail("bvh any_hit finds a hit before the first", m, i);
+            // Under epeck with bounds of any number: the first hit's t exactly, and a hair below it.
+            const Query_ray_2<Kernel_epeck::FT> lazy_ray = convert<Kernel_epeck::FT>(ray);
+            const Kernel_epeck::FT at(want.t());
+            if (!epeck.any_hit(lazy_ray, at, mode) || !grid_epeck.any_hit(lazy_ray, at, mode) || !bvh_epeck.any_hit(lazy_ray, at, mode))
+              fail("epeck any_hit misses the first hit at its exact t", m, i);
+            if (want.t() > Q(0)) {
+              const Kernel_epeck::FT below(Q(want.t() - want.t() / Q(1099511627776.0)));  // t (1 - 2^-40)
+              if (epeck.any_hit(lazy_ray, below, mode) || grid_epeck.any_hit(lazy_ray, below, mode) || bvh_epeck.any_hit(lazy_ray, below, mode))
+                fail("epeck any_hit finds a hit before the first", m, i);
+            }
           }
         }
         // The double kernel may answer wrongly (a rounded side test can even pick a line almost parallel to
