@@ -102,6 +102,25 @@ inline CGAL::Sign filtered_sign_of_difference(double a, double b, double t, doub
   return CGAL::sign((Exact(a) - Exact(b)) - Exact(t) * (Exact(d) + Exact(d_lo)));
 }
 
+// The same for lazy numbers, as lazy_side_sign decides the side: on the doubles when every number is one,
+// else an interval filter on the approximations, else exact.
+template <class FT>
+CGAL::Sign lazy_sign_of_difference(const FT& a, const FT& b, const FT& t, const FT& d, double d_lo)
+{
+  double v[4];
+  if (is_exact_double(a, v[0]) && is_exact_double(b, v[1]) && is_exact_double(t, v[2]) && is_exact_double(d, v[3]))
+    return filtered_sign_of_difference(v[0], v[1], v[2], v[3], d_lo);
+  {
+    CGAL::Protect_FPU_rounding<true> protection;
+    using I = CGAL::Interval_nt<false>;
+    const I w = (I(CGAL::to_interval(a)) - I(CGAL::to_interval(b))) - I(CGAL::to_interval(t)) * (I(CGAL::to_interval(d)) + I(d_lo));
+    if (w.inf() > 0) return CGAL::POSITIVE;
+    if (w.sup() < 0) return CGAL::NEGATIVE;
+  }
+  using ET = std::decay_t<decltype(CGAL::exact(d))>;
+  return CGAL::sign((CGAL::exact(a) - CGAL::exact(b)) - CGAL::exact(t) * (CGAL::exact(d) + ET(d_lo)));
+}
+
 }  // namespace internal
 
 template <class K>
@@ -265,33 +284,14 @@ class Ray_shooting_traits_2 : public K {
       CGAL::Sign s;
       if constexpr (side_evaluation == Side_evaluation::filtered_double)
         s = internal::filtered_sign_of_difference(c, o, t_max, d, d_lo);
-      else if constexpr (side_evaluation == Side_evaluation::lazy_exact) {
-        s = lazy_sign_of_difference(c, o, t_max, d, d_lo);
-      } else if constexpr (side_evaluation == Side_evaluation::native_exact)
+      else if constexpr (side_evaluation == Side_evaluation::lazy_exact)
+        s = internal::lazy_sign_of_difference(c, o, t_max, d, d_lo);
+      else if constexpr (side_evaluation == Side_evaluation::native_exact)
         s = CGAL::sign((c - o) - t_max * (d + FT(d_lo)));
       else
         s = CGAL::sign((c - o) - t_max * d);
       // (c - o)/d - t_max has the sign of ((c - o) - t_max*d) * sign(d).
       return static_cast<CGAL::Comparison_result>(CGAL::sign(d) == CGAL::NEGATIVE ? -s : s);
-    }
-
-   private:
-    // sign(a - b - t (d + d_lo)) for lazy numbers: on their doubles when each is one (the common case: input
-    // read as doubles, t a small integer), else an interval filter on their approximations, else exact.
-    static CGAL::Sign lazy_sign_of_difference(const FT& a, const FT& b, const FT& t, const FT& d, double d_lo)
-    {
-      const auto ia = CGAL::to_interval(a), ib = CGAL::to_interval(b), it = CGAL::to_interval(t), id = CGAL::to_interval(d);
-      if (ia.first == ia.second && ib.first == ib.second && it.first == it.second && id.first == id.second)
-        return internal::filtered_sign_of_difference(ia.first, ib.first, it.first, id.first, d_lo);
-      {
-        CGAL::Protect_FPU_rounding<true> protection;
-        using I = CGAL::Interval_nt<false>;
-        const I v = (I(ia.first, ia.second) - I(ib.first, ib.second)) - I(it.first, it.second) * (I(id.first, id.second) + I(d_lo));
-        if (v.inf() > 0) return CGAL::POSITIVE;
-        if (v.sup() < 0) return CGAL::NEGATIVE;
-      }
-      using ET = std::decay_t<decltype(CGAL::exact(d))>;
-      return CGAL::sign((CGAL::exact(a) - CGAL::exact(b)) - CGAL::exact(t) * (CGAL::exact(d) + ET(d_lo)));
     }
   };
   Compare_ray_parameter_2 compare_ray_parameter_2_object() const { return Compare_ray_parameter_2(); }
