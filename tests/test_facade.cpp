@@ -123,7 +123,7 @@ void require_same(const Answer& got, const std::optional<Expected>& want)
   }
 }
 
-bool skip_nothing_at_all(std::size_t) { return false; }
+const auto skip_nothing = [](std::size_t) { return false; };
 
 template <class K, class Shooter>
 void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rectangle_2>& exact_rects, const std::vector<Shot>& shots,
@@ -143,14 +143,12 @@ void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rect
     REQUIRE(shooter.do_intersect(ray, skip_id) == want_ray.has_value());
     REQUIRE(shooter.do_intersect(seg, skip_id) == want_seg.has_value());
     // Without a skip functor a segment is asked as any_hit up to its target.
-    REQUIRE(shooter.do_intersect(seg) == oracle(exact_rects, eseg, skip_nothing_at_all).has_value());
+    REQUIRE(shooter.do_intersect(seg) == oracle(exact_rects, eseg, skip_nothing).has_value());
     const auto primitive = shooter.first_intersected_primitive(seg, skip_id);
     REQUIRE(primitive.has_value() == want_seg.has_value());
     if (primitive) REQUIRE(*primitive == want_seg->id);
   }
 }
-
-const auto skip_nothing = [](std::size_t) { return false; };
 
 }  // namespace
 
