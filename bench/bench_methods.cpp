@@ -8,9 +8,10 @@
 // favours one. Prints medians and the median of the per-round ratios to the peer, plus build time and bytes.
 //
 //   bench_methods [--max-n N] [--min-n N] [--rounds R] [--workload W1|W2|W3|W4] [--method NAME,...] [--side-scale S]
+//                 [--w3-rays all|corner|axis|integer]
 //
 // W3 is the report's: the routed and placed layouts of scenes/real with corner-aimed, axis-parallel and
-// integer rays.
+// integer rays, a third each; --w3-rays keeps one of the three kinds.
 //
 // --side-scale sets W1's rectangle sides (generate_paper_scene's side_scale, 2.5 the paper's): with it the
 // cells a ray crosses before its first hit, K (Auto_tracer_2's number, printed with the workload), vary at
@@ -140,6 +141,18 @@ Method dda_method(const Scene_2<double>& s0)
 }
 
 std::string only_workload, only_method;  // only_method: names separated by commas
+int w3_kind = -1;  // --w3-rays: -1 all, else the kind of generate_corner_rays kept (k-th ray of kind k % 3)
+
+// W3's rays of the kind --w3-rays names: generate_corner_rays makes its k-th ray corner-aimed when k % 3 is
+// 0, axis-parallel when 1, in a random integer direction when 2.
+std::vector<Query_ray_2<double>> w3_rays_of_kind(std::vector<Query_ray_2<double>> rays)
+{
+  if (w3_kind < 0) return rays;
+  std::vector<Query_ray_2<double>> kept;
+  for (std::size_t k = 0; k < rays.size(); ++k)
+    if (static_cast<int>(k % 3) == w3_kind) kept.push_back(rays[k]);
+  return kept;
+}
 
 // Whether --workload names this workload or family ("W3", "W3 asap7", "W1 K=25.6"): one is a prefix of the other.
 bool wanted(const std::string& workload)
@@ -202,6 +215,14 @@ int main(int argc, char** argv)
     if (!std::strcmp(argv[i], "--workload")) only_workload = argv[i + 1];
     if (!std::strcmp(argv[i], "--method")) only_method = argv[i + 1];
     if (!std::strcmp(argv[i], "--side-scale")) side_scale = std::stod(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--w3-rays")) {
+      const std::string k = argv[i + 1];
+      if (k != "all" && k != "corner" && k != "axis" && k != "integer") {
+        std::cerr << "bench_methods: --w3-rays takes all, corner, axis or integer, not " << k << "\n";
+        return 2;
+      }
+      w3_kind = k == "corner" ? 0 : k == "axis" ? 1 : k == "integer" ? 2 : -1;
+    }
   }
   std::cout << "workload                            n        method            ns/ray   / dda     build    memory beyond the scene\n";
   for (std::size_t n = min_n; n <= max_n && wanted("W1"); n *= 10) {
@@ -221,7 +242,7 @@ int main(int argc, char** argv)
   for (const auto& path : layouts) {
     if (!wanted("W3 " + path.stem().string())) continue;
     const auto s = read_scene<double>(path.string());
-    run({"W3 " + path.stem().string(), s, [s](std::uint64_t seed) { return generate_corner_rays(s, 45, 15 + 1000 * seed); }}, rounds);
+    run({"W3 " + path.stem().string(), s, [s](std::uint64_t seed) { return w3_rays_of_kind(generate_corner_rays(s, 45, 15 + 1000 * seed)); }}, rounds);
   }
   for (std::int64_t g : {64, 256}) {
     const std::size_t n = g == 64 ? 1000 : 10000;
