@@ -7,11 +7,15 @@
 // paper's scenes, rays in all quadrants; the three are timed in alternation, repetition after repetition,
 // in one process; medians and the medians of the per-pass ratios. Then segments: do_intersect(K::Segment_2)
 // (the method's any_hit up to the target) against first_intersection(K::Segment_2) on the default method,
-// 20,000 segments of length L from random points in random directions, timed the same way.
+// 20,000 segments of length L from random points in random directions, timed the same way; then every
+// rectangle such segments meet on the dense scenes (number_of_intersected_primitives) on the default method,
+// the grid and TR1.
 //
 //   bench_facade [--max-n N] [--reps R] [--segment-length L]
 #include <staircast/Ray_shooting_2.h>
 #include <staircast/kernel/Supported_kernels.h>
+#include <staircast/trace/Staircase_tracer_2.h>
+#include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/validate/generators.h>
 
 #include <algorithm>
@@ -89,18 +93,34 @@ void run(const char* name, const Scene_2<double>& scene, const std::vector<std::
 }
 
 template <class K>
-void run_segments(const char* name, const Scene_2<double>& scene, double length, int reps)
+std::vector<typename K::Iso_rectangle_2> kernel_boxes(const Scene_2<double>& scene)
 {
   using P = typename K::Point_2;
   std::vector<typename K::Iso_rectangle_2> boxes;
   for (const auto& r : scene.rectangles()) boxes.emplace_back(P(r.xmin, r.ymin), P(r.xmax, r.ymax));
-  const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+  return boxes;
+}
+
+// 20,000 segments of the given length from random points of the unit square in random directions.
+template <class K>
+std::vector<typename K::Segment_2> random_segments(double length)
+{
+  using P = typename K::Point_2;
   Random_source rng(9);
   std::vector<typename K::Segment_2> segments;
   for (int i = 0; i < 20000; ++i) {
     const double x = rng.uniform(), y = rng.uniform(), angle = 6.283185307179586 * rng.uniform();
     segments.emplace_back(P(x, y), P(x + length * std::cos(angle), y + length * std::sin(angle)));
   }
+  return segments;
+}
+
+template <class K>
+void run_segments(const char* name, const Scene_2<double>& scene, double length, int reps)
+{
+  const auto boxes = kernel_boxes<K>(scene);
+  const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+  const auto segments = random_segments<K>(length);
   std::size_t met_first = 0, met_any = 0;
   const auto first = [&] {
     met_first = 0;
@@ -121,6 +141,44 @@ void run_segments(const char* name, const Scene_2<double>& scene, double length,
   std::cout << std::left << std::setw(8) << name << std::right << std::setw(9) << scene.size() << std::setw(8) << shooter.tracer().method()
             << std::fixed << std::setprecision(0) << std::setw(20) << median(a) << std::setw(14) << median(b) << std::setprecision(3)
             << std::setw(10) << median(ratio) << std::setw(8) << met_any << (met_any == met_first ? "" : "  (answers differ)") << '\n';
+}
+
+// number_of_intersected_primitives(K::Segment_2) on the default method, on the grid and on TR1, against
+// first_intersection on the default method; mean k, the rectangles a segment meets.
+template <class K>
+void run_all(const char* name, const Scene_2<double>& scene, double length, int reps)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  const auto boxes = kernel_boxes<K>(scene);
+  const Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());
+  const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(boxes.begin(), boxes.end());
+  const Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Traits>> tr1(boxes.begin(), boxes.end());
+  tr1.build();
+  const auto segments = random_segments<K>(length);
+  std::size_t met[3] = {0, 0, 0};
+  const auto first = [&] {
+    for (const auto& g : segments) sink += shooter.first_intersection(g).has_value();
+  };
+  const auto count = [&](const auto& s, std::size_t& total) {
+    return [&] {
+      total = 0;
+      for (const auto& g : segments) total += s.number_of_intersected_primitives(g);
+    };
+  };
+  const auto by_default = count(shooter, met[0]), by_grid = count(grid, met[1]), by_tr1 = count(tr1, met[2]);
+  std::vector<double> base, ns[3], ratio[3];
+  for (int r = 0; r < reps; ++r) {
+    base.push_back(ns_per_query(segments.size(), first));
+    ns[0].push_back(ns_per_query(segments.size(), by_default));
+    ns[1].push_back(ns_per_query(segments.size(), by_grid));
+    ns[2].push_back(ns_per_query(segments.size(), by_tr1));
+    for (int k = 0; k < 3; ++k) ratio[k].push_back(ns[k].back() / base.back());
+  }
+  std::cout << std::left << std::setw(8) << name << std::right << std::setw(9) << scene.size() << std::setw(8) << shooter.tracer().method()
+            << std::fixed << std::setprecision(0) << std::setw(8) << median(base);
+  for (int k = 0; k < 3; ++k) std::cout << std::setw(10) << median(ns[k]) << std::setprecision(2) << std::setw(7) << median(ratio[k]) << std::setprecision(0);
+  std::cout << std::setprecision(2) << std::setw(8) << double(met[0]) / double(segments.size())
+            << (met[0] == met[1] && met[1] == met[2] ? "" : "  (answers differ)") << '\n';
 }
 
 }  // namespace
@@ -157,6 +215,18 @@ int main(int argc, char** argv)
     const Scene_2<double> scene = generate_paper_scene(n, 1);
     run_segments<Kernel_epick>("epick", scene, segment_length, reps);
     run_segments<Kernel_epeck>("epeck", scene, segment_length, reps);
+  }
+  std::cout << "\nAll rectangles segments of the same kind meet, on the dense scenes (sides 0.5 sqrt(n) times the paper's):\n"
+            << "number_of_intersected_primitives on the default method, the grid and TR1, against first_intersection on the\n"
+            << "default method (first); ns per query, medians, and the medians of the per-pass ratios to first; k: rectangles\n"
+            << "met per segment\n\n";
+  std::cout << std::left << std::setw(8) << "kernel" << std::right << std::setw(9) << "n" << std::setw(8) << "method" << std::setw(8) << "first"
+            << std::setw(10) << "default" << std::setw(7) << "/first" << std::setw(10) << "grid" << std::setw(7) << "/first" << std::setw(10)
+            << "tr1" << std::setw(7) << "/first" << std::setw(8) << "k" << '\n';
+  for (std::size_t n = 1000; n <= std::min<std::size_t>(max_n, 100000); n *= 10) {
+    const Scene_2<double> scene = generate_dense_scene(n, 1);
+    run_all<Kernel_epick>("epick", scene, segment_length, reps);
+    run_all<Kernel_epeck>("epeck", scene, segment_length, reps);
   }
   return sink == 42 ? 1 : 0;
 }

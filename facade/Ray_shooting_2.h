@@ -9,6 +9,7 @@
 #include <staircast/facade/internal/Ray_shooting_queries.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
 #include <staircast/trace/Auto_tracer_2.h>
+#include <staircast/trace/internal/Hits_in_order.h>
 
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
@@ -128,6 +129,35 @@ class Ray_shooting_2 {
   template <class Query, class Skip>
   bool do_intersect(const Query& query, const Skip& skip) const { return hit_of(query, skip).has_value(); }
 
+  /// Every rectangle the ray or segment meets, as (entry point, id), in order along the query: by the
+  /// parameter of the entry (the source when it lies in the rectangle), decided exactly, ties by position in
+  /// the range (docs/manual.md, "All intersections").
+  template <class Query, class OutputIterator>
+  OutputIterator all_intersections(const Query& query, OutputIterator out) const { return all_intersections(query, out, internal::No_skip()); }
+  template <class Query, class OutputIterator, class Skip>
+  OutputIterator all_intersections(const Query& query, OutputIterator out, const Skip& skip) const
+  {
+    for (const Hit& h : hits_in_order_of(query, skip)) *out++ = Intersection(Point_2(h.x(), h.y()), id(h.rectangle()));
+    return out;
+  }
+  /// The ids of the rectangles the ray or segment meets, in order along the query.
+  template <class Query, class OutputIterator>
+  OutputIterator all_intersected_primitives(const Query& query, OutputIterator out) const
+  {
+    return all_intersected_primitives(query, out, internal::No_skip());
+  }
+  template <class Query, class OutputIterator, class Skip>
+  OutputIterator all_intersected_primitives(const Query& query, OutputIterator out, const Skip& skip) const
+  {
+    for (const Hit& h : hits_in_order_of(query, skip)) *out++ = id(h.rectangle());
+    return out;
+  }
+  /// How many rectangles the ray or segment meets.
+  template <class Query>
+  std::size_t number_of_intersected_primitives(const Query& query) const { return number_of_intersected_primitives(query, internal::No_skip()); }
+  template <class Query, class Skip>
+  std::size_t number_of_intersected_primitives(const Query& query, const Skip& skip) const { return hits_in_order_of(query, skip).size(); }
+
   /// The rich answer for a ray: hit, box exit or miss; the rectangle's position (`id(h.rectangle())` is its
   /// id), the feature met, t in units of |second_point - source| and the point (docs/contract.md).
   Hit first_hit(const Ray_2& r) const { return first_hit(r, internal::No_skip()); }
@@ -226,19 +256,34 @@ class Ray_shooting_2 {
     return h;
   }
 
+  // A skip functor on ids as the tracers ask it, by position (stored ids by reference, not copied).
+  template <class Skip>
+  auto on_positions(const Skip& skip) const
+  {
+    return [this, &skip](std::size_t i) -> bool {
+      if (!ids_.empty()) return skip(ids_[i]);
+      if constexpr (std::is_convertible<std::size_t, Id>::value) return skip(Id(i));
+      else return false;  // not reached: without an id map the ids are positions, so Id converts
+    };
+  }
+
   template <class Skip>
   Hit trace(const Query_ray_2<FT>& q, const Skip& skip) const
   {
-    if constexpr (std::is_same<Skip, internal::No_skip>::value) {
-      return tracer_->first_hit(q);
-    } else {
-      // The tracer asks by position; the functor sees the ids (stored ones by reference, not copied).
-      return tracer_->first_hit(q, Origin_mode::closed, [&](std::size_t i) -> bool {
-        if (!ids_.empty()) return skip(ids_[i]);
-        if constexpr (std::is_convertible<std::size_t, Id>::value) return skip(Id(i));
-        else return false;  // not reached: without an id map the ids are positions, so Id converts
-      });
-    }
+    if constexpr (std::is_same<Skip, internal::No_skip>::value) return tracer_->first_hit(q);
+    else return tracer_->first_hit(q, Origin_mode::closed, on_positions(skip));
+  }
+
+  // The hits of a ray, or of a segment up to its target (t = 1), in order along it.
+  template <class Query, class Skip>
+  std::vector<Hit> hits_in_order_of(const Query& query, const Skip& skip) const
+  {
+    const Query_ray_2<FT> q = query_of(query);
+    if (!tracer_) return {};
+    const FT target(1);
+    const FT* t_max = std::is_same<Query, Segment_2>::value ? &target : nullptr;
+    if constexpr (std::is_same<Skip, internal::No_skip>::value) return internal::hits_in_order(*tracer_, q, t_max, Origin_mode::closed, skip);
+    else return internal::hits_in_order(*tracer_, q, t_max, Origin_mode::closed, on_positions(skip));
   }
 
   void trace_all(const std::vector<Query_ray_2<FT>>& rays, bool parallel, std::vector<Hit>& hits) const

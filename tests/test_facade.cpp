@@ -17,6 +17,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iterator>
@@ -64,6 +65,31 @@ std::optional<Expected> oracle(const std::vector<EK::Iso_rectangle_2>& rects, co
     if (!best || CGAL::compare_distance_to_point(source, p, best->point) == CGAL::SMALLER) best = Expected{i, p};
   }
   return best;
+}
+
+// Every rectangle the query meets, with its entry (the point nearest the source), in order along the
+// query: by exact distance from the source, ties by position.
+template <class Query>
+std::vector<Expected> oracle_all(const std::vector<EK::Iso_rectangle_2>& rects, const Query& query, const std::function<bool(std::size_t)>& skip)
+{
+  std::vector<Expected> met;
+  const EK::Point_2 source = query.source();
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    if (skip(i)) continue;
+    const auto x = CGAL::intersection(query, rects[i]);
+    if (!x) continue;
+    if (const EK::Point_2* pt = boost::get<EK::Point_2>(&*x)) {
+      met.push_back({i, *pt});
+    } else {
+      const EK::Segment_2& s = boost::get<EK::Segment_2>(*x);
+      met.push_back({i, CGAL::compare_distance_to_point(source, s.source(), s.target()) == CGAL::LARGER ? s.target() : s.source()});
+    }
+  }
+  std::sort(met.begin(), met.end(), [&](const Expected& a, const Expected& b) {
+    const CGAL::Comparison_result c = CGAL::compare_distance_to_point(source, a.point, b.point);
+    return c == CGAL::SMALLER || (c == CGAL::EQUAL && a.id < b.id);
+  });
+  return met;
 }
 
 // Degenerate integer scenes: coordinates on a small grid, so sides are shared, boxes abut, overlap, nest
@@ -125,6 +151,23 @@ void require_same(const Answer& got, const std::optional<Expected>& want)
 
 const auto skip_nothing = [](std::size_t) { return false; };
 
+// all_intersections, all_intersected_primitives and number_of_intersected_primitives of one query against
+// the oracle's list.
+template <class K, class Shooter, class Query, class Skip>
+void check_all_intersections(const Shooter& shooter, const Query& query, const std::vector<Expected>& want, const Skip& skip)
+{
+  using Intersection = typename Shooter::Intersection;
+  std::vector<Intersection> got;
+  shooter.all_intersections(query, std::back_inserter(got), skip);
+  REQUIRE(got.size() == want.size());
+  for (std::size_t k = 0; k < got.size(); ++k) require_same<K>(std::optional<Intersection>(got[k]), std::optional<Expected>(want[k]));
+  std::vector<std::size_t> ids;
+  shooter.all_intersected_primitives(query, std::back_inserter(ids), skip);
+  REQUIRE(ids.size() == want.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) REQUIRE(ids[k] == want[k].id);
+  REQUIRE(shooter.number_of_intersected_primitives(query, skip) == want.size());
+}
+
 template <class K, class Shooter>
 void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rectangle_2>& exact_rects, const std::vector<Shot>& shots,
                           const std::function<bool(std::size_t)>& skip)
@@ -147,6 +190,8 @@ void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rect
     const auto primitive = shooter.first_intersected_primitive(seg, skip_id);
     REQUIRE(primitive.has_value() == want_seg.has_value());
     if (primitive) REQUIRE(*primitive == want_seg->id);
+    check_all_intersections<K>(shooter, ray, oracle_all(exact_rects, eray, skip), skip_id);
+    check_all_intersections<K>(shooter, seg, oracle_all(exact_rects, eseg, skip), skip_id);
   }
 }
 
@@ -319,4 +364,87 @@ TEMPLATE_LIST_TEST_CASE("first_intersections equals the one-by-one queries, sequ
   };
   check(Ray_shooting_2<K>(rects.begin(), rects.end()));
   check(Ray_shooting_2<K, std::size_t, Sorted_list_tracer_2<Ray_shooting_traits_2<K>>>(rects.begin(), rects.end()));
+}
+
+namespace {
+
+// The hand-worked scene of the all-intersections test, ray from (-1, 1) to +x: rectangles 3 and 4 (a point)
+// contain the origin, 1 is entered at x = 0, 0 at x = 1 (the side it shares with 1), 2 at its corner (3, 1)
+// and then along its bottom side.
+template <class K, class Shooter>
+void check_hand_worked_order(const Shooter& shooter)
+{
+  using P = typename K::Point_2;
+  const typename K::Ray_2 ray(P(-1, 1), P(0, 1));
+  const typename K::Segment_2 seg(P(-1, 1), P(1, 1));
+  std::vector<std::size_t> ids;
+  shooter.all_intersected_primitives(ray, std::back_inserter(ids));
+  REQUIRE(ids == std::vector<std::size_t>{3, 4, 1, 0, 2});
+  ids.clear();
+  shooter.all_intersected_primitives(seg, std::back_inserter(ids));  // 0 is touched at the target
+  REQUIRE(ids == std::vector<std::size_t>{3, 4, 1, 0});
+  ids.clear();
+  shooter.all_intersected_primitives(ray, std::back_inserter(ids), [](std::size_t id) { return id == 1 || id == 4; });
+  REQUIRE(ids == std::vector<std::size_t>{3, 0, 2});
+  std::vector<typename Shooter::Intersection> met;
+  shooter.all_intersections(ray, std::back_inserter(met));
+  REQUIRE(met.size() == 5);
+  const P want[5] = {P(-1, 1), P(-1, 1), P(0, 1), P(1, 1), P(3, 1)};
+  for (std::size_t k = 0; k < 5; ++k) REQUIRE(met[k].first == want[k]);
+  REQUIRE(shooter.number_of_intersected_primitives(typename K::Segment_2(P(5, 1), P(6, 1))) == 0);
+  REQUIRE(shooter.number_of_intersected_primitives(typename K::Ray_2(P(5, 1), P(4, 1))) == 5);  // 2, 0, 1, 3, 4
+}
+
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("all_intersections lists every rectangle met, in exact order along the query", "[facade]", Exact_predicates_kernels)
+{
+  using K = TestType;
+  using P = typename K::Point_2;
+  using Traits = Ray_shooting_traits_2<K>;
+  const std::vector<typename K::Iso_rectangle_2> rects = {{P(1, 0), P(2, 2)}, {P(0, 0), P(1, 2)}, {P(3, 1), P(4, 3)}, {P(-2, 0), P(0, 2)}, {P(-1, 1), P(-1, 1)}};
+  check_hand_worked_order<K>(Ray_shooting_2<K>(rects.begin(), rects.end()));
+  check_hand_worked_order<K>(Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>>(rects.begin(), rects.end()));
+  check_hand_worked_order<K>(Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Traits>>(rects.begin(), rects.end()));
+  check_hand_worked_order<K>(Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>>(rects.begin(), rects.end()));
+  check_hand_worked_order<K>(Ray_shooting_2<K, std::size_t, Brute_force_tracer_2<Traits>>(rects.begin(), rects.end()));
+  check_hand_worked_order<K>(Ray_shooting_2<K, std::size_t, Sorted_list_tracer_2<Traits>>(rects.begin(), rects.end()));
+
+  // Ids of the tool's own come back in the same order; an empty set meets nothing.
+  using Cell = std::pair<typename K::Iso_rectangle_2, std::string>;
+  std::vector<Cell> cells;
+  for (std::size_t i = 0; i < rects.size(); ++i) cells.emplace_back(rects[i], std::string(1, char('a' + i)));
+  const Ray_shooting_2<K, std::string> named(cells.begin(), cells.end(), CGAL::First_of_pair_property_map<Cell>(), CGAL::Second_of_pair_property_map<Cell>());
+  std::vector<std::string> names;
+  named.all_intersected_primitives(typename K::Ray_2(P(-1, 1), P(0, 1)), std::back_inserter(names), [](const std::string& id) { return id == "b"; });
+  REQUIRE(names == std::vector<std::string>{"d", "e", "a", "c"});
+  const Ray_shooting_2<K> none;
+  REQUIRE(none.number_of_intersected_primitives(typename K::Ray_2(P(0, 0), P(1, 1))) == 0);
+  REQUIRE_THROWS_AS(none.number_of_intersected_primitives(typename K::Segment_2(P(0, 0), P(0, 0))), std::invalid_argument);
+}
+
+TEST_CASE("all_intersections under the double kernel: on small integers its rounded predicates are exact", "[facade]")
+{
+  // Side tests of small integers and halves round nothing, so the rounded kernel's lists (ordered by the
+  // rounded t in the hierarchy) equal the exact oracle's.
+  using K = Kernel_double;
+  using Traits = Ray_shooting_traits_2<K>;
+  std::mt19937 rng(20261225);
+  for (int scene = 0; scene < 20; ++scene) {
+    const int size = 4 + scene % 5;
+    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, size);
+    const auto rects = kernel_rectangles<K>(boxes);
+    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
+    for (const Shot& s : grid_shots(rng, 60, size)) {
+      INFO("segment (" << s.px << ", " << s.py << ") to (" << s.qx << ", " << s.qy << ")");
+      const K::Segment_2 seg(K::Point_2(s.px, s.py), K::Point_2(s.qx, s.qy));
+      const K::Ray_2 ray(K::Point_2(s.px, s.py), K::Point_2(s.qx, s.qy));
+      const EK::Point_2 p(s.px, s.py), q(s.qx, s.qy);
+      check_all_intersections<K>(bvh, seg, oracle_all(exact_rects, EK::Segment_2(p, q), skip_nothing), skip_nothing);
+      check_all_intersections<K>(bvh, ray, oracle_all(exact_rects, EK::Ray_2(p, q), skip_nothing), skip_nothing);
+      check_all_intersections<K>(grid, ray, oracle_all(exact_rects, EK::Ray_2(p, q), skip_nothing), skip_nothing);
+    }
+  }
 }

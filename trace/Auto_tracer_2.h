@@ -16,6 +16,7 @@
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
+#include <staircast/trace/internal/Hits_in_order.h>
 #include <staircast/trace/internal/Method_probe.h>
 
 #include <cmath>
@@ -148,6 +149,12 @@ class Auto_tracer_2 {
   void for_each_containing(const FT& x, const FT& y, F f) const
   {
     visit([&](const auto& t) { t.for_each_containing(x, y, f); });
+  }
+  // The chosen tracer's hits in order along the ray (internal::hits_in_order).
+  template <class Skip>
+  std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
+  {
+    return visit([&](const auto& t) { return internal::hits_in_order(t, ray, t_max, mode, skip); });
   }
 
   // Builds what the chosen tracer builds on first use (TR1's quadrant structures); with `parallel`, on two threads.

@@ -116,6 +116,47 @@ class Bvh_tracer_2 {
     return found;
   }
 
+  // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (any t
+  // when t_max is null), by the exact t of their entries, ties by i (internal::hits_in_order); in mode
+  // exclude_origin those containing the origin left out. One traversal with the bound fixed at t_max, then
+  // a sort of the k entries by exact comparisons. Precondition: d != 0, t_max null or *t_max >= 0.
+  template <class Skip>
+  std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
+  {
+    const Query q(traits_, ray, &scene_.box());
+    const Filter f(ray, magnitude_);
+    const auto compare_t = traits_.compare_ray_parameter_2_object();
+    Bound bound;
+    if (t_max) bound.lower_to(f.upper_of_parameter(*t_max));
+    std::vector<std::size_t> inside;
+    std::vector<internal::Entry<FT>> entries;
+    traverse(f, bound, [&](std::size_t i) {
+      if (skip(i)) return false;
+      const Rectangle_2<FT>& r = scene_.rectangles()[i];
+      if (q.origin_in(r)) {
+        if (mode == Origin_mode::closed) inside.push_back(i);
+        return false;
+      }
+      const internal::Entry<FT> e = q.entry(r, i);
+      if (e.valid() && (!t_max || internal::entry_not_after(q, compare_t, e, *t_max))) entries.push_back(e);
+      return false;
+    });
+    std::sort(inside.begin(), inside.end());
+    // Exact comparisons are a strict weak order; rounded ones need not be, so under them the entries are
+    // ordered by their rounded t instead (a sort by a comparator that is not an order may read past the range).
+    if constexpr (Traits::has_exact_predicates)
+      std::sort(entries.begin(), entries.end(), [&q](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return q.before(a, b); });
+    std::vector<Hit> hits;
+    hits.reserve(inside.size() + entries.size());
+    for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
+    for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
+    if constexpr (!Traits::has_exact_predicates) {
+      const auto key = [](const Hit& h) { return std::make_pair(std::isnan(CGAL::to_double(h.t())) ? std::numeric_limits<double>::infinity() : CGAL::to_double(h.t()), h.rectangle()); };
+      std::sort(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end(), [&key](const Hit& a, const Hit& b) { return key(a) < key(b); });
+    }
+    return hits;
+  }
+
   // Calls f(i) for every rectangle i that contains the point (closed), in the tree's order.
   template <class F>
   void for_each_containing(const FT& x, const FT& y, F f) const

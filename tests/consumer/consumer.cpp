@@ -36,6 +36,8 @@ bool check(bool ok, const char* what)
     const K::Ray_2 ray(p, q);                                                                                    \
     const std::vector<K::Ray_2> rays(5, ray);                                                                    \
     std::vector<std::optional<std::pair<K::Point_2, std::size_t>>> out;                                          \
+    std::vector<std::pair<K::Point_2, std::size_t>> met;                                                         \
+    std::vector<std::size_t> ids;                                                                                \
                                                                                                                  \
     staircast::Ray_shooting_2<K> shooter(boxes.begin(), boxes.end());                                            \
     std::optional<std::pair<K::Point_2, std::size_t>> h = shooter.first_intersection(K::Ray_2(p, q));            \
@@ -45,6 +47,9 @@ bool check(bool ok, const char* what)
     auto past = shooter.first_intersection(ray, [](std::size_t id) { return id == 7; });                         \
     staircast::Ray_hit_2<K::FT> full = shooter.first_hit(ray);                                                   \
     shooter.first_intersections<CGAL::Parallel_tag>(rays.begin(), rays.end(), std::back_inserter(out));          \
+    shooter.all_intersections(K::Segment_2(p, q), std::back_inserter(met));                                      \
+    shooter.all_intersected_primitives(K::Segment_2(p, q), std::back_inserter(ids));                             \
+    std::size_t crossed = shooter.number_of_intersected_primitives(K::Segment_2(p, q));                          \
     std::size_t n = shooter.size();                                                                              \
     bool e = shooter.empty();                                                                                    \
                                                                                                                  \
@@ -61,6 +66,9 @@ bool check(bool ok, const char* what)
            check(past && past->second == 0, "skip of an id that is not first") &&                                \
            check(full.is_hit() && full.feature() == staircast::Hit_feature::left && full.t() == 1, "first_hit") &&   \
            check(out.size() == 5 && out[4] == h, "batch") && check(n == 10 && !e, "size") &&                     \
+           check(met.size() == 1 && met[0] == *h && ids == std::vector<std::size_t>{0} && crossed == 1,           \
+                 "all intersections of the segment touching the first side") &&                                 \
+           check(shooter.number_of_intersected_primitives(ray) == 10, "all intersections of the ray") &&          \
            check(named_id && *named_id == "second", "property maps");                                            \
   }
 

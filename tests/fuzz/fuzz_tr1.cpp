@@ -10,6 +10,8 @@
 //     bounding-box hierarchy under epick and epeck;
 //   - t and the hit point: equal to the oracle's under epeck and exact, within a few ulps under epick;
 //   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it, under epick and epeck;
+//   - every hit in order along the ray (internal::hits_in_order: the hierarchy's own, TR1's and the grid's
+//     repeated first hits), on the whole ray and up to t = 1, against the exact TR2's repeated first hits;
 //   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box.
 // The input format: byte 0 gives the number of rectangles, then four numbers per rectangle and six for the
 // ray (table indices). Bytes after that extend the case without changing it: a second scene with more
@@ -25,6 +27,7 @@
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/Bvh_tracer_2.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
+#include <staircast/trace/internal/Hits_in_order.h>
 
 #include <algorithm>
 #include <cmath>
@@ -227,6 +230,28 @@ struct Checker {
                 fail("epeck any_hit finds a hit before the first", m, i);
             }
           }
+        }
+        // Every hit in order along the ray, on the whole ray and up to t = 1: the hierarchy's one traversal and
+        // the repeated first hits of TR1 and the grid equal the exact TR2's repeated first hits.
+        for (const bool up_to_one : {false, true}) {
+          const Q one_q(1);
+          const double one = 1;
+          const Kernel_epeck::FT one_lazy(1);
+          const auto want_all = internal::hits_in_order(oracle, convert<Q>(ray), up_to_one ? &one_q : nullptr, mode, internal::No_skip());
+          const auto same_list = [&](const auto& got) {
+            if (got.size() != want_all.size()) return false;
+            for (std::size_t k = 0; k < got.size(); ++k)
+              if (!same_answer(got[k], want_all[k])) return false;
+            return true;
+          };
+          const double* t_max = up_to_one ? &one : nullptr;
+          if (!same_list(internal::hits_in_order(bvh, ray, t_max, mode, internal::No_skip()))) fail("bvh epick: the hits in order differ", m, i);
+          if (!same_list(internal::hits_in_order(bvh_epeck, convert<Kernel_epeck::FT>(ray), up_to_one ? &one_lazy : nullptr, mode, internal::No_skip())))
+            fail("bvh epeck: the hits in order differ", m, i);
+          if (!same_list(internal::hits_in_order(epick, ray, t_max, mode, internal::No_skip()))) fail("TR1 epick: the hits in order differ", m, i);
+          if (!same_list(internal::hits_in_order(grid, ray, t_max, mode, internal::No_skip()))) fail("grid epick: the hits in order differ", m, i);
+          for (const auto& d : internal::hits_in_order(bvh_plain, ray, t_max, mode, internal::No_skip()))
+            if (std::isnan(d.t()) || d.t() < 0) fail("double kernel bvh: a hit in order with NaN or negative t", m, i);
         }
         // The double kernel may answer wrongly (a rounded side test can even pick a line almost parallel to
         // the ray, and t then overflows); but nothing may be NaN and its point must lie in the box.

@@ -1,0 +1,65 @@
+// Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Every rectangle a ray meets, in order along the ray (docs/manual.md, "All intersections"), from any model of
+// RayTracer_2: its own hits_in_order when it has one (the bvh), else its first hit, then its first hit with
+// the rectangles found so far skipped, and so on.
+#ifndef STAIRCAST_TRACE_INTERNAL_HITS_IN_ORDER_H
+#define STAIRCAST_TRACE_INTERNAL_HITS_IN_ORDER_H
+
+#include <staircast/trace/Ray_tracer_concept.h>
+#include <staircast/trace/internal/Canonical_query_2.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace staircast {
+namespace internal {
+
+// Whether a tracer finds all its hits in one traversal (Bvh_tracer_2::hits_in_order).
+template <class Tracer, class = void>
+struct has_hits_in_order : std::false_type {};
+template <class Tracer>
+struct has_hits_in_order<Tracer, std::void_t<decltype(std::declval<const Tracer&>().hits_in_order(
+                                     std::declval<const typename Tracer::Ray&>(), static_cast<const typename Tracer::FT*>(nullptr),
+                                     Origin_mode::closed, No_skip()))>> : std::true_type {};
+
+// The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (at any t
+// when t_max is null), ordered by the exact t of their entries, ties by i; in mode exclude_origin those that
+// contain the origin are left out. Without the tracer's own, k hits take k + 1 first-hit queries.
+// Precondition: !ray.has_zero_direction(), t_max null or *t_max >= 0.
+template <class Tracer, class Skip>
+std::vector<typename Tracer::Hit> hits_in_order(const Tracer& tracer, const typename Tracer::Ray& ray, const typename Tracer::FT* t_max,
+                                                Origin_mode mode, const Skip& skip)
+{
+  if constexpr (has_hits_in_order<Tracer>::value) {
+    return tracer.hits_in_order(ray, t_max, mode, skip);
+  } else {
+    using Traits = typename Tracer::Traits;
+    const Traits traits;
+    const Canonical_query_2<Traits> query(traits, ray);
+    const auto compare_t = traits.compare_ray_parameter_2_object();
+    std::vector<std::size_t> found;  // the rectangles reported, sorted
+    const auto skipped = [&](std::size_t i) { return skip(i) || std::binary_search(found.begin(), found.end(), i); };
+    std::vector<typename Tracer::Hit> hits;
+    for (;;) {
+      typename Tracer::Hit h = tracer.first_hit(ray, mode, skipped);
+      if (!h.is_hit()) break;
+      const std::size_t i = h.rectangle();
+      // Each hit is the least (t, i) of those not yet found, so the first one beyond t_max ends the list.
+      if (t_max && h.feature() != Hit_feature::inside &&
+          !entry_not_after(query, compare_t, query.entry(tracer.scene().rectangle(i), i), *t_max))
+        break;
+      found.insert(std::upper_bound(found.begin(), found.end(), i), i);
+      hits.push_back(std::move(h));
+    }
+    return hits;
+  }
+}
+
+}  // namespace internal
+}  // namespace staircast
+
+#endif
