@@ -12,6 +12,7 @@
 #include <staircast/trace/Brute_force_tracer_2.h>
 #include <staircast/trace/Sorted_list_tracer_2.h>
 #include <staircast/trace/Bvh_tracer_2.h>
+#include <staircast/trace/internal/Hits_in_order.h>
 #include <staircast/trace/Uniform_grid_tracer_2.h>
 #include <staircast/trace/Auto_tracer_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
@@ -21,6 +22,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -303,6 +305,61 @@ TEST_CASE("any_hit agrees with the exact first-hit parameter", "[oracle][any_hit
     check_any_hit_against_oracle<Kernel_epick>(scene, rays, oracle);
     check_any_hit_against_oracle<Kernel_epeck>(scene, rays, oracle);
     check_any_hit_against_oracle<Kernel_exact>(scene, rays, oracle);
+  }
+}
+
+// Every hit in order along the ray (internal::hits_in_order: the hierarchy's and the grids' own traversals,
+// TR1's, TR2's and TR3's repeated first hits) against the slab oracle asked of each rectangle alone, sorted
+// by (t, index): on the whole ray and up to t = 1, in both modes.
+template <class K>
+void check_hits_in_order_against_oracle(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0)
+{
+  using Traits = Ray_shooting_traits_2<K>;
+  using FT = typename Traits::FT;
+  const Three_tracers<K> tracers(scene0, rays0);
+  for (std::size_t i = 0; i < rays0.size(); ++i)
+    for (const Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin})
+      for (const bool up_to_one : {false, true}) {
+        std::vector<staircast_test::Oracle_answer> want;
+        for (std::size_t r = 0; r < scene0.size(); ++r) {
+          staircast_test::Oracle_answer a = staircast_test::slab_oracle(Scene_2<double>({scene0.rectangle(r)}), rays0[i], mode);
+          if (a.kind != Hit_kind::hit || (up_to_one && a.t > Q(1))) continue;
+          a.rect = r;
+          want.push_back(a);
+        }
+        std::stable_sort(want.begin(), want.end(), [](const auto& a, const auto& b) { return a.t < b.t; });  // ties stay by index
+        const FT one(1);
+        const FT* t_max = up_to_one ? &one : nullptr;
+        const auto& ray = tracers.rays[i];
+        int method = 0;
+        for (const auto& got : {internal::hits_in_order(tracers.tr2, ray, t_max, mode, internal::No_skip()),
+                                internal::hits_in_order(tracers.tr3, ray, t_max, mode, internal::No_skip()),
+                                internal::hits_in_order(tracers.tr1, ray, t_max, mode, internal::No_skip()),
+                                internal::hits_in_order(tracers.grid, ray, t_max, mode, internal::No_skip()),
+                                internal::hits_in_order(tracers.hybrid, ray, t_max, mode, internal::No_skip()),
+                                internal::hits_in_order(tracers.bvh, ray, t_max, mode, internal::No_skip())}) {
+          INFO(Kernel_name<K>::value << " method " << method++ << " (tr2, tr3, tr1, grid, hybrid, bvh): ray " << i << " (" << rays0[i].ox << ","
+                                     << rays0[i].oy << ") d (" << rays0[i].dx << "," << rays0[i].dy << ") mode "
+                                     << static_cast<int>(mode) << (up_to_one ? " up to t = 1" : ""));
+          REQUIRE(got.size() == want.size());
+          for (std::size_t k = 0; k < got.size(); ++k) {
+            CHECK(got[k].rectangle() == want[k].rect);
+            CHECK(got[k].feature() == want[k].feature);
+            if constexpr (Traits::has_exact_constructions) CHECK(Q(internal::exact_value(got[k].t())) == want[k].t);
+          }
+        }
+      }
+}
+
+TEST_CASE("every hit in order equals the slab oracle asked of each rectangle alone", "[oracle][hits_in_order]")
+{
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    const std::int64_t size = 2 + static_cast<std::int64_t>(seed % 7);
+    const Scene_2<double> scene = generate_grid_scene(1 + seed % 20, size, seed + 500);
+    const auto rays = generate_grid_rays(size, 16, seed + 900);
+    check_hits_in_order_against_oracle<Kernel_epick>(scene, rays);
+    check_hits_in_order_against_oracle<Kernel_epeck>(scene, rays);
+    check_hits_in_order_against_oracle<Kernel_exact>(scene, rays);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <staircast/trace/Ray_tracer_concept.h>
 #include <staircast/trace/internal/Bvh_build_2.h>
 #include <staircast/trace/internal/Canonical_query_2.h>
+#include <staircast/trace/internal/Hits_in_order.h>
 #include <staircast/trace/internal/Ray_box_filter_2.h>
 
 #include <algorithm>
@@ -142,18 +143,15 @@ class Bvh_tracer_2 {
       return false;
     });
     std::sort(inside.begin(), inside.end());
-    // Exact comparisons are a strict weak order; rounded ones need not be, so under them the entries are
-    // ordered by their rounded t instead (a sort by a comparator that is not an order may read past the range).
+    // Exact comparisons are a strict weak order; rounded ones need not be, so under them the hits are
+    // ordered by their rounded t instead.
     if constexpr (Traits::has_exact_predicates)
       std::sort(entries.begin(), entries.end(), [&q](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return q.before(a, b); });
     std::vector<Hit> hits;
     hits.reserve(inside.size() + entries.size());
     for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
     for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
-    if constexpr (!Traits::has_exact_predicates) {
-      const auto key = [](const Hit& h) { return std::make_pair(std::isnan(CGAL::to_double(h.t())) ? std::numeric_limits<double>::infinity() : CGAL::to_double(h.t()), h.rectangle()); };
-      std::sort(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end(), [&key](const Hit& a, const Hit& b) { return key(a) < key(b); });
-    }
+    if constexpr (!Traits::has_exact_predicates) internal::sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end());
     return hits;
   }
 

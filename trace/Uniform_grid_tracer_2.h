@@ -12,6 +12,7 @@
 #include <staircast/trace/internal/Canonical_query_2.h>
 #include <staircast/trace/Staircase_tracer_2.h>
 #include <staircast/trace/internal/Grid_axis_2.h>
+#include <staircast/trace/internal/Hits_in_order.h>
 
 #include <algorithm>
 #include <cmath>
@@ -227,6 +228,58 @@ class Uniform_grid_tracer_2 {
       return compare_t(line, o, d, vertical ? ray.dx_lo : ray.dy_lo, t_max) != CGAL::SMALLER;
     });
     return found;
+  }
+
+  // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (any t
+  // when t_max is null), by the exact t of their entries, ties by i (internal::hits_in_order). One walk,
+  // to the cell the ray leaves at or after t_max (or out of the box), every listed rectangle tested (a
+  // local partition's hits taken in order from it), then a sort of the entries by exact comparisons that
+  // drops the repeats of a rectangle listed in several cells. Precondition: d != 0, t_max null or >= 0.
+  template <class Skip>
+  std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
+  {
+    const Query q(traits_, ray, &scene_.box());
+    if (!q.box_exit(scene_.box()).valid()) return {};
+    const auto compare_t = traits_.compare_ray_parameter_2_object();
+    std::vector<std::size_t> inside;
+    std::vector<internal::Entry<FT>> entries;
+    const auto take = [&](std::uint32_t j) {  // rects_[j], not skipped, met in the cell being walked
+      if (q.origin_in(rects_[j])) {
+        if (mode == Origin_mode::closed) inside.push_back(id_[j]);
+        return;
+      }
+      const internal::Entry<FT> e = q.entry(rects_[j], id_[j]);
+      if (e.valid() && (!t_max || internal::entry_not_after(q, compare_t, e, *t_max))) entries.push_back(e);
+    };
+    walk(q, [&](std::size_t cell) {
+      if (const Local* local = local_partition(cell)) {
+        // The clipped part's hit stands for the rectangle's, whose own entry is no later.
+        for (const Hit& h : internal::hits_in_order(local->tracer, ray, t_max, mode, local_skip(q, *local, mode, skip))) take(local->position[h.rectangle()]);
+        return false;
+      }
+      for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k)
+        if (!skip(static_cast<std::size_t>(id_[entries_[k]]))) take(entries_[k]);
+      return false;
+    }, [&](bool vertical, const FT& line) {  // the cell's exit line reached at t >= t_max: nothing later counts
+      return t_max && compare_t(line, vertical ? ray.ox : ray.oy, vertical ? ray.dx : ray.dy, vertical ? ray.dx_lo : ray.dy_lo, *t_max) != CGAL::SMALLER;
+    });
+    std::sort(inside.begin(), inside.end());
+    inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
+    const auto same_rectangle = [](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return a.index == b.index; };
+    std::vector<Hit> hits;
+    for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
+    if constexpr (Traits::has_exact_predicates) {
+      std::sort(entries.begin(), entries.end(), [&q](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return q.before(a, b); });
+      entries.erase(std::unique(entries.begin(), entries.end(), same_rectangle), entries.end());
+      for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
+    } else {
+      // Rounded comparisons need not be an order: by index to drop the repeats, then by the rounded t.
+      std::sort(entries.begin(), entries.end(), [](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return a.index < b.index; });
+      entries.erase(std::unique(entries.begin(), entries.end(), same_rectangle), entries.end());
+      for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
+      internal::sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end());
+    }
+    return hits;
   }
 
   // Calls f(i) for every rectangle i that contains the point (closed), in the order of a cell's list.

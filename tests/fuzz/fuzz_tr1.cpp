@@ -10,7 +10,7 @@
 //     bounding-box hierarchy under epick and epeck;
 //   - t and the hit point: equal to the oracle's under epeck and exact, within a few ulps under epick;
 //   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it, under epick and epeck;
-//   - every hit in order along the ray (internal::hits_in_order: the hierarchy's own, TR1's and the grid's
+//   - every hit in order along the ray (internal::hits_in_order: the hierarchy's and the grids' own, TR1's
 //     repeated first hits), on the whole ray and up to t = 1, against the exact TR2's repeated first hits;
 //   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box.
 // The input format: byte 0 gives the number of rectangles, then four numbers per rectangle and six for the
@@ -231,8 +231,9 @@ struct Checker {
             }
           }
         }
-        // Every hit in order along the ray, on the whole ray and up to t = 1: the hierarchy's one traversal and
-        // the repeated first hits of TR1 and the grid equal the exact TR2's repeated first hits.
+        // Every hit in order along the ray, on the whole ray and up to t = 1: the hierarchy's and the grids'
+        // single traversals (with local partitions too) and TR1's repeated first hits equal the exact TR2's
+        // repeated first hits.
         for (const bool up_to_one : {false, true}) {
           const Q one_q(1);
           const double one = 1;
@@ -250,6 +251,12 @@ struct Checker {
             fail("bvh epeck: the hits in order differ", m, i);
           if (!same_list(internal::hits_in_order(epick, ray, t_max, mode, internal::No_skip()))) fail("TR1 epick: the hits in order differ", m, i);
           if (!same_list(internal::hits_in_order(grid, ray, t_max, mode, internal::No_skip()))) fail("grid epick: the hits in order differ", m, i);
+          if (!same_list(internal::hits_in_order(fine_grid, ray, t_max, mode, internal::No_skip()))) fail("fine grid epick: the hits in order differ", m, i);
+          if (!same_list(internal::hits_in_order(hybrid, ray, t_max, mode, internal::No_skip()))) fail("hybrid grid epick: the hits in order differ", m, i);
+          if (!same_list(internal::hits_in_order(grid_exact, convert<Q>(ray), up_to_one ? &one_q : nullptr, mode, internal::No_skip())))
+            fail("fine grid exact: the hits in order differ", m, i);
+          for (const auto& d : internal::hits_in_order(grid_plain, ray, t_max, mode, internal::No_skip()))
+            if (std::isnan(d.t()) || d.t() < 0) fail("double kernel grid: a hit in order with NaN or negative t", m, i);
           for (const auto& d : internal::hits_in_order(bvh_plain, ray, t_max, mode, internal::No_skip()))
             if (std::isnan(d.t()) || d.t() < 0) fail("double kernel bvh: a hit in order with NaN or negative t", m, i);
         }

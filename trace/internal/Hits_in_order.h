@@ -1,8 +1,8 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Every rectangle a ray meets, in order along the ray (docs/manual.md, "All intersections"), from any model of
-// RayTracer_2: its own hits_in_order when it has one (the bvh), else its first hit, then its first hit with
-// the rectangles found so far skipped, and so on.
+// Every rectangle a ray meets, in order along the ray (docs/manual.md, "All intersections"), from any model
+// of RayTracer_2: its own hits_in_order when it has one (the bvh, the grid), else its first hit, then its
+// first hit with the rectangles found so far skipped, and so on.
 #ifndef STAIRCAST_TRACE_INTERNAL_HITS_IN_ORDER_H
 #define STAIRCAST_TRACE_INTERNAL_HITS_IN_ORDER_H
 
@@ -10,7 +10,9 @@
 #include <staircast/trace/internal/Canonical_query_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -18,13 +20,26 @@
 namespace staircast {
 namespace internal {
 
-// Whether a tracer finds all its hits in one traversal (Bvh_tracer_2::hits_in_order).
+// Whether a tracer finds all its hits in one traversal (Bvh_tracer_2, Uniform_grid_tracer_2::hits_in_order).
 template <class Tracer, class = void>
 struct has_hits_in_order : std::false_type {};
 template <class Tracer>
 struct has_hits_in_order<Tracer, std::void_t<decltype(std::declval<const Tracer&>().hits_in_order(
                                      std::declval<const typename Tracer::Ray&>(), static_cast<const typename Tracer::FT*>(nullptr),
                                      Origin_mode::closed, No_skip()))>> : std::true_type {};
+
+// Sorts hits by their rounded t, ties by rectangle: the order of a kernel whose predicates round, under which
+// the exact comparison of entries need not be an order (a sort by a comparator that is not one may read past
+// the range). NaN sorts last.
+template <class Iterator>
+void sort_by_rounded_t(Iterator first, Iterator last)
+{
+  const auto key = [](const auto& h) {
+    const double t = CGAL::to_double(h.t());
+    return std::make_pair(std::isnan(t) ? std::numeric_limits<double>::infinity() : t, h.rectangle());
+  };
+  std::sort(first, last, [&key](const auto& a, const auto& b) { return key(a) < key(b); });
+}
 
 // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (at any t
 // when t_max is null), ordered by the exact t of their entries, ties by i; in mode exclude_origin those that
