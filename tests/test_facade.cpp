@@ -47,26 +47,6 @@ struct Expected {
   EK::Point_2 point;
 };
 
-template <class Query>
-std::optional<Expected> oracle(const std::vector<EK::Iso_rectangle_2>& rects, const Query& query, const std::function<bool(std::size_t)>& skip)
-{
-  std::optional<Expected> best;
-  const EK::Point_2 source = query.source();
-  for (std::size_t i = 0; i < rects.size(); ++i) {
-    if (skip(i)) continue;
-    const auto x = CGAL::intersection(query, rects[i]);
-    if (!x) continue;
-    EK::Point_2 p;
-    if (const EK::Point_2* pt = boost::get<EK::Point_2>(&*x)) p = *pt;
-    else {
-      const EK::Segment_2& s = boost::get<EK::Segment_2>(*x);
-      p = CGAL::compare_distance_to_point(source, s.source(), s.target()) == CGAL::LARGER ? s.target() : s.source();
-    }
-    if (!best || CGAL::compare_distance_to_point(source, p, best->point) == CGAL::SMALLER) best = Expected{i, p};
-  }
-  return best;
-}
-
 // Every rectangle the query meets, with its entry (the point nearest the source), in order along the
 // query: by exact distance from the source, ties by position.
 template <class Query>
@@ -90,6 +70,15 @@ std::vector<Expected> oracle_all(const std::vector<EK::Iso_rectangle_2>& rects, 
     return c == CGAL::SMALLER || (c == CGAL::EQUAL && a.id < b.id);
   });
   return met;
+}
+
+// The first of them.
+template <class Query>
+std::optional<Expected> oracle(const std::vector<EK::Iso_rectangle_2>& rects, const Query& query, const std::function<bool(std::size_t)>& skip)
+{
+  const std::vector<Expected> met = oracle_all(rects, query, skip);
+  if (met.empty()) return std::nullopt;
+  return met.front();
 }
 
 // Degenerate integer scenes: coordinates on a small grid, so sides are shared, boxes abut, overlap, nest
@@ -197,7 +186,11 @@ void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rect
 
 }  // namespace
 
-TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerate integer scenes", "[facade]", Exact_predicates_kernels)
+// The double kernel too: its side tests of small integers and halves round nothing, so its answers are
+// exact here (its lists of all intersections sorted by the rounded t).
+using Kernels_exact_on_small_integers = std::tuple<Kernel_epick, Kernel_epeck, Kernel_exact, Kernel_double>;
+
+TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerate integer scenes", "[facade]", Kernels_exact_on_small_integers)
 {
   using K = TestType;
   std::mt19937 rng(20261217);
@@ -421,30 +414,4 @@ TEMPLATE_LIST_TEST_CASE("all_intersections lists every rectangle met, in exact o
   const Ray_shooting_2<K> none;
   REQUIRE(none.number_of_intersected_primitives(typename K::Ray_2(P(0, 0), P(1, 1))) == 0);
   REQUIRE_THROWS_AS(none.number_of_intersected_primitives(typename K::Segment_2(P(0, 0), P(0, 0))), std::invalid_argument);
-}
-
-TEST_CASE("all_intersections under the double kernel: on small integers its rounded predicates are exact", "[facade]")
-{
-  // Side tests of small integers and halves round nothing, so the rounded kernel's lists (ordered by the
-  // rounded t in the hierarchy) equal the exact oracle's.
-  using K = Kernel_double;
-  using Traits = Ray_shooting_traits_2<K>;
-  std::mt19937 rng(20261225);
-  for (int scene = 0; scene < 20; ++scene) {
-    const int size = 4 + scene % 5;
-    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, size);
-    const auto rects = kernel_rectangles<K>(boxes);
-    const auto exact_rects = kernel_rectangles<EK>(boxes);
-    const Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh(rects.begin(), rects.end());
-    const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
-    for (const Shot& s : grid_shots(rng, 60, size)) {
-      INFO("segment (" << s.px << ", " << s.py << ") to (" << s.qx << ", " << s.qy << ")");
-      const K::Segment_2 seg(K::Point_2(s.px, s.py), K::Point_2(s.qx, s.qy));
-      const K::Ray_2 ray(K::Point_2(s.px, s.py), K::Point_2(s.qx, s.qy));
-      const EK::Point_2 p(s.px, s.py), q(s.qx, s.qy);
-      check_all_intersections<K>(bvh, seg, oracle_all(exact_rects, EK::Segment_2(p, q), skip_nothing), skip_nothing);
-      check_all_intersections<K>(bvh, ray, oracle_all(exact_rects, EK::Ray_2(p, q), skip_nothing), skip_nothing);
-      check_all_intersections<K>(grid, ray, oracle_all(exact_rects, EK::Ray_2(p, q), skip_nothing), skip_nothing);
-    }
-  }
 }
