@@ -120,7 +120,7 @@ class Bvh_tracer_2 {
   // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (any t
   // when t_max is null), by the exact t of their entries, ties by i (internal::hits_in_order); in mode
   // exclude_origin those containing the origin left out. One traversal with the bound fixed at t_max, then
-  // a sort of the k entries by exact comparisons. Precondition: d != 0, t_max null or *t_max >= 0.
+  // a sort of the k entries (internal::hits_of_found). Precondition: d != 0, t_max null or *t_max >= 0.
   template <class Skip>
   std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
   {
@@ -142,17 +142,7 @@ class Bvh_tracer_2 {
       if (e.valid() && (!t_max || internal::entry_not_after(q, compare_t, e, *t_max))) entries.push_back(e);
       return false;
     });
-    std::sort(inside.begin(), inside.end());
-    // Exact comparisons are a strict weak order; rounded ones need not be, so under them the hits are
-    // ordered by their rounded t instead.
-    if constexpr (Traits::has_exact_predicates)
-      std::sort(entries.begin(), entries.end(), [&q](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return q.before(a, b); });
-    std::vector<Hit> hits;
-    hits.reserve(inside.size() + entries.size());
-    for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
-    for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
-    if constexpr (!Traits::has_exact_predicates) internal::sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end());
-    return hits;
+    return internal::hits_of_found(q, inside, entries);
   }
 
   // Calls f(i) for every rectangle i that contains the point (closed), in the tree's order.

@@ -222,19 +222,15 @@ class Uniform_grid_tracer_2 {
         if (e.valid() && internal::entry_not_after(q, compare_t, e, t_max)) return found = true;
       }
       return false;
-    }, [&](bool vertical, const FT& line) {  // the cell's exit line reached at t >= t_max: nothing later counts
-      const auto& o = vertical ? ray.ox : ray.oy;
-      const auto& d = vertical ? ray.dx : ray.dy;
-      return compare_t(line, o, d, vertical ? ray.dx_lo : ray.dy_lo, t_max) != CGAL::SMALLER;
-    });
+    }, [&](bool vertical, const FT& line) { return reached_not_before(compare_t, ray, vertical, line, t_max); });
     return found;
   }
 
   // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (any t
   // when t_max is null), by the exact t of their entries, ties by i (internal::hits_in_order). One walk,
   // to the cell the ray leaves at or after t_max (or out of the box), every listed rectangle tested (a
-  // local partition's hits taken in order from it), then a sort of the entries by exact comparisons that
-  // drops the repeats of a rectangle listed in several cells. Precondition: d != 0, t_max null or >= 0.
+  // local partition's hits taken in order from it), then a sort of the entries that drops the repeats of a
+  // rectangle listed in several cells (internal::hits_of_found). Precondition: d != 0, t_max null or >= 0.
   template <class Skip>
   std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
   {
@@ -260,26 +256,8 @@ class Uniform_grid_tracer_2 {
       for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k)
         if (!skip(static_cast<std::size_t>(id_[entries_[k]]))) take(entries_[k]);
       return false;
-    }, [&](bool vertical, const FT& line) {  // the cell's exit line reached at t >= t_max: nothing later counts
-      return t_max && compare_t(line, vertical ? ray.ox : ray.oy, vertical ? ray.dx : ray.dy, vertical ? ray.dx_lo : ray.dy_lo, *t_max) != CGAL::SMALLER;
-    });
-    std::sort(inside.begin(), inside.end());
-    inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
-    const auto same_rectangle = [](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return a.index == b.index; };
-    std::vector<Hit> hits;
-    for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
-    if constexpr (Traits::has_exact_predicates) {
-      std::sort(entries.begin(), entries.end(), [&q](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return q.before(a, b); });
-      entries.erase(std::unique(entries.begin(), entries.end(), same_rectangle), entries.end());
-      for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
-    } else {
-      // Rounded comparisons need not be an order: by index to drop the repeats, then by the rounded t.
-      std::sort(entries.begin(), entries.end(), [](const internal::Entry<FT>& a, const internal::Entry<FT>& b) { return a.index < b.index; });
-      entries.erase(std::unique(entries.begin(), entries.end(), same_rectangle), entries.end());
-      for (const internal::Entry<FT>& e : entries) hits.push_back(q.make_hit(e));
-      internal::sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end());
-    }
-    return hits;
+    }, [&](bool vertical, const FT& line) { return t_max && reached_not_before(compare_t, ray, vertical, line, *t_max); });
+    return internal::hits_of_found(q, inside, entries);
   }
 
   // Calls f(i) for every rectangle i that contains the point (closed), in the order of a cell's list.
@@ -425,6 +403,14 @@ class Uniform_grid_tracer_2 {
         if (p.row < 0 || p.row >= ny) return;
       }
     }
+  }
+
+  // Is the cell's exit line x = line (`vertical`) or y = line reached at t >= t_max? Then nothing beyond the
+  // cell is met by t_max.
+  template <class Compare_t>
+  static bool reached_not_before(const Compare_t& compare_t, const Ray& ray, bool vertical, const FT& line, const FT& t_max)
+  {
+    return compare_t(line, vertical ? ray.ox : ray.oy, vertical ? ray.dx : ray.dy, vertical ? ray.dx_lo : ray.dy_lo, t_max) != CGAL::SMALLER;
   }
 
   // Is entry b reached at a parameter no later than the vertical line x = c (canonical)?

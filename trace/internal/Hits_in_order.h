@@ -41,6 +41,27 @@ void sort_by_rounded_t(Iterator first, Iterator last)
   std::sort(first, last, [&key](const auto& a, const auto& b) { return key(a) < key(b); });
 }
 
+// The hits a traversal found, in order along the query's ray: the rectangles containing the origin (t = 0) by
+// index, then the entries by the exact (t, index), each rectangle once however often it was found; under
+// rounded predicates the entries by index, to drop the repeats, and the hits by their rounded t.
+template <class Traits>
+std::vector<Ray_hit_2<typename Traits::FT>> hits_of_found(const Canonical_query_2<Traits>& q, std::vector<std::size_t>& inside,
+                                                           std::vector<Entry<typename Traits::FT>>& entries)
+{
+  using E = Entry<typename Traits::FT>;
+  std::sort(inside.begin(), inside.end());
+  inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
+  if constexpr (Traits::has_exact_predicates) std::sort(entries.begin(), entries.end(), [&q](const E& a, const E& b) { return q.before(a, b); });
+  else std::sort(entries.begin(), entries.end(), [](const E& a, const E& b) { return a.index < b.index; });
+  entries.erase(std::unique(entries.begin(), entries.end(), [](const E& a, const E& b) { return a.index == b.index; }), entries.end());
+  std::vector<Ray_hit_2<typename Traits::FT>> hits;
+  hits.reserve(inside.size() + entries.size());
+  for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
+  for (const E& e : entries) hits.push_back(q.make_hit(e));
+  if constexpr (!Traits::has_exact_predicates) sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end());
+  return hits;
+}
+
 // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (at any t
 // when t_max is null), ordered by the exact t of their entries, ties by i; in mode exclude_origin those that
 // contain the origin are left out. Without the tracer's own, k hits take k + 1 first-hit queries.
