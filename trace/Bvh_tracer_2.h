@@ -120,29 +120,20 @@ class Bvh_tracer_2 {
   // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (any t
   // when t_max is null), by the exact t of their entries, ties by i (internal::hits_in_order); in mode
   // exclude_origin those containing the origin left out. One traversal with the bound fixed at t_max, then
-  // a sort of the k entries (internal::hits_of_found). Precondition: d != 0, t_max null or *t_max >= 0.
+  // a sort of the k entries (internal::Found_hits). Precondition: d != 0, t_max null or *t_max >= 0.
   template <class Skip>
   std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
   {
     const Query q(traits_, ray, &scene_.box());
     const Filter f(ray, magnitude_);
-    const auto compare_t = traits_.compare_ray_parameter_2_object();
     Bound bound;
     if (t_max) bound.lower_to(f.upper_of_parameter(*t_max));
-    std::vector<std::size_t> inside;
-    std::vector<internal::Entry<FT>> entries;
+    internal::Found_hits<Traits> found(q, traits_, t_max, mode);
     traverse(f, bound, [&](std::size_t i) {
-      if (skip(i)) return false;
-      const Rectangle_2<FT>& r = scene_.rectangles()[i];
-      if (q.origin_in(r)) {
-        if (mode == Origin_mode::closed) inside.push_back(i);
-        return false;
-      }
-      const internal::Entry<FT> e = q.entry(r, i);
-      if (e.valid() && (!t_max || internal::entry_not_after(q, compare_t, e, *t_max))) entries.push_back(e);
+      if (!skip(i)) found.take(scene_.rectangles()[i], i);
       return false;
     });
-    return internal::hits_of_found(q, inside, entries);
+    return found.hits();
   }
 
   // Calls f(i) for every rectangle i that contains the point (closed), in the tree's order.

@@ -230,34 +230,30 @@ class Uniform_grid_tracer_2 {
   // when t_max is null), by the exact t of their entries, ties by i (internal::hits_in_order). One walk,
   // to the cell the ray leaves at or after t_max (or out of the box), every listed rectangle tested (a
   // local partition's hits taken in order from it), then a sort of the entries that drops the repeats of a
-  // rectangle listed in several cells (internal::hits_of_found). Precondition: d != 0, t_max null or >= 0.
+  // rectangle listed in several cells (internal::Found_hits). Precondition: d != 0, t_max null or >= 0.
   template <class Skip>
   std::vector<Hit> hits_in_order(const Ray& ray, const FT* t_max, Origin_mode mode, const Skip& skip) const
   {
     const Query q(traits_, ray, &scene_.box());
     if (!q.box_exit(scene_.box()).valid()) return {};
     const auto compare_t = traits_.compare_ray_parameter_2_object();
-    std::vector<std::size_t> inside;
-    std::vector<internal::Entry<FT>> entries;
-    const auto take = [&](std::uint32_t j) {  // rects_[j], not skipped, met in the cell being walked
-      if (q.origin_in(rects_[j])) {
-        if (mode == Origin_mode::closed) inside.push_back(id_[j]);
-        return;
-      }
-      const internal::Entry<FT> e = q.entry(rects_[j], id_[j]);
-      if (e.valid() && (!t_max || internal::entry_not_after(q, compare_t, e, *t_max))) entries.push_back(e);
-    };
+    internal::Found_hits<Traits> found(q, traits_, t_max, mode);
     walk(q, [&](std::size_t cell) {
       if (const Local* local = local_partition(cell)) {
         // The clipped part's hit stands for the rectangle's, whose own entry is no later.
-        for (const Hit& h : internal::hits_in_order(local->tracer, ray, t_max, mode, local_skip(q, *local, mode, skip))) take(local->position[h.rectangle()]);
+        for (const Hit& h : internal::hits_in_order(local->tracer, ray, t_max, mode, local_skip(q, *local, mode, skip))) {
+          const std::uint32_t j = local->position[h.rectangle()];
+          found.take(rects_[j], id_[j]);
+        }
         return false;
       }
-      for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k)
-        if (!skip(static_cast<std::size_t>(id_[entries_[k]]))) take(entries_[k]);
+      for (std::uint32_t k = offset_[cell]; k < offset_[cell + 1]; ++k) {
+        const std::uint32_t j = entries_[k];
+        if (!skip(static_cast<std::size_t>(id_[j]))) found.take(rects_[j], id_[j]);
+      }
       return false;
     }, [&](bool vertical, const FT& line) { return t_max && reached_not_before(compare_t, ray, vertical, line, *t_max); });
-    return internal::hits_of_found(q, inside, entries);
+    return found.hits();
   }
 
   // Calls f(i) for every rectangle i that contains the point (closed), in the order of a cell's list.

@@ -41,26 +41,52 @@ void sort_by_rounded_t(Iterator first, Iterator last)
   std::sort(first, last, [&key](const auto& a, const auto& b) { return key(a) < key(b); });
 }
 
-// The hits a traversal found, in order along the query's ray: the rectangles containing the origin (t = 0) by
-// index, then the entries by the exact (t, index), each rectangle once however often it was found; under
-// rounded predicates the entries by index, to drop the repeats, and the hits by their rounded t.
+// What a traversal for all the hits of a ray finds: take(r, i) for every rectangle whose box or cell the
+// ray may meet (the same rectangle any number of times), then hits(): the rectangles containing the origin
+// (t = 0, mode closed) by index, then those entered at t <= *t_max (any t when t_max is null) by the exact
+// (t, index), each once; under rounded predicates the entries by index, to drop the repeats, then the hits
+// by their rounded t.
 template <class Traits>
-std::vector<Ray_hit_2<typename Traits::FT>> hits_of_found(const Canonical_query_2<Traits>& q, std::vector<std::size_t>& inside,
-                                                           std::vector<Entry<typename Traits::FT>>& entries)
-{
-  using E = Entry<typename Traits::FT>;
-  std::sort(inside.begin(), inside.end());
-  inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
-  if constexpr (Traits::has_exact_predicates) std::sort(entries.begin(), entries.end(), [&q](const E& a, const E& b) { return q.before(a, b); });
-  else std::sort(entries.begin(), entries.end(), [](const E& a, const E& b) { return a.index < b.index; });
-  entries.erase(std::unique(entries.begin(), entries.end(), [](const E& a, const E& b) { return a.index == b.index; }), entries.end());
-  std::vector<Ray_hit_2<typename Traits::FT>> hits;
-  hits.reserve(inside.size() + entries.size());
-  for (const std::size_t i : inside) hits.push_back(q.make_inside(i));
-  for (const E& e : entries) hits.push_back(q.make_hit(e));
-  if constexpr (!Traits::has_exact_predicates) sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside.size()), hits.end());
-  return hits;
-}
+class Found_hits {
+ public:
+  using FT = typename Traits::FT;
+  Found_hits(const Canonical_query_2<Traits>& q, const Traits& traits, const FT* t_max, Origin_mode mode)
+      : q_(q), compare_t_(traits.compare_ray_parameter_2_object()), t_max_(t_max), mode_(mode)
+  {
+  }
+  void take(const Rectangle_2<FT>& r, std::size_t i)
+  {
+    if (q_.origin_in(r)) {
+      if (mode_ == Origin_mode::closed) inside_.push_back(i);
+      return;
+    }
+    const Entry<FT> e = q_.entry(r, i);
+    if (e.valid() && (!t_max_ || entry_not_after(q_, compare_t_, e, *t_max_))) entries_.push_back(e);
+  }
+  std::vector<Ray_hit_2<FT>> hits()
+  {
+    using E = Entry<FT>;
+    std::sort(inside_.begin(), inside_.end());
+    inside_.erase(std::unique(inside_.begin(), inside_.end()), inside_.end());
+    if constexpr (Traits::has_exact_predicates) std::sort(entries_.begin(), entries_.end(), [this](const E& a, const E& b) { return q_.before(a, b); });
+    else std::sort(entries_.begin(), entries_.end(), [](const E& a, const E& b) { return a.index < b.index; });
+    entries_.erase(std::unique(entries_.begin(), entries_.end(), [](const E& a, const E& b) { return a.index == b.index; }), entries_.end());
+    std::vector<Ray_hit_2<FT>> hits;
+    hits.reserve(inside_.size() + entries_.size());
+    for (const std::size_t i : inside_) hits.push_back(q_.make_inside(i));
+    for (const E& e : entries_) hits.push_back(q_.make_hit(e));
+    if constexpr (!Traits::has_exact_predicates) sort_by_rounded_t(hits.begin() + static_cast<std::ptrdiff_t>(inside_.size()), hits.end());
+    return hits;
+  }
+
+ private:
+  const Canonical_query_2<Traits>& q_;
+  typename Traits::Compare_ray_parameter_2 compare_t_;
+  const FT* t_max_;
+  Origin_mode mode_;
+  std::vector<std::size_t> inside_;
+  std::vector<Entry<FT>> entries_;
+};
 
 // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (at any t
 // when t_max is null), ordered by the exact t of their entries, ties by i; in mode exclude_origin those that
@@ -74,7 +100,7 @@ std::vector<typename Tracer::Hit> hits_in_order(const Tracer& tracer, const type
     return tracer.hits_in_order(ray, t_max, mode, skip);
   } else {
     using Traits = typename Tracer::Traits;
-    const Traits traits;
+    const Traits traits;  // a model of RayShootingTraits_2 is default-constructible, as every tracer's default argument
     const Canonical_query_2<Traits> query(traits, ray);
     const auto compare_t = traits.compare_ray_parameter_2_object();
     std::vector<std::size_t> found;  // the rectangles reported, sorted
