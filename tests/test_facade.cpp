@@ -186,11 +186,7 @@ void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rect
 
 }  // namespace
 
-// The double kernel too: its side tests of small integers and halves round nothing, so its answers are
-// exact here (its lists of all intersections sorted by the rounded t).
-using Kernels_exact_on_small_integers = std::tuple<Kernel_epick, Kernel_epeck, Kernel_exact, Kernel_double>;
-
-TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerate integer scenes", "[facade]", Kernels_exact_on_small_integers)
+TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerate integer scenes", "[facade]", Exact_predicates_kernels)
 {
   using K = TestType;
   std::mt19937 rng(20261217);
@@ -414,4 +410,45 @@ TEMPLATE_LIST_TEST_CASE("all_intersections lists every rectangle met, in exact o
   const Ray_shooting_2<K> none;
   REQUIRE(none.number_of_intersected_primitives(typename K::Ray_2(P(0, 0), P(1, 1))) == 0);
   REQUIRE_THROWS_AS(none.number_of_intersected_primitives(typename K::Segment_2(P(0, 0), P(0, 0))), std::invalid_argument);
+}
+
+TEST_CASE("all_intersections under the double kernel: well-formed lists, whatever its rounding decides", "[facade][double]")
+{
+  // Rounded predicates may decide wrongly, so nothing is compared with the exact answers; but every list
+  // names each rectangle once, and each point lies in its rectangle (the hierarchy and the grid sort by the
+  // rounded t, TR1 repeats its first hit).
+  using K = Kernel_double;
+  using Traits = Ray_shooting_traits_2<K>;
+  std::mt19937 rng(20261225);
+  for (int scene = 0; scene < 20; ++scene) {
+    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, 4 + scene % 5);
+    const auto rects = kernel_rectangles<K>(boxes);
+    const Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Traits>> tr1(rects.begin(), rects.end());
+    std::uniform_real_distribution<double> coord(-1, 10);
+    for (int shot = 0; shot < 60; ++shot) {
+      const K::Point_2 p(coord(rng), coord(rng)), q(coord(rng), coord(rng));  // arbitrary doubles: the rounding is real
+      if (p == q) continue;
+      INFO("from (" << p << ") through (" << q << ")");
+      const auto well_formed = [&](const auto& shooter, const auto& query) {
+        std::vector<std::pair<K::Point_2, std::size_t>> met;
+        shooter.all_intersections(query, std::back_inserter(met));
+        std::vector<std::size_t> ids;
+        for (const auto& [point, id] : met) {
+          REQUIRE(id < rects.size());
+          CHECK(rects[id].has_on_bounded_side(point) | rects[id].has_on_boundary(point));
+          ids.push_back(id);
+        }
+        std::sort(ids.begin(), ids.end());
+        CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+        CHECK(shooter.number_of_intersected_primitives(query) == met.size());
+      };
+      well_formed(bvh, K::Ray_2(p, q));
+      well_formed(bvh, K::Segment_2(p, q));
+      well_formed(grid, K::Ray_2(p, q));
+      well_formed(grid, K::Segment_2(p, q));
+      well_formed(tr1, K::Ray_2(p, q));
+    }
+  }
 }
