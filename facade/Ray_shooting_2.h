@@ -2,7 +2,8 @@
 //
 // Ray_shooting_2<K, Id, Tracer>: first-hit ray and segment shooting among axis-parallel rectangles, in CGAL's
 // idiom (docs/manual.md). CGAL objects in and out: a range of K::Iso_rectangle_2 or CGAL::Bbox_2 (directly
-// or through property maps), K::Ray_2 and K::Segment_2 queries, K::Point_2 and the tool's own ids back.
+// or through property maps), K::Ray_2, K::Segment_2 and K::Point_2 queries, K::Point_2 and the tool's own ids
+// back.
 #ifndef STAIRCAST_RAY_SHOOTING_2_H
 #define STAIRCAST_RAY_SHOOTING_2_H
 
@@ -16,6 +17,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
 #include <memory>
@@ -94,6 +96,9 @@ class Ray_shooting_2 {
   std::optional<Intersection> first_intersection(const Ray_2& r) const { return first_intersection(r, internal::No_skip()); }
   /// The first intersection of the closed segment from `s.source()` to `s.target()` (parameter in [0, 1]).
   std::optional<Intersection> first_intersection(const Segment_2& s) const { return first_intersection(s, internal::No_skip()); }
+  /// For a point: the point and the least position among the rectangles containing it (closed), or none.
+  /// Every query below takes a point the same way: the rectangles that contain it, by position.
+  std::optional<Intersection> first_intersection(const Point_2& p) const { return first_intersection(p, internal::No_skip()); }
   /// The same, the rectangles whose id `skip(id)` names (true) left out as if absent.
   template <class Query, class Skip>
   std::optional<Intersection> first_intersection(const Query& query, const Skip& skip) const
@@ -103,7 +108,7 @@ class Ray_shooting_2 {
     return Intersection(Point_2(h->x(), h->y()), id(h->rectangle()));
   }
 
-  /// The id of the first rectangle the ray or segment meets, or none.
+  /// The id of the first rectangle the ray, segment or point meets, or none.
   template <class Query>
   std::optional<Id> first_intersected_primitive(const Query& query) const { return first_intersected_primitive(query, internal::No_skip()); }
   template <class Query, class Skip>
@@ -114,7 +119,7 @@ class Ray_shooting_2 {
     return id(h->rectangle());
   }
 
-  /// Whether the ray or segment meets a rectangle. A segment without a skip functor is asked as the
+  /// Whether the ray, segment or point meets a rectangle. A segment without a skip functor is asked as the
   /// tracer's `any_hit` up to its target (t = 1), which may stop at any rectangle it meets, not the first.
   template <class Query>
   bool do_intersect(const Query& query) const
@@ -131,7 +136,7 @@ class Ray_shooting_2 {
 
   /// Every rectangle the ray or segment meets, as (entry point, id), in order along the query: by the
   /// parameter of the entry (the source when it lies in the rectangle), decided exactly, ties by position in
-  /// the range (docs/manual.md, "All intersections").
+  /// the range (docs/manual.md, "All intersections"). For a point: those containing it, by position.
   template <class Query, class OutputIterator>
   OutputIterator all_intersections(const Query& query, OutputIterator out) const { return all_intersections(query, out, internal::No_skip()); }
   template <class Query, class OutputIterator, class Skip>
@@ -140,7 +145,7 @@ class Ray_shooting_2 {
     for (const Hit& h : hits_in_order_of(query, skip)) *out++ = Intersection(Point_2(h.x(), h.y()), id(h.rectangle()));
     return out;
   }
-  /// The ids of the rectangles the ray or segment meets, in order along the query.
+  /// The ids of the rectangles the ray, segment or point meets, in order along the query.
   template <class Query, class OutputIterator>
   OutputIterator all_intersected_primitives(const Query& query, OutputIterator out) const
   {
@@ -152,7 +157,7 @@ class Ray_shooting_2 {
     for (const Hit& h : hits_in_order_of(query, skip)) *out++ = id(h.rectangle());
     return out;
   }
-  /// How many rectangles the ray or segment meets.
+  /// How many rectangles the ray, segment or point meets.
   template <class Query>
   std::size_t number_of_intersected_primitives(const Query& query) const { return number_of_intersected_primitives(query, internal::No_skip()); }
   template <class Query, class Skip>
@@ -254,6 +259,31 @@ class Ray_shooting_2 {
     Hit h = trace(q, skip);
     if (!internal::segment_reaches(h, tracer_->scene(), q, s.target())) return std::nullopt;
     return h;
+  }
+
+  // The rectangles containing the point, not skipped, by position; each met at the point (t = 0).
+  template <class Skip>
+  std::vector<Hit> hits_in_order_of(const Point_2& p, const Skip& skip) const
+  {
+    if (!tracer_) return {};
+    std::vector<std::size_t> positions;
+    const FT x = p.x(), y = p.y();
+    tracer_->for_each_containing(x, y, [&](std::size_t i) {
+      if constexpr (std::is_same<Skip, internal::No_skip>::value) positions.push_back(i);
+      else if (!on_positions(skip)(i)) positions.push_back(i);
+    });
+    std::sort(positions.begin(), positions.end());
+    std::vector<Hit> hits;
+    hits.reserve(positions.size());
+    for (std::size_t i : positions) hits.push_back(Hit::make_hit(i, Hit_feature::inside, FT(0), x, y));
+    return hits;
+  }
+  template <class Skip>
+  std::optional<Hit> hit_of(const Point_2& p, const Skip& skip) const
+  {
+    std::vector<Hit> hits = hits_in_order_of(p, skip);
+    if (hits.empty()) return std::nullopt;
+    return std::move(hits.front());
   }
 
   // A skip functor on ids as the tracers ask it, by position (stored ids by reference, not copied).

@@ -157,6 +157,38 @@ void check_all_intersections(const Shooter& shooter, const Query& query, const s
   REQUIRE(shooter.number_of_intersected_primitives(query, skip) == want.size());
 }
 
+// Every query of a point against CGAL's own test of each rectangle (Iso_rectangle_2::has_on_unbounded_side
+// under Epeck): the rectangles holding it, by position, each met at the point.
+template <class K, class Shooter, class Skip>
+void check_point_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rectangle_2>& exact_rects, double x, double y, const Skip& skip)
+{
+  using P = typename K::Point_2;
+  const P p(x, y);
+  std::vector<std::size_t> want;
+  for (std::size_t i = 0; i < exact_rects.size(); ++i)
+    if (!skip(i) && !exact_rects[i].has_on_unbounded_side(EK::Point_2(x, y))) want.push_back(i);
+  INFO("point (" << x << ", " << y << ")");
+  std::vector<std::pair<P, std::size_t>> met;
+  shooter.all_intersections(p, std::back_inserter(met), skip);
+  REQUIRE(met.size() == want.size());
+  for (std::size_t k = 0; k < met.size(); ++k) {
+    REQUIRE(met[k].second == want[k]);
+    REQUIRE(met[k].first == p);
+  }
+  std::vector<std::size_t> ids;
+  shooter.all_intersected_primitives(p, std::back_inserter(ids), skip);
+  REQUIRE(ids == want);
+  REQUIRE(shooter.number_of_intersected_primitives(p, skip) == want.size());
+  REQUIRE(shooter.do_intersect(p, skip) == !want.empty());
+  const auto first = shooter.first_intersection(p, skip);
+  REQUIRE(first.has_value() == !want.empty());
+  if (first) {
+    REQUIRE(first->first == p);
+    REQUIRE(first->second == want.front());
+    REQUIRE(shooter.first_intersected_primitive(p, skip) == first->second);
+  }
+}
+
 template <class K, class Shooter>
 void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rectangle_2>& exact_rects, const std::vector<Shot>& shots,
                           const std::function<bool(std::size_t)>& skip)
@@ -181,6 +213,7 @@ void check_against_oracle(const Shooter& shooter, const std::vector<EK::Iso_rect
     if (primitive) REQUIRE(*primitive == want_seg->id);
     check_all_intersections<K>(shooter, ray, oracle_all(exact_rects, eray, skip), skip_id);
     check_all_intersections<K>(shooter, seg, oracle_all(exact_rects, eseg, skip), skip_id);
+    check_point_against_oracle<K>(shooter, exact_rects, s.px, s.py, skip_id);  // corners, sides, inside, outside
   }
 }
 
@@ -407,9 +440,45 @@ TEMPLATE_LIST_TEST_CASE("all_intersections lists every rectangle met, in exact o
   std::vector<std::string> names;
   named.all_intersected_primitives(typename K::Ray_2(P(-1, 1), P(0, 1)), std::back_inserter(names), [](const std::string& id) { return id == "b"; });
   REQUIRE(names == std::vector<std::string>{"d", "e", "a", "c"});
+  names.clear();
+  named.all_intersected_primitives(P(1, 1), std::back_inserter(names));
+  REQUIRE(names == std::vector<std::string>{"a", "b"});  // on a's left side and b's right side
+  names.clear();
+  named.all_intersected_primitives(P(1, 1), std::back_inserter(names), [](const std::string& id) { return id == "a"; });
+  REQUIRE(names == std::vector<std::string>{"b"});
+  REQUIRE(named.first_intersected_primitive(P(-1, 1)) == std::optional<std::string>("d"));  // d and e: d comes first
   const Ray_shooting_2<K> none;
   REQUIRE(none.number_of_intersected_primitives(typename K::Ray_2(P(0, 0), P(1, 1))) == 0);
+  REQUIRE(!none.do_intersect(P(0, 0)));
+  REQUIRE(!none.first_intersection(P(0, 0)));
   REQUIRE_THROWS_AS(none.number_of_intersected_primitives(typename K::Segment_2(P(0, 0), P(0, 0))), std::invalid_argument);
+}
+
+TEST_CASE("Point queries are exact under the double kernel too: coordinate comparisons only", "[facade][double]")
+{
+  using K = Kernel_double;
+  using Traits = Ray_shooting_traits_2<K>;
+  std::mt19937 rng(20261226);
+  for (int scene = 0; scene < 20; ++scene) {
+    const int size = 4 + scene % 5;
+    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, size);
+    const auto rects = kernel_rectangles<K>(boxes);
+    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const Ray_shooting_2<K> shooter(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Staircase_tracer_2<Traits>> tr1(rects.begin(), rects.end());
+    const Ray_shooting_2<K, std::size_t, Sorted_list_tracer_2<Traits>> tr3(rects.begin(), rects.end());
+    for (int ix = -1; ix <= 2 * size + 8; ++ix)
+      for (int iy = -1; iy <= 2 * size + 8; ++iy) {
+        const double x = ix / 2.0, y = iy / 2.0;
+        check_point_against_oracle<K>(shooter, exact_rects, x, y, skip_nothing);
+        check_point_against_oracle<K>(bvh, exact_rects, x, y, skip_nothing);
+        check_point_against_oracle<K>(grid, exact_rects, x, y, skip_nothing);
+        check_point_against_oracle<K>(tr1, exact_rects, x, y, [](std::size_t i) { return i % 2 == 1; });
+        check_point_against_oracle<K>(tr3, exact_rects, x, y, skip_nothing);
+      }
+  }
 }
 
 TEST_CASE("all_intersections under the double kernel: well-formed lists, whatever its rounding decides", "[facade][double]")

@@ -50,6 +50,9 @@ bool check(bool ok, const char* what)
     shooter.all_intersections(K::Segment_2(p, q), std::back_inserter(met));                                      \
     shooter.all_intersected_primitives(K::Segment_2(p, q), std::back_inserter(ids));                             \
     std::size_t crossed = shooter.number_of_intersected_primitives(K::Segment_2(p, q));                          \
+    bool covered = shooter.do_intersect(p);                                                                      \
+    std::vector<std::size_t> holding;                                                                            \
+    shooter.all_intersected_primitives(q, std::back_inserter(holding));                                          \
     std::size_t n = shooter.size();                                                                              \
     bool e = shooter.empty();                                                                                    \
                                                                                                                  \
@@ -69,6 +72,7 @@ bool check(bool ok, const char* what)
            check(met.size() == 1 && met[0] == *h && ids == std::vector<std::size_t>{0} && crossed == 1,           \
                  "all intersections of the segment touching the first side") &&                                 \
            check(shooter.number_of_intersected_primitives(ray) == 10, "all intersections of the ray") &&          \
+           check(!covered && holding == std::vector<std::size_t>{0}, "points: p in none, q on the first side") &&    \
            check(named_id && *named_id == "second", "property maps");                                            \
   }
 
