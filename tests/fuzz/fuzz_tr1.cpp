@@ -12,7 +12,9 @@
 //   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it, under epick and epeck;
 //   - every hit in order along the ray (internal::hits_in_order: the hierarchy's and the grids' own, TR1's
 //     repeated first hits), on the whole ray and up to t = 1, against the exact TR2's repeated first hits;
-//   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box.
+//   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box;
+//   - the rectangles containing the rays' origins and their first hits' points where those are doubles
+//     (for_each_containing of every method and kernel, the double kernel's too: comparisons only).
 // The input format: byte 0 gives the number of rectangles, then four numbers per rectangle and six for the
 // ray (table indices). Bytes after that extend the case without changing it: a second scene with more
 // rectangles and rays from a table with negatives, and an explicit box.
@@ -266,6 +268,32 @@ struct Checker {
           if (!d.is_miss() && (std::isnan(d.t()) || d.t() < 0 || !std::isfinite(d.x()) || !std::isfinite(d.y()) ||
                                !scene.box().contains(d.x(), d.y())))
             fail("double kernel (TR1, the grid or the bvh): NaN, negative t or a point outside the box", m, i);
+      }
+    }
+    // The rectangles containing a point (for_each_containing, by position): the rays' origins and their exact
+    // first-hit points where those are doubles (on a side or a corner), against a scan of comparisons.
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      std::vector<std::pair<double, double>> points = {{rays[i].ox, rays[i].oy}};
+      const Ray_hit_2<Q> want = oracle.first_hit(convert<Q>(rays[i]));
+      if (want.is_hit() && Q(nearest_double(want.x())) == want.x() && Q(nearest_double(want.y())) == want.y())
+        points.emplace_back(nearest_double(want.x()), nearest_double(want.y()));
+      for (const auto& [x, y] : points) {
+        std::vector<std::size_t> expected;
+        for (std::size_t k = 0; k < scene.size(); ++k) {
+          const Rectangle_2<double>& r = scene.rectangles()[k];
+          if (r.xmin <= x && x <= r.xmax && r.ymin <= y && y <= r.ymax) expected.push_back(k);
+        }
+        const auto holding = [&](const auto& tracer, const auto& px, const auto& py) {
+          std::vector<std::size_t> got;
+          tracer.for_each_containing(px, py, [&](std::size_t k) { got.push_back(k); });
+          std::sort(got.begin(), got.end());
+          return got == expected;
+        };
+        const Kernel_epeck::FT lx(x), ly(y);
+        if (!holding(epick, x, y) || !holding(epick_tr3, x, y) || !holding(grid, x, y) || !holding(fine_grid, x, y) || !holding(hybrid, x, y) ||
+            !holding(bvh, x, y) || !holding(bvh_epeck, lx, ly) || !holding(grid_epeck, lx, ly) || !holding(grid_exact, Q(x), Q(y)) ||
+            !holding(plain, x, y) || !holding(grid_plain, x, y) || !holding(bvh_plain, x, y))
+          fail("for_each_containing: the rectangles holding a point differ", -1, i);
       }
     }
   }
