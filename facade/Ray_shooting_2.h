@@ -22,6 +22,7 @@
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -68,9 +69,7 @@ class Ray_shooting_2 {
   template <class InputIterator>
   Ray_shooting_2(InputIterator first, InputIterator last)
   {
-    static_assert(std::is_convertible<std::size_t, Id>::value, "staircast: without an id map, the ids are positions (std::size_t)");
-    using Value = typename std::iterator_traits<InputIterator>::value_type;
-    insert(first, last, CGAL::Identity_property_map<Value>(), static_cast<const Positions_as_ids*>(nullptr));
+    insert(first, last);
   }
 
   /// The rectangles `get(rectangle_map, *it)` (K::Iso_rectangle_2 or CGAL::Bbox_2) for it in [first, last),
@@ -78,7 +77,30 @@ class Ray_shooting_2 {
   template <class InputIterator, class RectangleMap, class IdMap>
   Ray_shooting_2(InputIterator first, InputIterator last, RectangleMap rectangle_map, IdMap id_map)
   {
-    insert(first, last, rectangle_map, &id_map);
+    insert(first, last, rectangle_map, id_map);
+  }
+
+  /// Adds the rectangles of [first, last), their ids their positions (from size() on), and builds the
+  /// method's structure again over the whole set (docs/manual.md, "Construction"): O(the build of all
+  /// rectangles) per call. Strong guarantee: if reading or building throws, the set is unchanged.
+  template <class InputIterator>
+  void insert(InputIterator first, InputIterator last)
+  {
+    static_assert(std::is_convertible<std::size_t, Id>::value, "staircast: without an id map, the ids are positions (std::size_t)");
+    using Value = typename std::iterator_traits<InputIterator>::value_type;
+    append(first, last, CGAL::Identity_property_map<Value>(), static_cast<const Positions_as_ids*>(nullptr));
+  }
+  /// The same with readable property maps: `get(rectangle_map, *it)` the rectangle, `get(id_map, *it)` its id.
+  template <class InputIterator, class RectangleMap, class IdMap>
+  void insert(InputIterator first, InputIterator last, RectangleMap rectangle_map, IdMap id_map)
+  {
+    append(first, last, rectangle_map, &id_map);
+  }
+  /// The empty set.
+  void clear()
+  {
+    tracer_.reset();
+    ids_.clear();
   }
 
   std::size_t size() const { return tracer_ ? tracer_->scene().size() : 0; }
@@ -222,17 +244,44 @@ class Ray_shooting_2 {
   template <class T>
   struct has_build_all<T, std::void_t<decltype(std::declval<const T&>().build_all())>> : std::true_type {};
 
+  // The set's rectangles and ids with those of the range appended, then the tracer built over all of them;
+  // nothing of the set changes until both are complete. Ids stay empty while every id is a position.
   template <class InputIterator, class RectangleMap, class IdMap>
-  void insert(InputIterator first, InputIterator last, RectangleMap rectangle_map, const IdMap* id_map)
+  void append(InputIterator first, InputIterator last, RectangleMap rectangle_map, const IdMap* id_map)
   {
+    constexpr bool positions = std::is_same<IdMap, Positions_as_ids>::value;
     std::vector<Rectangle_2<FT>> rectangles;
+    if (tracer_) rectangles = tracer_->scene().rectangles();
+    const std::size_t old_size = rectangles.size();
     if constexpr (std::is_base_of<std::forward_iterator_tag, typename std::iterator_traits<InputIterator>::iterator_category>::value)
-      rectangles.reserve(static_cast<std::size_t>(std::distance(first, last)));
+      rectangles.reserve(old_size + static_cast<std::size_t>(std::distance(first, last)));
+    std::vector<Id> ids;
     for (; first != last; ++first) {
-      rectangles.push_back(internal::rectangle_of<FT>(get(rectangle_map, *first), rectangles.size()));
-      if constexpr (!std::is_same<IdMap, Positions_as_ids>::value) ids_.push_back(get(*id_map, *first));
+      rectangles.push_back(internal::rectangle_of<FT>(get(rectangle_map, *first), rectangles.size() - old_size));
+      if constexpr (!positions) ids.push_back(get(*id_map, *first));
     }
-    if (!rectangles.empty()) tracer_ = std::make_unique<const Tracer>(Scene_2<FT>(std::move(rectangles)));
+    if (rectangles.size() == old_size) return;
+    std::vector<Id> all_ids;
+    if (!positions || !ids_.empty()) {
+      all_ids = ids_;
+      all_ids.reserve(rectangles.size());
+      for (std::size_t i = all_ids.size(); i < old_size; ++i) all_ids.push_back(position_id(i));
+      if constexpr (positions) {
+        for (std::size_t i = old_size; i < rectangles.size(); ++i) all_ids.push_back(position_id(i));
+      } else {
+        all_ids.insert(all_ids.end(), std::make_move_iterator(ids.begin()), std::make_move_iterator(ids.end()));
+      }
+    }
+    auto tracer = std::make_unique<const Tracer>(Scene_2<FT>(std::move(rectangles)));
+    tracer_ = std::move(tracer);
+    ids_ = std::move(all_ids);
+  }
+  // The id of a rectangle named by its position (only where positions convert to Id: a set that has
+  // rectangles without ids of their own).
+  static Id position_id(std::size_t position)
+  {
+    if constexpr (std::is_convertible<std::size_t, Id>::value) return Id(position);
+    else throw std::logic_error("staircast::Ray_shooting_2: a rectangle without an id");  // not reached
   }
 
   Query_ray_2<FT> query_of(const Ray_2& r) const

@@ -251,6 +251,71 @@ TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerat
   }
 }
 
+TEMPLATE_LIST_TEST_CASE("insert adds ranges to the set: the answers are those of the whole set", "[facade]", Exact_predicates_kernels)
+{
+  using K = TestType;
+  using Traits = Ray_shooting_traits_2<K>;
+  std::mt19937 rng(20261227);
+  for (int scene = 0; scene < 12; ++scene) {
+    const int size = 4 + scene % 5;
+    const std::vector<Box> boxes = integer_scene(rng, 3 + scene % 11, size);
+    const auto rects = kernel_rectangles<K>(boxes);
+    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const std::vector<Shot> shots = grid_shots(rng, 40, size);
+    // In three ranges: a constructor and two insertions, or an empty set and three.
+    const auto third = rects.begin() + static_cast<std::ptrdiff_t>(rects.size() / 3), two_thirds = rects.begin() + static_cast<std::ptrdiff_t>(2 * rects.size() / 3);
+    Ray_shooting_2<K> shooter(rects.begin(), third);
+    shooter.insert(third, two_thirds);
+    shooter.insert(two_thirds, rects.end());
+    Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh;
+    shooter.insert(rects.end(), rects.end());  // an empty range changes nothing
+    bvh.insert(rects.begin(), third);
+    bvh.insert(third, two_thirds);
+    bvh.insert(two_thirds, rects.end());
+    REQUIRE(shooter.size() == rects.size());
+    REQUIRE(bvh.size() == rects.size());
+    check_against_oracle<K>(shooter, exact_rects, shots, skip_nothing);
+    check_against_oracle<K>(bvh, exact_rects, shots, [](std::size_t i) { return i % 3 == 2; });
+  }
+}
+
+TEST_CASE("insert keeps the ids, mixes positions and id maps, leaves the set unchanged when it throws; clear empties it", "[facade]")
+{
+  using K = Kernel_epick;
+  using P = K::Point_2;
+  const std::vector<K::Iso_rectangle_2> first = {{P(1, 0), P(2, 1)}, {P(3, 0), P(4, 1)}};
+  Ray_shooting_2<K> shooter(first.begin(), first.end());  // ids 0 and 1: positions
+  using Cell = std::pair<K::Iso_rectangle_2, std::size_t>;
+  const std::vector<Cell> named = {{{P(0.5, 0), P(0.75, 1)}, 100}, {{P(5, 0), P(6, 1)}, 101}};
+  shooter.insert(named.begin(), named.end(), CGAL::First_of_pair_property_map<Cell>(), CGAL::Second_of_pair_property_map<Cell>());
+  const std::vector<K::Iso_rectangle_2> last = {{P(7, 0), P(8, 1)}};
+  shooter.insert(last.begin(), last.end());  // a position again: 4
+  std::vector<std::size_t> ids;
+  shooter.all_intersected_primitives(K::Ray_2(P(0, 0.5), P(1, 0.5)), std::back_inserter(ids));
+  REQUIRE(ids == std::vector<std::size_t>{100, 0, 1, 101, 4});
+  REQUIRE(shooter.id(2) == 100);
+
+  // A bad rectangle in the range: one clear error, and the set as it was.
+  const std::vector<CGAL::Bbox_2> bad = {CGAL::Bbox_2(10, 0, 11, 1), CGAL::Bbox_2(12, 0, 11, 1)};
+  REQUIRE_THROWS_WITH(shooter.insert(bad.begin(), bad.end()), Catch::Contains("position 1 of the range") && Catch::Contains("xmin > xmax"));
+  REQUIRE(shooter.size() == 5);
+  REQUIRE(shooter.number_of_intersected_primitives(K::Ray_2(P(0, 0.5), P(1, 0.5))) == 5);
+
+  shooter.clear();
+  REQUIRE(shooter.empty());
+  REQUIRE(!shooter.do_intersect(K::Ray_2(P(0, 0.5), P(1, 0.5))));
+  shooter.insert(last.begin(), last.end());
+  REQUIRE(shooter.first_intersected_primitive(K::Ray_2(P(0, 0.5), P(1, 0.5))) == std::optional<std::size_t>(0));
+
+  // Ids of another type: every insertion names its rectangles.
+  using Named = std::pair<K::Iso_rectangle_2, std::string>;
+  const std::vector<Named> a = {{{P(1, 0), P(2, 1)}, "a"}}, b = {{{P(-2, 0), P(-1, 1)}, "b"}};
+  Ray_shooting_2<K, std::string> by_name(a.begin(), a.end(), CGAL::First_of_pair_property_map<Named>(), CGAL::Second_of_pair_property_map<Named>());
+  by_name.insert(b.begin(), b.end(), CGAL::First_of_pair_property_map<Named>(), CGAL::Second_of_pair_property_map<Named>());
+  REQUIRE(by_name.first_intersected_primitive(K::Ray_2(P(0, 0.5), P(-1, 0.5))) == std::optional<std::string>("b"));
+  REQUIRE(by_name.first_intersected_primitive(K::Ray_2(P(0, 0.5), P(1, 0.5))) == std::optional<std::string>("a"));
+}
+
 TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 decides on the ray's two points, not a rounded direction", "[facade]", Exact_predicates_kernels)
 {
   using K = TestType;

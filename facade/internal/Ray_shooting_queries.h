@@ -38,7 +38,7 @@ bool is_finite_number(const FT& x)
 
 [[noreturn]] inline void throw_bad_rectangle(std::size_t position, const char* what)
 {
-  throw std::invalid_argument("staircast::Ray_shooting_2: the rectangle at position " + std::to_string(position) + " " + what);
+  throw std::invalid_argument("staircast::Ray_shooting_2: the rectangle at position " + std::to_string(position) + " of the range " + what);
 }
 
 // A closed rectangle from a kernel's Iso_rectangle_2 (always min <= max) or from a Bbox_2 (checked).

@@ -55,6 +55,10 @@ bool check(bool ok, const char* what)
     shooter.all_intersected_primitives(q, std::back_inserter(holding));                                          \
     std::size_t n = shooter.size();                                                                              \
     bool e = shooter.empty();                                                                                    \
+    staircast::Ray_shooting_2<K> grown(boxes.begin(), boxes.begin() + 5);                                        \
+    grown.insert(boxes.begin() + 5, boxes.end());                                                                \
+    const bool grown_ok = grown.size() == 10 && grown.number_of_intersected_primitives(ray) == 10;               \
+    grown.clear();                                                                                               \
                                                                                                                  \
     using Cell = std::pair<K::Iso_rectangle_2, std::string>;                                                     \
     const std::vector<Cell> cells = {{boxes[0], "first"}, {boxes[1], "second"}};                                 \
@@ -73,6 +77,7 @@ bool check(bool ok, const char* what)
                  "all intersections of the segment touching the first side") &&                                 \
            check(shooter.number_of_intersected_primitives(ray) == 10, "all intersections of the ray") &&          \
            check(!covered && holding == std::vector<std::size_t>{0}, "points: p in none, q on the first side") &&    \
+           check(grown_ok && grown.empty(), "insert, clear") &&                                                  \
            check(named_id && *named_id == "second", "property maps");                                            \
   }
 
