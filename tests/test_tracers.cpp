@@ -309,7 +309,7 @@ TEST_CASE("any_hit agrees with the exact first-hit parameter", "[oracle][any_hit
 }
 
 // Every hit in order along the ray (internal::hits_in_order: the hierarchy's and the grids' own traversals,
-// TR1's, TR2's and TR3's repeated first hits) against the slab oracle asked of each rectangle alone, sorted
+// TR1's, TR2's and TR3's one query collecting what it passes over) against the slab oracle asked of each rectangle alone, sorted
 // by (t, index): on the whole ray and up to t = 1, in both modes.
 template <class K>
 void check_hits_in_order_against_oracle(const Scene_2<double>& scene0, const std::vector<Query_ray_2<double>>& rays0)

@@ -11,7 +11,8 @@
 //   - t and the hit point: equal to the oracle's under epeck and exact, within a few ulps under epick;
 //   - any_hit (TR1, the grid, the hierarchy) at the oracle's t and below it, under epick and epeck;
 //   - every hit in order along the ray (internal::hits_in_order: the hierarchy's and the grids' own, TR1's
-//     repeated first hits), on the whole ray and up to t = 1, against the exact TR2's repeated first hits;
+//     one query collecting what it passes over), on the whole ray and up to t = 1, against the exact TR2
+//     asked of each rectangle alone;
 //   - under the rounded double kernel, only sanity: no NaN, t >= 0, the point in the box;
 //   - the rectangles containing the rays' origins and their first hits' points where those are doubles
 //     (for_each_containing of every method and kernel, the double kernel's too: comparisons only).
@@ -234,13 +235,19 @@ struct Checker {
           }
         }
         // Every hit in order along the ray, on the whole ray and up to t = 1: the hierarchy's and the grids'
-        // single traversals (with local partitions too) and TR1's repeated first hits equal the exact TR2's
-        // repeated first hits.
+        // single traversals (with local partitions too) and TR1's collecting query equal the exact TR2 asked
+        // of each rectangle alone.
         for (const bool up_to_one : {false, true}) {
           const Q one_q(1);
           const double one = 1;
           const Kernel_epeck::FT one_lazy(1);
-          const auto want_all = internal::hits_in_order(oracle, convert<Q>(ray), up_to_one ? &one_q : nullptr, mode, internal::No_skip());
+          // The oracle: the exact TR2 asked of each rectangle alone (all others skipped), by exact t, ties by index.
+          std::vector<Ray_hit_2<Q>> want_all;
+          for (std::size_t k = 0; k < scene.size(); ++k) {
+            Ray_hit_2<Q> h = oracle.first_hit(convert<Q>(ray), mode, [k](std::size_t j) { return j != k; });
+            if (h.is_hit() && (!up_to_one || h.t() <= one_q)) want_all.push_back(std::move(h));
+          }
+          std::stable_sort(want_all.begin(), want_all.end(), [](const auto& a, const auto& b) { return a.t() < b.t(); });
           const auto same_list = [&](const auto& got) {
             if (got.size() != want_all.size()) return false;
             for (std::size_t k = 0; k < got.size(); ++k)

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 staircast authors. SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Every rectangle a ray meets, in order along the ray (docs/manual.md, "All intersections"), from any model
-// of RayTracer_2: its own hits_in_order when it has one (the bvh, the grid), else its first hit, then its
-// first hit with the rectangles found so far skipped, and so on.
+// of RayTracer_2: its own hits_in_order when it has one (the bvh, the grid), else one first-hit query whose
+// skip functor collects the rectangles it is asked about and passes over those met up to the bound.
 #ifndef STAIRCAST_TRACE_INTERNAL_HITS_IN_ORDER_H
 #define STAIRCAST_TRACE_INTERNAL_HITS_IN_ORDER_H
 
@@ -54,14 +54,20 @@ class Found_hits {
       : q_(q), compare_t_(traits.compare_ray_parameter_2_object()), t_max_(t_max), mode_(mode)
   {
   }
-  void take(const Rectangle_2<FT>& r, std::size_t i)
+  void take(const Rectangle_2<FT>& r, std::size_t i) { (void)keeps(r, i); }
+  // The same, and false when the ray meets r only beyond t_max (true for every rectangle kept, and for
+  // those it does not meet at all, or, in mode exclude_origin, contains the origin of).
+  bool keeps(const Rectangle_2<FT>& r, std::size_t i)
   {
     if (q_.origin_in(r)) {
       if (mode_ == Origin_mode::closed) inside_.push_back(i);
-      return;
+      return true;
     }
     const Entry<FT> e = q_.entry(r, i);
-    if (e.valid() && (!t_max_ || entry_not_after(q_, compare_t_, e, *t_max_))) entries_.push_back(e);
+    if (!e.valid()) return true;
+    if (t_max_ && !entry_not_after(q_, compare_t_, e, *t_max_)) return false;
+    entries_.push_back(e);
+    return true;
   }
   std::vector<Ray_hit_2<FT>> hits()
   {
@@ -90,8 +96,14 @@ class Found_hits {
 
 // The hits of the rectangles i with skip(i) false that the ray meets at a parameter t <= *t_max (at any t
 // when t_max is null), ordered by the exact t of their entries, ties by i; in mode exclude_origin those that
-// contain the origin are left out. Without the tracer's own, k hits take k + 1 first-hit queries.
-// Precondition: !ray.has_zero_direction(), t_max null or *t_max >= 0.
+// contain the origin are left out. Precondition: !ray.has_zero_direction(), t_max null or *t_max >= 0.
+//
+// Without the tracer's own: one first_hit whose skip functor passes over (and collects) every rectangle the
+// ray meets no later than t_max. That finds them all, because a tracer that answers rightly whatever the
+// skip functor must ask it about each of them: were one, S, never asked, the same query with S alone not
+// passed over would take the same course and give the same answer, though its right answer is S (every
+// other rectangle left is met beyond t_max, or not at all). Exact predicates are what make the tracer right;
+// under rounded ones the list is what its decisions give.
 template <class Tracer, class Skip>
 std::vector<typename Tracer::Hit> hits_in_order(const Tracer& tracer, const typename Tracer::Ray& ray, const typename Tracer::FT* t_max,
                                                 Origin_mode mode, const Skip& skip)
@@ -102,22 +114,9 @@ std::vector<typename Tracer::Hit> hits_in_order(const Tracer& tracer, const type
     using Traits = typename Tracer::Traits;
     const Traits traits;  // a model of RayShootingTraits_2 is default-constructible, as every tracer's default argument
     const Canonical_query_2<Traits> query(traits, ray);
-    const auto compare_t = traits.compare_ray_parameter_2_object();
-    std::vector<std::size_t> found;  // the rectangles reported, sorted
-    const auto skipped = [&](std::size_t i) { return skip(i) || std::binary_search(found.begin(), found.end(), i); };
-    std::vector<typename Tracer::Hit> hits;
-    for (;;) {
-      typename Tracer::Hit h = tracer.first_hit(ray, mode, skipped);
-      if (!h.is_hit()) break;
-      const std::size_t i = h.rectangle();
-      // Each hit is the least (t, i) of those not yet found, so the first one beyond t_max ends the list.
-      if (t_max && h.feature() != Hit_feature::inside &&
-          !entry_not_after(query, compare_t, query.entry(tracer.scene().rectangle(i), i), *t_max))
-        break;
-      found.insert(std::upper_bound(found.begin(), found.end(), i), i);
-      hits.push_back(std::move(h));
-    }
-    return hits;
+    Found_hits<Traits> found(query, traits, t_max, mode);
+    (void)tracer.first_hit(ray, mode, [&](std::size_t i) { return skip(i) || found.keeps(tracer.scene().rectangle(i), i); });
+    return found.hits();
   }
 }
 
