@@ -327,12 +327,20 @@ class Ray_shooting_2 {
     for (std::size_t i : positions) hits.push_back(Hit::make_hit(i, Hit_feature::inside, FT(0), x, y));
     return hits;
   }
+  // The least of those positions, found without a list.
   template <class Skip>
   std::optional<Hit> hit_of(const Point_2& p, const Skip& skip) const
   {
-    std::vector<Hit> hits = hits_in_order_of(p, skip);
-    if (hits.empty()) return std::nullopt;
-    return std::move(hits.front());
+    if (!tracer_) return std::nullopt;
+    const FT x = p.x(), y = p.y();
+    std::size_t least = Hit::no_rectangle;
+    tracer_->for_each_containing(x, y, [&](std::size_t i) {
+      if (i >= least) return;
+      if constexpr (std::is_same<Skip, internal::No_skip>::value) least = i;
+      else if (!on_positions(skip)(i)) least = i;
+    });
+    if (least == Hit::no_rectangle) return std::nullopt;
+    return Hit::make_hit(least, Hit_feature::inside, FT(0), x, y);
   }
 
   // A skip functor on ids as the tracers ask it, by position (stored ids by reference, not copied).
