@@ -203,6 +203,8 @@ class Ray_shooting_2 {
   OutputIterator first_intersections(InputIterator first, InputIterator last, OutputIterator out) const
   {
     using Query = typename std::iterator_traits<InputIterator>::value_type;
+    static_assert(std::is_same<Query, Ray_2>::value || std::is_same<Query, Segment_2>::value,
+                  "staircast: first_intersections takes a range of K::Ray_2 or K::Segment_2 (points are asked one by one)");
     constexpr bool parallel = std::is_same<Concurrency_tag, CGAL::Parallel_tag>::value;
     std::vector<Query_ray_2<FT>> rays;
     std::vector<Point_2> ends;
