@@ -114,6 +114,19 @@ std::vector<typename K::Iso_rectangle_2> kernel_rectangles(const std::vector<Box
   return out;
 }
 
+// An integer scene of n rectangles in kernel K, and the same under Epeck for the oracle.
+template <class K>
+struct Integer_case {
+  std::vector<typename K::Iso_rectangle_2> rects;
+  std::vector<EK::Iso_rectangle_2> exact_rects;
+};
+template <class K>
+Integer_case<K> integer_case(std::mt19937& rng, int n, int size)
+{
+  const std::vector<Box> boxes = integer_scene(rng, n, size);
+  return {kernel_rectangles<K>(boxes), kernel_rectangles<EK>(boxes)};
+}
+
 template <class K>
 double to_d(const typename K::FT& x)
 {
@@ -225,9 +238,7 @@ TEMPLATE_LIST_TEST_CASE("Ray_shooting_2 equals CGAL's intersections on degenerat
   std::mt19937 rng(20261217);
   for (int scene = 0; scene < 40; ++scene) {
     const int size = 4 + scene % 5;
-    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, size);
-    const auto rects = kernel_rectangles<K>(boxes);
-    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const auto [rects, exact_rects] = integer_case<K>(rng, 1 + scene % 13, size);
     const std::vector<Shot> shots = grid_shots(rng, 60, size);
     using Traits = Ray_shooting_traits_2<K>;
     const Ray_shooting_2<K> shooter(rects.begin(), rects.end());  // Auto_tracer_2
@@ -258,9 +269,7 @@ TEMPLATE_LIST_TEST_CASE("insert adds ranges to the set: the answers are those of
   std::mt19937 rng(20261227);
   for (int scene = 0; scene < 12; ++scene) {
     const int size = 4 + scene % 5;
-    const std::vector<Box> boxes = integer_scene(rng, 3 + scene % 11, size);
-    const auto rects = kernel_rectangles<K>(boxes);
-    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const auto [rects, exact_rects] = integer_case<K>(rng, 3 + scene % 11, size);
     const std::vector<Shot> shots = grid_shots(rng, 40, size);
     // In three ranges: a constructor and two insertions, or an empty set and three.
     const auto third = rects.begin() + static_cast<std::ptrdiff_t>(rects.size() / 3), two_thirds = rects.begin() + static_cast<std::ptrdiff_t>(2 * rects.size() / 3);
@@ -526,9 +535,7 @@ TEST_CASE("Point queries are exact under the double kernel too: coordinate compa
   std::mt19937 rng(20261226);
   for (int scene = 0; scene < 20; ++scene) {
     const int size = 4 + scene % 5;
-    const std::vector<Box> boxes = integer_scene(rng, 1 + scene % 13, size);
-    const auto rects = kernel_rectangles<K>(boxes);
-    const auto exact_rects = kernel_rectangles<EK>(boxes);
+    const auto [rects, exact_rects] = integer_case<K>(rng, 1 + scene % 13, size);
     const Ray_shooting_2<K> shooter(rects.begin(), rects.end());
     const Ray_shooting_2<K, std::size_t, Bvh_tracer_2<Traits>> bvh(rects.begin(), rects.end());
     const Ray_shooting_2<K, std::size_t, Uniform_grid_tracer_2<Traits>> grid(rects.begin(), rects.end());
