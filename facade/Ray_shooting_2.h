@@ -320,8 +320,7 @@ class Ray_shooting_2 {
     std::vector<std::size_t> positions;
     const FT x = p.x(), y = p.y();
     tracer_->for_each_containing(x, y, [&](std::size_t i) {
-      if constexpr (std::is_same<Skip, internal::No_skip>::value) positions.push_back(i);
-      else if (!on_positions(skip)(i)) positions.push_back(i);
+      if (kept(skip, i)) positions.push_back(i);
     });
     std::sort(positions.begin(), positions.end());
     std::vector<Hit> hits;
@@ -337,12 +336,18 @@ class Ray_shooting_2 {
     const FT x = p.x(), y = p.y();
     std::size_t least = Hit::no_rectangle;
     tracer_->for_each_containing(x, y, [&](std::size_t i) {
-      if (i >= least) return;
-      if constexpr (std::is_same<Skip, internal::No_skip>::value) least = i;
-      else if (!on_positions(skip)(i)) least = i;
+      if (i < least && kept(skip, i)) least = i;
     });
     if (least == Hit::no_rectangle) return std::nullopt;
     return Hit::make_hit(least, Hit_feature::inside, FT(0), x, y);
+  }
+
+  // Whether the skip functor on ids leaves the rectangle at `position` in.
+  template <class Skip>
+  bool kept(const Skip& skip, std::size_t position) const
+  {
+    if constexpr (std::is_same<Skip, internal::No_skip>::value) return true;
+    else return !on_positions(skip)(position);
   }
 
   // A skip functor on ids as the tracers ask it, by position (stored ids by reference, not copied).
