@@ -666,6 +666,68 @@ TEST_CASE("the hierarchy's filter sets the same numbers for a double ray as for 
   CHECK(shortcut_still > 2000);
 }
 
+// An empty slot of a node holds an inverted box (Bvh_wide_node_2): whatever the ray and the bound, the node
+// test passes it under none of its forms (single precision moving along both axes or still along one, and
+// the double-precision test of rays beyond the single range), while a real box beside it, on the ray, passes.
+TEST_CASE("the hierarchy's node test never passes an empty slot", "[bvh]")
+{
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  // Slot 0 a unit box around (5, 5), slots 1 to 3 empty.
+  const float bounds[16] = {4.5f, inf, inf, inf, 4.5f, inf, inf, inf, 5.5f, -inf, -inf, -inf, 5.5f, -inf, -inf, -inf};
+  const double huge = 0x1p70;  // beyond the single-precision range: the double test
+  const struct {
+    Query_ray_2<double> ray;
+    double magnitude;
+  } cases[] = {{{0, 0, 1, 1}, 10},          {{10, 10, -1, -1}, 10},      {{5, 0, 0, 1}, 10},         {{0, 5, 1, 0}, 10},
+               {{5, 10, 0, -3}, 10},        {{10, 5, -2, 0}, 10},        {{0, 0, 1, 1}, huge},       {{5, 0, 0, 1}, huge},
+               {{0, 0, 1e-30, 1e-30}, 10},  {{-huge, -huge, 1, 1}, huge}};
+  for (const auto& c : cases) {
+    INFO("ray (" << c.ray.ox << "," << c.ray.oy << ") d (" << c.ray.dx << "," << c.ray.dy << ") scene magnitude " << c.magnitude);
+    const internal::Ray_box_filter_2 filter(c.ray, c.magnitude);
+    float key[4];
+    for (const double h : {std::numeric_limits<double>::infinity(), 1e25}) {  // beyond the real box's entry
+      const unsigned mask = filter.meets_wide<4>(bounds, h, internal::float_toward_plus_infinity(h), key);
+      CHECK(mask == 1u);
+    }
+  }
+}
+
+// Scenes of one to nine rectangles: nodes with one to three empty slots, rays through every corner and along
+// both axes, the hierarchy (one ray and the batch) against TR2.
+TEMPLATE_LIST_TEST_CASE("the hierarchy's nodes with empty slots answer as TR2", "[bvh]", Exact_predicates_kernels)
+{
+  using Traits = Ray_shooting_traits_2<TestType>;
+  using FT = typename Traits::FT;
+  std::mt19937_64 rng(5);
+  for (std::size_t n = 1; n <= 9; ++n) {
+    std::vector<Rectangle_2<double>> rects;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = static_cast<double>(rng() % 20), y = static_cast<double>(rng() % 20);
+      rects.push_back({x, y, x + 1 + static_cast<double>(rng() % 3), y + static_cast<double>(rng() % 3)});
+    }
+    const Scene_2<FT> scene = convert_scene<FT>(Scene_2<double>(rects));
+    const Brute_force_tracer_2<Traits> tr2(scene);
+    const Bvh_tracer_2<Traits> bvh(scene);
+    std::vector<Query_ray_2<FT>> rays;
+    for (const auto& r : rects)
+      for (const double ox : {r.xmin - 3, r.xmax + 2})
+        for (const double oy : {r.ymin - 2, r.ymax + 3})
+          for (const auto& d : {std::pair<double, double>{r.xmin - ox, r.ymin - oy}, {r.xmax - ox, r.ymax - oy}, {0, r.ymin - oy}, {r.xmin - ox, 0}})
+            if (d.first != 0 || d.second != 0) rays.emplace_back(FT(ox), FT(oy), FT(d.first), FT(d.second));
+    for (const Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+      const std::vector<Ray_hit_2<FT>> batch = bvh.trace_batch(rays, mode, 1);
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        INFO(Kernel_name<TestType>::value << " n " << n << " ray " << i << " mode " << int(mode));
+        const Ray_hit_2<FT> expected = tr2.first_hit(rays[i], mode);
+        for (const Ray_hit_2<FT>& h : {bvh.first_hit(rays[i], mode), batch[i]}) {
+          CHECK(expected.same_answer(h));
+          if (expected.same_answer(h) && !h.is_miss() && Traits::has_exact_constructions) CHECK(expected.t() == h.t());
+        }
+      }
+    }
+  }
+}
+
 // for_each_containing: the set of rectangles holding a point (closed), against a scan of all of them, at
 // corners, on sides and inside, for every tracer that answers it.
 TEMPLATE_LIST_TEST_CASE("for_each_containing finds exactly the rectangles holding the point", "[oracle]", Exact_predicates_kernels)

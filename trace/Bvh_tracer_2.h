@@ -50,6 +50,7 @@ class Bvh_tracer_2 {
     const internal::Bvh_build_2 build(n, [&](std::size_t i) { return internal::enclosing_box(in[i]); }, box, order);
     root_ = build.tree([&](std::size_t k) { return internal::enclosing_box(in[order[k]]); }, [&](std::size_t k) { return order[k]; }, nodes_);
     nodes_.shrink_to_fit();
+    prefetching_ = bytes() + n * sizeof(Rectangle_2<FT>) >= prefetch_from_bytes;
   }
 
   static constexpr const char* name() { return "bvh"; }
@@ -171,6 +172,9 @@ class Bvh_tracer_2 {
   // Rays whose traversals a batch interleaves in one thread (docs/bvh.md, "Batches").
   static constexpr std::size_t lanes = 8;
   static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of reference
+  // A batch asks for the next step's memory ahead from this size of nodes and rectangles on; below, they
+  // stay in the caches and the request only costs instructions (docs/bvh.md, "Batches").
+  static constexpr std::size_t prefetch_from_bytes = std::size_t(1) << 20;
   static constexpr int width = internal::Bvh_wide_node_2::width;
   // Each level of the wide tree pushes at most width - 1 children; its depth is at most the binary tree's.
   static constexpr std::size_t stack_size = (width - 1) * internal::Bvh_build_2::max_depth + 1;
@@ -195,21 +199,6 @@ class Bvh_tracer_2 {
                               (~node & (reinterpret_cast<std::uintptr_t>(scene_.rectangles().data()) + i * sizeof(Rectangle_2<FT>)));
     internal::prefetch(reinterpret_cast<const char*>(at));
     internal::prefetch(reinterpret_cast<const char*>(at + sizeof(internal::Bvh_wide_node_2) - 1));
-  }
-
-  // The node's children that are not empty slots, as a bit mask.
-  static unsigned used_children(const internal::Bvh_wide_node_2& node)
-  {
-#if defined(__GNUC__)
-    static_assert(width == 4, "one integer vector of child words");
-    internal::Integer_quad words;
-    std::memcpy(&words, node.child, sizeof words);
-    return 15u & ~internal::lane_mask(words == internal::Integer_quad{0, 0, 0, 0});
-#else
-    unsigned mask = 0;
-    for (int c = 0; c < width; ++c) mask |= static_cast<unsigned>(node.child[c] != 0) << c;
-    return mask;
-#endif
   }
 
   // The bound h of a traversal (docs/bvh.md, "Why it is safe"), and h rounded up to a float.
@@ -286,7 +275,7 @@ class Bvh_tracer_2 {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = nodes_[current >> 4];
         float key[width];
-        unsigned mask = f.meets_wide<width>(node.bounds, bound.h, bound.hf, key) & used_children(node);
+        unsigned mask = f.meets_wide<width>(node.bounds, bound.h, bound.hf, key);
         if (mask != 0) {
           const int a = first_bit(mask);
           mask &= mask - 1;
@@ -320,23 +309,26 @@ class Bvh_tracer_2 {
   }
 
   // For a child order s and a mask of passing children, the children a lane pushes, first to last: those
-  // in the mask among c XOR s for c = 3, 2, 1, 0 (the nearest, roughly, last, on top), two bits each, and
-  // their count from bit 8.
-  static constexpr std::array<std::array<std::uint32_t, 16>, 4> make_push_plans()
+  // in the mask among c XOR s for c = 3, 2, 1, 0 (the nearest, roughly, last, on top), then any others (the
+  // slots beyond the count, written and left), and how many pass.
+  struct Push_plan {
+    std::uint8_t child[width];
+    std::uint32_t count;
+  };
+  static constexpr std::array<std::array<Push_plan, 16>, 4> make_push_plans()
   {
-    std::array<std::array<std::uint32_t, 16>, 4> plans{};
+    std::array<std::array<Push_plan, 16>, 4> plans{};
     for (unsigned s = 0; s < 4; ++s)
       for (unsigned mask = 0; mask < 16; ++mask) {
-        std::uint32_t plan = 0, count = 0;
+        Push_plan& plan = plans[s][mask];
         for (int j = width - 1; j >= 0; --j) {
           const unsigned c = static_cast<unsigned>(j) ^ s;
-          if (mask >> c & 1) plan |= c << 2 * count++;
+          if (mask >> c & 1) plan.child[plan.count++] = static_cast<std::uint8_t>(c);
         }
-        plans[s][mask] = plan | count << 8;
       }
     return plans;
   }
-  static constexpr std::array<std::array<std::uint32_t, 16>, 4> push_plans = make_push_plans();
+  static constexpr std::array<std::array<Push_plan, 16>, 4> push_plans = make_push_plans();
 
   // One ray of a batch in a lane: its query and its traversal, a node or a leaf a step. Every child that
   // passes is pushed, in the filter's child order (the nearest, roughly, on top), without a branch on the
@@ -355,17 +347,14 @@ class Bvh_tracer_2 {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = tree.nodes_[current >> 4];
         float key[width];
-        std::uint32_t word[width];
-        std::memcpy(word, node.child, sizeof word);
-        const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key) & used_children(node);
+        const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key);
+        Pending child[width];
+        pair_up(node.child, key, child);
         // The passing children in their push order, looked up: all four slots written, the top moved by
         // the count.
-        const std::uint32_t plan = push_plans[search.filter().child_order()][mask];
-        for (int j = 0; j < width; ++j) {
-          const unsigned c = plan >> 2 * j & 3;
-          stack[t + j] = Pending{word[c], key[c]};
-        }
-        t += plan >> 8;
+        const Push_plan& plan = push_plans[search.filter().child_order()][mask];
+        for (int j = 0; j < width; ++j) stack[t + j] = child[plan.child[j]];
+        t += plan.count;
       } else {
         search.visit(current >> 4);
       }
@@ -379,7 +368,7 @@ class Bvh_tracer_2 {
       } while (stack[t].key > hf);
       top = t;
       current = stack[t].word;
-      tree.prefetch(current);
+      if (tree.prefetching_) tree.prefetch(current);
       return true;
     }
 
@@ -387,6 +376,26 @@ class Bvh_tracer_2 {
       std::uint32_t word;
       float key;
     };
+    // child[c] = {word[c], key[c]}: with GCC and Clang, two interleaving shuffles of the four words and keys.
+    static void pair_up(const std::uint32_t* word, const float* key, Pending* child)
+    {
+#if defined(__GNUC__)
+      static_assert(width == 4 && sizeof(Pending) == 8, "two vectors of two pairs");
+      internal::Integer_quad w, k;
+      std::memcpy(&w, word, sizeof w);
+      std::memcpy(&k, key, sizeof k);
+#if defined(__clang__)
+      const internal::Integer_quad low = __builtin_shufflevector(w, k, 0, 4, 1, 5), high = __builtin_shufflevector(w, k, 2, 6, 3, 7);
+#else
+      const internal::Integer_quad low = __builtin_shuffle(w, k, internal::Integer_quad{0, 4, 1, 5});
+      const internal::Integer_quad high = __builtin_shuffle(w, k, internal::Integer_quad{2, 6, 3, 7});
+#endif
+      std::memcpy(child, &low, sizeof low);
+      std::memcpy(child + 2, &high, sizeof high);
+#else
+      for (int c = 0; c < width; ++c) child[c] = Pending{word[c], key[c]};
+#endif
+    }
     std::size_t ray;  // its position in the batch
     First_hit_search<internal::No_skip> search;
     std::uint32_t current;
@@ -462,6 +471,7 @@ class Bvh_tracer_2 {
   Traits traits_;
   double magnitude_ = 0;  // the largest coordinate of the scene box in magnitude (its enclosing doubles)
   std::uint32_t root_ = 0;  // the root's word (Bvh_wide_node_2)
+  bool prefetching_ = false;  // trace_batch asks for memory ahead (prefetch_from_bytes)
   internal::Large_vector<internal::Bvh_wide_node_2> nodes_;
 };
 

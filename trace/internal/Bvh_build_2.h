@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <thread>
 #include <utility>
 
@@ -24,7 +25,8 @@ namespace internal {
 // A node of the four-wide tree that queries walk: its children's boxes in single precision, rounded
 // outwards (one cache line), and a word per child, ref << 4 | kind: kind 0 an inner node (ref its index;
 // never 0, which is the root), kind 1 a leaf, the one rectangle ref of the scene; the word 0 marks an empty
-// slot.
+// slot, whose box is inverted (xmin = ymin = +infinity, xmax = ymax = -infinity) so that no ray's node test
+// passes it.
 struct alignas(16) Bvh_wide_node_2 {
   // Four children: their boxes fill one cache line (eight: docs/bvh.md, "The tree").
   static constexpr int width = 4;
@@ -244,6 +246,10 @@ class Bvh_build_2 {
   static void fill(Bvh_wide_node_2& node, int count, const std::uint32_t* words, const Double_box_2* boxes)
   {
     node = Bvh_wide_node_2{};
+    for (int c = 0; c < width; ++c) {
+      node.bounds[c] = node.bounds[width + c] = std::numeric_limits<float>::infinity();
+      node.bounds[2 * width + c] = node.bounds[3 * width + c] = -std::numeric_limits<float>::infinity();
+    }
     int slot[width];
     slots_by_position(count, boxes, slot);
     for (int p = 0; p < count; ++p) {

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -117,6 +118,7 @@ class Ray_box_filter_2 {
   // product finite in float.
   static constexpr double single_range = 0x1p60;
   static constexpr double single_relative = 0x1p-20;
+  static constexpr int node_width = 4;  // the boxes of a node test, each coordinate kind an array of four
 
   // `scene_magnitude`: no coordinate of a box the filter will see exceeds it in magnitude.
   template <class FT>
@@ -173,22 +175,19 @@ class Ray_box_filter_2 {
     return equal;
   }
 
-  // Which of the W boxes of a node (W a multiple of 4) may be met no later than h (hf: h rounded up to a
-  // float), `boxes` their xmin[W], ymin[W], xmax[W], ymax[W] in single precision: bit c of the result for
-  // box c, key[c] its key (a lower bound of its first parameter).
+  // Which of the W = 4 boxes of a node may be met no later than h (hf: h rounded up to a float), `boxes`
+  // their xmin[W], ymin[W], xmax[W], ymax[W] in single precision: bit c of the result for box c, key[c] its
+  // key (a lower bound of its first parameter). An inverted box (xmin > xmax or ymin > ymax: an empty slot)
+  // never passes.
   template <int W>
   STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float hf, float* key) const
   {
+    static_assert(W == node_width, "the offsets of the single-precision test are a node's");
 #if defined(__GNUC__)
     if (single_ != Single::none) {
-      unsigned mask = 0;
-      if (single_ == Single::both)
-        for (int q = 0; q < W; q += 4) mask |= meets4_single<W, Single::both>(boxes + q, hf, key + q) << q;
-      else if (single_ == Single::x_still)
-        for (int q = 0; q < W; q += 4) mask |= meets4_single<W, Single::x_still>(boxes + q, hf, key + q) << q;
-      else
-        for (int q = 0; q < W; q += 4) mask |= meets4_single<W, Single::y_still>(boxes + q, hf, key + q) << q;
-      return mask;
+      if (single_ == Single::both) return meets4_single<W, Single::both>(boxes, hf, key);
+      if (single_ == Single::x_still) return meets4_single<W, Single::x_still>(boxes, hf, key);
+      return meets4_single<W, Single::y_still>(boxes, hf, key);
     }
 #endif
     unsigned mask = 0;
@@ -358,7 +357,7 @@ class Ray_box_filter_2 {
   // rounding to a double (docs/bvh.md, "The filter", nodes).
   struct Single_axis {
     float low, low_offset, high, high_offset;
-    int near, far;
+    std::ptrdiff_t near, far;  // the arrays' offsets in the node's bounds: kind * node_width
   };
   // The same four numbers, each in every lane (the node test's operands, set once per ray).
   struct Quad_axis {
@@ -383,13 +382,16 @@ class Ray_box_filter_2 {
     s.low_offset = static_cast<float>(static_cast<double>(s.low) * a.o + margin);
     s.high_offset = static_cast<float>(static_cast<double>(s.high) * a.o - 2 * margin);
     const int toward_minus = a.inv < 0;  // an index, not a branch: the sign is the ray's
-    s.near = min_kind + 2 * toward_minus;
-    s.far = min_kind + 2 - 2 * toward_minus;
+    s.near = (min_kind + 2 * toward_minus) * node_width;
+    s.far = (min_kind + 2 - 2 * toward_minus) * node_width;
     return s;
   }
   // Four boxes of a node of width W, from `boxes` (the first of them in each array). On an axis the ray
   // does not move along (`still`), the parameter interval is the whole line and the box must contain the
   // origin's coordinate: its float interval, rounded outwards, meets the origin's, rounded outwards too.
+  // An inverted box fails on every axis: its near coordinate gives an infinite lower bound and its far one
+  // an infinite upper bound of the other sign (the factors are finite and not zero), and on a still axis
+  // its interval is empty.
   template <int W, Single kind>
   unsigned meets4_single(const float* boxes, float hf, float* key) const
   {
@@ -398,13 +400,13 @@ class Ray_box_filter_2 {
     Float_quad k, lim;
     Integer_quad reach{-1, -1, -1, -1};  // all lanes true
     if (kind != Single::x_still) {
-      const Float_quad lx = load4(boxes + sx_.near * W) * qx_.low - qx_.low_offset, hx = load4(boxes + sx_.far * W) * qx_.high - qx_.high_offset;
+      const Float_quad lx = load4(boxes + sx_.near) * qx_.low - qx_.low_offset, hx = load4(boxes + sx_.far) * qx_.high - qx_.high_offset;
       k = lx, lim = hx;
     } else {
       reach = load4(boxes) <= still_hi_ && load4(boxes + 2 * W) >= still_lo_;
     }
     if (kind != Single::y_still) {
-      const Float_quad ly = load4(boxes + sy_.near * W) * qy_.low - qy_.low_offset, hy = load4(boxes + sy_.far * W) * qy_.high - qy_.high_offset;
+      const Float_quad ly = load4(boxes + sy_.near) * qy_.low - qy_.low_offset, hy = load4(boxes + sy_.far) * qy_.high - qy_.high_offset;
       if (kind == Single::both) {
         k = lane_max(k, ly);
         lim = lane_min(lim, hy);
@@ -434,6 +436,7 @@ class Ray_box_filter_2 {
   bool meets_general(double xmin, double ymin, double xmax, double ymax, double h, double& key) const
   {
     constexpr double inf = std::numeric_limits<double>::infinity();
+    if (!(xmin <= xmax && ymin <= ymax)) return false;  // an empty slot
     double lx = -inf, hx = inf, ly = -inf, hy = inf;
     if (x_.sound) x_.interval(xmin, xmax, lx, hx);
     else if (xmax < x_.reach_lo || x_.reach_hi < xmin) return false;
