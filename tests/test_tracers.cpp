@@ -544,6 +544,30 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
   }
 }
 
+// Above the probe's band (more than 2^17 rectangles) no probe refines the choice, and the hierarchy is chosen
+// from K = 1.5: the paper's generator with the side scale S = 2 sqrt(n) / K gives K about 2 (the hierarchy,
+// which the same K would not give a smaller scene without a probe) and about 1.2 (the grid, not timed).
+TEST_CASE("beyond the probe's band the hierarchy is chosen from a lower K", "[auto]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  const std::size_t n = (std::size_t(1) << 17) + 5000;
+  for (const double k : {2.0, 1.2}) {
+    INFO("K about " << k);
+    const Scene_2<double> scene = generate_paper_scene(n, 9, 2 * std::sqrt(static_cast<double>(n)) / k);
+    const Method_choice c = choose_method<Traits>(scene);
+    CHECK(std::abs(c.cells_per_free_path - k) < 0.15 * k);
+    CHECK(c.bvh_from == 1.5);
+    CHECK(!c.probe);
+    CHECK(c.method == (k > 1.5 ? Method_choice::bvh : Method_choice::grid));
+    // The same K on a scene within the band: the first threshold, and the probe below it.
+    const Scene_2<double> smaller = generate_paper_scene(20000, 9, 2 * std::sqrt(20000.0) / k);
+    const Method_choice d = choose_method<Traits>(smaller);
+    CHECK(d.bvh_from == 3.5);
+    CHECK(d.method == Method_choice::grid);
+    CHECK(d.probe);
+  }
+}
+
 // The probe's rays: side * side of them, origins inside the box on a shifted lattice, row by row, non-zero
 // directions of unit length, the same for the same set and different for another.
 TEST_CASE("the rule's probe rays", "[auto]")
