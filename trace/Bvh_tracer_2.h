@@ -309,8 +309,9 @@ class Bvh_tracer_2 {
   }
 
   // For a child order s and a mask of passing children, the children a lane pushes, first to last: those
-  // in the mask among c XOR s for c = 3, 2, 1, 0 (the nearest, roughly, last, on top), then any others (the
-  // slots beyond the count, written and left), and how many pass.
+  // in the mask among c XOR s for c = 3, 2, 1, 0 (the nearest, roughly, last, on top), and how many pass.
+  // The bytes beyond the count are 0: a step copies child 0 into those slots, above the top, where nothing
+  // reads it.
   struct Push_plan {
     std::uint8_t child[width];
     std::uint32_t count;
