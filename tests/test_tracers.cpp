@@ -710,7 +710,7 @@ TEST_CASE("the hierarchy's node test never passes an empty slot", "[bvh]")
     const internal::Ray_box_filter_2 filter(c.ray, c.magnitude);
     float key[4];
     for (const double h : {std::numeric_limits<double>::infinity(), 1e25}) {  // beyond the real box's entry
-      const unsigned mask = filter.meets_wide<4>(bounds, h, internal::float_toward_plus_infinity(h), key);
+      const unsigned mask = filter.meets_node(bounds, h, internal::float_toward_plus_infinity(h), key);
       CHECK(mask == 1u);
     }
   }

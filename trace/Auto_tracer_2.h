@@ -33,7 +33,7 @@ namespace staircast {
 struct Method_choice {
   enum Method { grid, tr1, tr3, bvh } method = grid;
   double cells_per_free_path = 0;  // K: grid cells a ray is expected to cross before its first hit
-  double bvh_from = 0;             // the K from which the hierarchy is chosen (hierarchy_from_cells...)
+  double bvh_from = 0;             // the K from which the hierarchy is chosen (hierarchy_from_cells, or _beyond_probe)
   std::size_t grid_bytes = 0;     // 0: not estimated (the hierarchy was chosen by K)
   std::size_t bvh_bytes = 0;
   std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)

@@ -275,7 +275,7 @@ class Bvh_tracer_2 {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = nodes_[current >> 4];
         float key[width];
-        unsigned mask = f.meets_wide<width>(node.bounds, bound.h, bound.hf, key);
+        unsigned mask = f.meets_node(node.bounds, bound.h, bound.hf, key);
         if (mask != 0) {
           const int a = first_bit(mask);
           mask &= mask - 1;
@@ -348,7 +348,7 @@ class Bvh_tracer_2 {
       if ((current & 15) == 0) {
         const internal::Bvh_wide_node_2& node = tree.nodes_[current >> 4];
         float key[width];
-        const unsigned mask = search.filter().template meets_wide<width>(node.bounds, search.bound.h, search.bound.hf, key);
+        const unsigned mask = search.filter().meets_node(node.bounds, search.bound.h, search.bound.hf, key);
         Pending child[width];
         pair_up(node.child, key, child);
         // The passing children in their push order, looked up: all four slots written, the top moved by

@@ -29,7 +29,7 @@ namespace internal {
 // passes it.
 struct alignas(16) Bvh_wide_node_2 {
   // Four children: their boxes fill one cache line (eight: docs/bvh.md, "The tree").
-  static constexpr int width = 4;
+  static constexpr int width = Ray_box_filter_2::node_width;
   float bounds[4 * width];  // child c's box: xmin at c, ymin at width + c, xmax at 2 width + c, ymax at 3 width + c
   std::uint32_t child[width];
 };

@@ -118,7 +118,8 @@ class Ray_box_filter_2 {
   // product finite in float.
   static constexpr double single_range = 0x1p60;
   static constexpr double single_relative = 0x1p-20;
-  static constexpr int node_width = 4;  // the boxes of a node test, each coordinate kind an array of four
+  // The boxes a node test takes (Bvh_wide_node_2::width), each coordinate kind an array of them.
+  static constexpr int node_width = 4;
 
   // `scene_magnitude`: no coordinate of a box the filter will see exceeds it in magnitude.
   template <class FT>
@@ -175,19 +176,18 @@ class Ray_box_filter_2 {
     return equal;
   }
 
-  // Which of the W = 4 boxes of a node may be met no later than h (hf: h rounded up to a float), `boxes`
-  // their xmin[W], ymin[W], xmax[W], ymax[W] in single precision: bit c of the result for box c, key[c] its
-  // key (a lower bound of its first parameter). An inverted box (xmin > xmax or ymin > ymax: an empty slot)
-  // never passes.
-  template <int W>
-  STAIRCAST_ALWAYS_INLINE unsigned meets_wide(const float* boxes, double h, float hf, float* key) const
+  // Which of the W = node_width boxes of a node may be met no later than h (hf: h rounded up to a float),
+  // `boxes` their xmin[W], ymin[W], xmax[W], ymax[W] in single precision: bit c of the result for box c,
+  // key[c] its key (a lower bound of its first parameter). An inverted box (xmin > xmax or ymin > ymax: an
+  // empty slot) never passes.
+  STAIRCAST_ALWAYS_INLINE unsigned meets_node(const float* boxes, double h, float hf, float* key) const
   {
-    static_assert(W == node_width, "the offsets of the single-precision test are a node's");
+    constexpr int W = node_width;
 #if defined(__GNUC__)
     if (single_ != Single::none) {
-      if (single_ == Single::both) return meets4_single<W, Single::both>(boxes, hf, key);
-      if (single_ == Single::x_still) return meets4_single<W, Single::x_still>(boxes, hf, key);
-      return meets4_single<W, Single::y_still>(boxes, hf, key);
+      if (single_ == Single::both) return meets4_single<Single::both>(boxes, hf, key);
+      if (single_ == Single::x_still) return meets4_single<Single::x_still>(boxes, hf, key);
+      return meets4_single<Single::y_still>(boxes, hf, key);
     }
 #endif
     unsigned mask = 0;
@@ -386,15 +386,17 @@ class Ray_box_filter_2 {
     s.far = (min_kind + 2 - 2 * toward_minus) * node_width;
     return s;
   }
-  // Four boxes of a node of width W, from `boxes` (the first of them in each array). On an axis the ray
+  // The four boxes of a node, from `boxes` (the first of them in each array). On an axis the ray
   // does not move along (`still`), the parameter interval is the whole line and the box must contain the
   // origin's coordinate: its float interval, rounded outwards, meets the origin's, rounded outwards too.
   // An inverted box fails on every axis: its near coordinate gives an infinite lower bound and its far one
   // an infinite upper bound of the other sign (the factors are finite and not zero), and on a still axis
   // its interval is empty.
-  template <int W, Single kind>
+  template <Single kind>
   unsigned meets4_single(const float* boxes, float hf, float* key) const
   {
+    constexpr int W = node_width;
+    static_assert(W == 4, "one float vector per coordinate kind");
     const Float_quad zero{0, 0, 0, 0};
     const Float_quad bound{hf, hf, hf, hf};
     Float_quad k, lim;
