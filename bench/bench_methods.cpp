@@ -86,13 +86,16 @@ Method exact_method(const Scene_2<double>& s0, const char* name, bool batch = fa
   const auto a = Clock::now();
   auto tracer = std::make_shared<Tracer<Traits>>(std::move(scene));
   Method m{name, seconds_since(a), tracer->bytes(), {}};
-  m.pass = [tracer, batch](const std::vector<Query_ray_2<double>>& rays) {
+  // The batch's answers go to a vector kept across the passes (the peers keep theirs too).
+  auto hits = std::make_shared<std::vector<typename Tracer<Traits>::Hit>>();
+  m.pass = [tracer, batch, hits](const std::vector<Query_ray_2<double>>& rays) {
     std::vector<Query_ray_2<FT>> converted;
     for (const auto& r : rays) converted.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
     return ns_per_ray(rays.size(), [&] {
-      if (batch)
-        for (const auto& h : tracer->trace_batch(converted, Origin_mode::closed, 1)) sink += h.is_hit();
-      else
+      if (batch) {
+        tracer->trace_batch(converted, *hits, Origin_mode::closed, 1);
+        for (const auto& h : *hits) sink += h.is_hit();
+      } else
         for (const auto& r : converted) sink += tracer->first_hit(r).is_hit();
     });
   };
@@ -106,9 +109,11 @@ Method tr1_method(const Scene_2<double>& s0)
   auto tr1 = std::make_shared<Staircase_tracer_2<Traits>>(s0);
   tr1->build_all();
   Method m{"tr1-epick", seconds_since(a), tr1->bytes(), {}};
-  m.pass = [tr1](const std::vector<Query_ray_2<double>>& rays) {
+  auto hits = std::make_shared<std::vector<Staircase_tracer_2<Traits>::Hit>>();
+  m.pass = [tr1, hits](const std::vector<Query_ray_2<double>>& rays) {
     return ns_per_ray(rays.size(), [&] {
-      for (const auto& h : tr1->trace_batch(rays, Origin_mode::closed, 1)) sink += h.is_hit();
+      tr1->trace_batch(rays, *hits, Origin_mode::closed, 1);
+      for (const auto& h : *hits) sink += h.is_hit();
     });
   };
   return m;

@@ -387,10 +387,12 @@ class Ray_shooting_2 {
       return;
     }
     const unsigned threads = parallel ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
-    if constexpr (internal::has_trace_batch<Tracer>::value) {
+    if constexpr (internal::has_trace_batch_into<Tracer>::value) {
+      tracer_->trace_batch(rays, hits, Origin_mode::closed, threads);
+    } else if constexpr (internal::has_trace_batch<Tracer>::value) {
       hits = tracer_->trace_batch(rays, Origin_mode::closed, threads);
     } else {
-      hits = internal::first_hits(*tracer_, rays, Origin_mode::closed, threads, 1024);
+      internal::first_hits(*tracer_, rays, Origin_mode::closed, threads, 1024, hits);
     }
   }
 

@@ -782,3 +782,54 @@ TEMPLATE_LIST_TEST_CASE("for_each_containing finds exactly the rectangles holdin
       }
   }
 }
+
+// A batch into a vector the caller keeps: the answers of the rays one by one (TR2), whatever the vector held
+// before (more answers, fewer, none), and its storage kept when it is large enough. The rays' node-test forms
+// of the hierarchy alternate from ray to ray (moving along both axes, along x only, along y only), and each
+// of two threads' shares holds more of them than the hierarchy's lanes take at a time (1,024).
+TEST_CASE("a batch into a kept vector answers as TR2 and keeps its storage", "[batch]")
+{
+  using Traits = Ray_shooting_traits_2<Kernel_epick>;
+  using Hit = Ray_hit_2<double>;
+  const Scene_2<double> scene = generate_paper_scene(500, 9);
+  const auto paper = generate_paper_rays(scene.box(), 40, 3, Ray_quadrants::all);
+  std::vector<Query_ray_2<double>> rays;
+  for (std::size_t i = 0; i < paper.size(); ++i) {
+    rays.push_back(paper[i]);
+    const double s = i % 2 == 0 ? 1.0 : -1.0;
+    const bool along_x = i % 4 < 2;
+    rays.emplace_back(paper[i].ox, paper[i].oy, along_x ? s : 0.0, along_x ? 0.0 : s);
+  }
+  REQUIRE(rays.size() > 2 * 1024);
+  const Brute_force_tracer_2<Traits> tr2(scene);
+  const auto check_batch = [&](const char* name, const auto& tracer) {
+    INFO(name);
+    for (unsigned threads : {1u, 2u})
+      for (Origin_mode mode : {Origin_mode::closed, Origin_mode::exclude_origin}) {
+        INFO("threads " << threads << ", mode " << (mode == Origin_mode::closed ? "closed" : "exclude_origin"));
+        std::vector<Hit> more(rays.size() + 7, Hit::make_miss()), fewer(3, Hit::make_miss()), none;
+        const Hit* const storage = more.data();
+        tracer.trace_batch(rays, more, mode, threads);
+        tracer.trace_batch(rays, fewer, mode, threads);
+        tracer.trace_batch(rays, none, mode, threads);
+        const std::vector<Hit> returned = tracer.trace_batch(rays, mode, threads);
+        CHECK(more.data() == storage);
+        REQUIRE(more.size() == rays.size());
+        REQUIRE(fewer.size() == rays.size());
+        REQUIRE(none.size() == rays.size());
+        REQUIRE(returned.size() == rays.size());
+        const std::vector<Hit>* const batches[] = {&more, &fewer, &none, &returned};
+        std::size_t wrong = 0;
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+          const Hit want = tr2.first_hit(rays[i], mode);
+          for (const std::vector<Hit>* got : batches) wrong += !want.same_answer((*got)[i]);
+        }
+        CHECK(wrong == 0);
+      }
+  };
+  check_batch("bvh", Bvh_tracer_2<Traits>(scene));
+  check_batch("grid", Uniform_grid_tracer_2<Traits>(scene));
+  check_batch("tr1", Staircase_tracer_2<Traits>(scene));
+  check_batch("auto", Auto_tracer_2<Traits>(scene));
+  check_batch("auto, tr3 within a small budget", Auto_tracer_2<Traits>(scene, Traits(), 1000));
+}

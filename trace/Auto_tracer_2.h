@@ -168,10 +168,15 @@ class Auto_tracer_2 {
   // The rays' first hits on `threads` threads (0: all cores).
   std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
-    if (const Tr1* tr1 = std::get_if<Tr1>(&tracer_)) return tr1->trace_batch(rays, mode, threads);
-    if (const Grid* grid = std::get_if<Grid>(&tracer_)) return grid->trace_batch(rays, mode, threads);
-    if (const Bvh* bvh = std::get_if<Bvh>(&tracer_)) return bvh->trace_batch(rays, mode, threads);
-    return internal::first_hits(*this, rays, mode, threads, 256);
+    std::vector<Hit> hits;
+    trace_batch(rays, hits, mode, threads);
+    return hits;
+  }
+  // The same into `hits`, resized to the rays' count (its storage reused); after an exception its content
+  // is unspecified.
+  void trace_batch(const std::vector<Ray>& rays, std::vector<Hit>& hits, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  {
+    std::visit([&](const auto& tracer) { trace_batch_of(tracer, rays, hits, mode, threads); }, tracer_);
   }
 
   // The chosen tracer itself.
@@ -187,6 +192,14 @@ class Auto_tracer_2 {
     if (c.method == Method_choice::tr1) return Variant(std::in_place_type<Tr1>, std::move(scene), traits);
     if (c.method == Method_choice::bvh) return Variant(std::in_place_type<Bvh>, std::move(scene), traits);
     return Variant(std::in_place_type<Tr3>, std::move(scene), traits);
+  }
+
+  // TR3 has no batch of its own: its rays one by one, in chunks on the threads.
+  template <class Tracer>
+  static void trace_batch_of(const Tracer& tracer, const std::vector<Ray>& rays, std::vector<Hit>& hits, Origin_mode mode, unsigned threads)
+  {
+    if constexpr (std::is_same<Tracer, Tr3>::value) internal::first_hits(tracer, rays, mode, threads, 256, hits);
+    else tracer.trace_batch(rays, hits, mode, threads);
   }
 
   // Step 3 of the rule: the grid and the hierarchy both built, timed on the same probe batches, the faster

@@ -90,14 +90,17 @@ class Bvh_tracer_2 {
   // interleaved a step at a time (docs/bvh.md, "Batches"). Precondition: no ray has a zero direction.
   std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
+    std::vector<Hit> hits;
+    trace_batch(rays, hits, mode, threads);
+    return hits;
+  }
+  // The same into `hits`, resized to the rays' count: a caller that keeps it across batches reuses its
+  // storage, and the batch allocates nothing. After an exception its content is unspecified.
+  void trace_batch(const std::vector<Ray>& rays, std::vector<Hit>& hits, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<Hit> out(rays.size(), Hit::make_miss());
-    const std::vector<std::size_t> order = by_form(rays);
-    internal::for_chunks(rays.size(), threads, 1024, [&](std::size_t begin, std::size_t end) {
-      if (order.empty()) trace_lanes(rays, [](std::size_t k) { return k; }, begin, end, mode, out);
-      else trace_lanes(rays, [&order](std::size_t k) { return order[k]; }, begin, end, mode, out);
-    });
-    return out;
+    hits.resize(rays.size(), Hit::make_miss());
+    internal::for_chunks(rays.size(), threads, chunk, [&](std::size_t begin, std::size_t end) { trace_lanes(rays, begin, end, mode, hits); });
   }
 
   // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.
@@ -171,6 +174,7 @@ class Bvh_tracer_2 {
   using Filter = internal::Ray_box_filter_2;
   // Rays whose traversals a batch interleaves in one thread (docs/bvh.md, "Batches").
   static constexpr std::size_t lanes = 8;
+  static constexpr std::size_t chunk = 1024;  // rays a batch's lanes take at a time (positions in 16 bits)
   static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of reference
   // A batch asks for the next step's memory ahead from this size of nodes and rectangles on; below, they
   // stay in the caches and the request only costs instructions (docs/bvh.md, "Batches").
@@ -405,33 +409,22 @@ class Bvh_tracer_2 {
     Pending stack[stack_size + width];
   };
 
-  // The batch's positions with the rays that move along both axes first, then those still along x, then
-  // along y; empty when the batch has rays of one form only. The node test takes a different form for each
-  // (docs/bvh.md, "The filter"), and lanes that alternated between forms would mispredict the choice at
-  // every step.
-  static std::vector<std::size_t> by_form(const std::vector<Ray>& rays)
+  // The node test's form for a ray (docs/bvh.md, "The filter"): 0 moving along both axes, 1 still along x,
+  // 2 still along y. A batch walks the rays of each form in turn: lanes that alternated between forms would
+  // mispredict the choice at every step.
+  static int form_of(const Ray& r)
   {
-    const auto form = [](const Ray& r) {
-      const bool still_x = internal::sign_of(r.dx) == CGAL::ZERO, still_y = internal::sign_of(r.dy) == CGAL::ZERO;
-      return static_cast<int>(still_x) + 2 * static_cast<int>(!still_x & still_y);
-    };
-    std::size_t first[3] = {0, 0, 0};
-    for (const Ray& r : rays) ++first[form(r)];
-    if (std::max({first[0], first[1], first[2]}) == rays.size()) return {};
-    first[2] = first[0] + first[1];
-    first[1] = first[0];
-    first[0] = 0;
-    std::vector<std::size_t> order(rays.size());
-    for (std::size_t i = 0; i < rays.size(); ++i) order[first[form(rays[i])]++] = i;
-    return order;
+    const bool still_x = internal::sign_of(r.dx) == CGAL::ZERO, still_y = internal::sign_of(r.dy) == CGAL::ZERO;
+    return static_cast<int>(still_x) + 2 * static_cast<int>(!still_x & still_y);
   }
 
-  // The lanes' supply of rays: position(k) for k in [begin, end) of a batch, answers into `out`.
-  template <class Position>
+  // The lanes' supply of rays: those at base + order[k] for k in [next, end), answers into `out` at their
+  // positions.
   struct Lane_feed {
     const Bvh_tracer_2& tree;
     const std::vector<Ray>& rays;
-    Position position;
+    std::size_t base;
+    const std::uint16_t* order;
     std::size_t next, end;
     Origin_mode mode;
     std::vector<Hit>& out;
@@ -440,7 +433,7 @@ class Bvh_tracer_2 {
     void start(std::optional<Lane>& l)
     {
       if (next == end) return;
-      const std::size_t i = position(next++);
+      const std::size_t i = base + order[next++];
       l.emplace(tree, i, rays[i], mode, none);
     }
     // Out of line: once a ray, and the lanes' loop keeps its registers for the steps.
@@ -452,10 +445,23 @@ class Bvh_tracer_2 {
     }
   };
 
-  template <class Position>
-  void trace_lanes(const std::vector<Ray>& rays, Position position, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
+  // The rays [begin, end) of a batch, `chunk` at a time: of each, those of form 0 first, then 1, then 2,
+  // each form in the batch's order, their positions sorted by counting into an array on the stack.
+  void trace_lanes(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
   {
-    Lane_feed<Position> feed{*this, rays, position, begin, end, mode, out, {}};
+    for (; end - begin > chunk; begin += chunk) trace_chunk(rays, begin, begin + chunk, mode, out);
+    trace_chunk(rays, begin, end, mode, out);
+  }
+  void trace_chunk(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, Origin_mode mode, std::vector<Hit>& out) const
+  {
+    std::uint16_t order[chunk];  // positions from begin
+    std::size_t first[3] = {0, 0, 0};
+    for (std::size_t k = begin; k < end; ++k) ++first[form_of(rays[k])];
+    first[2] = first[0] + first[1];
+    first[1] = first[0];
+    first[0] = 0;
+    for (std::size_t k = begin; k < end; ++k) order[first[form_of(rays[k])]++] = static_cast<std::uint16_t>(k - begin);
+    Lane_feed feed{*this, rays, begin, order, 0, end - begin, mode, out, {}};
     std::array<std::optional<Lane>, lanes> lane;
     for (auto& l : lane) feed.start(l);
     for (bool any = true; any;) {

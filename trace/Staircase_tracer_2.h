@@ -144,12 +144,20 @@ class Staircase_tracer_2 {
   // is rethrown here.
   std::vector<Hit> trace_batch(const std::vector<Ray>& rays, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
+    std::vector<Hit> hits;
+    trace_batch(rays, hits, mode, threads);
+    return hits;
+  }
+  // The same into `hits`, resized to the rays' count (its storage reused); after an exception its content
+  // is unspecified.
+  void trace_batch(const std::vector<Ray>& rays, std::vector<Hit>& out, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  {
     constexpr std::size_t chunk = internal::Tr1_tuning::batch_chunk;
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, (rays.size() + chunk - 1) / chunk)));
     const internal::Memory_scheme scheme = batch_scheme(rays);
     const bool interleaved = scene().size() >= s_->tuning().interleave_from;
-    std::vector<Hit> out(rays.size(), Hit::make_miss());
+    out.resize(rays.size(), Hit::make_miss());
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
     std::once_flag failed;
@@ -177,7 +185,6 @@ class Staircase_tracer_2 {
     work();
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
-    return out;
   }
 
   // Calls f(i) for every rectangle i that contains the point (closed), in increasing i (the stabbing grid).

@@ -196,6 +196,12 @@ class Uniform_grid_tracer_2 {
   {
     return internal::first_hits(*this, rays, mode, threads, 1024);
   }
+  // The same into `hits`, resized to the rays' count (its storage reused: nothing allocated when it is
+  // large enough); after an exception its content is unspecified.
+  void trace_batch(const std::vector<Ray>& rays, std::vector<Hit>& hits, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  {
+    internal::first_hits(*this, rays, mode, threads, 1024, hits);
+  }
 
   // Is some rectangle met at a parameter 0 <= t <= t_max? Precondition: t_max >= 0, d != 0.
   bool any_hit(const Ray& ray, const FT& t_max, Origin_mode mode = Origin_mode::closed) const

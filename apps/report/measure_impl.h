@@ -54,8 +54,8 @@ void time_tracing(Method_result& m, const Tracer& tracer, const std::vector<Ray>
 template <class Tracer, class Ray>
 void time_batch(Method_result& m, const Tracer& tracer, const std::vector<Ray>& rays, const Measure_options& o)
 {
-  std::vector<typename Tracer::Hit> hits;
-  const auto pass = [&] { hits = tracer.trace_batch(rays, staircast::Origin_mode::closed, 1); };
+  std::vector<typename Tracer::Hit> hits;  // kept across the passes, as the peers keep theirs
+  const auto pass = [&] { tracer.trace_batch(rays, hits, staircast::Origin_mode::closed, 1); };
   const Pass_timing timing = time_passes(o.reps, o.pass_budget_seconds, pass, pass);
   m.ns_per_ray = timing.median_seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
   m.passes = timing.passes;
@@ -204,11 +204,10 @@ class Prepared_tracer final : public Prepared_method {
     std::vector<staircast::Query_ray_2<FT>> rays;
     rays.reserve(rays0.size());
     for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
-    std::vector<typename Tracer::Hit> hits;
-    const double seconds = time_once([&] { hits = tracer_->trace_batch(rays, staircast::Origin_mode::closed, 1); });
+    const double seconds = time_once([&] { tracer_->trace_batch(rays, hits_, staircast::Origin_mode::closed, 1); });
     if (record) {
       result.rays = rays.size();
-      measure_detail::record<Tracer>(result, hits);
+      measure_detail::record<Tracer>(result, hits_);
     }
     return seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
   }
@@ -227,6 +226,7 @@ class Prepared_tracer final : public Prepared_method {
   template <class T>
   struct has_method_name<T, std::void_t<decltype(std::declval<const T&>().method())>> : std::true_type {};
   std::unique_ptr<Tracer> tracer_;
+  std::vector<typename Tracer::Hit> hits_;  // the answers of the last pass, its storage kept as the peers keep theirs
 };
 
 }  // namespace measure_detail
@@ -265,8 +265,9 @@ std::pair<double, double> batch_throughput(const staircast::Scene_2<double>& sce
   tr1.build_all(true);
   std::vector<staircast::Query_ray_2<FT>> rays;
   for (const auto& r : rays0) rays.emplace_back(FT(r.ox), FT(r.oy), FT(r.dx), FT(r.dy));
+  std::vector<typename staircast::Staircase_tracer_2<Traits>::Hit> hits;
   const auto ns = [&](unsigned threads) {
-    const auto pass = [&] { tr1.trace_batch(rays, staircast::Origin_mode::closed, threads); };
+    const auto pass = [&] { tr1.trace_batch(rays, hits, staircast::Origin_mode::closed, threads); };
     return time_passes(std::max(1, reps), 1e9, pass, pass).median_seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
   };
   const double one = ns(1);

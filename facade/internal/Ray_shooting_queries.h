@@ -84,12 +84,20 @@ bool segment_reaches(const Ray_hit_2<FT>& h, const Scene_2<FT>& scene, const Que
   return x_reached && y_reached;
 }
 
-// Whether a tracer traces batches itself (Staircase_tracer_2::trace_batch).
+// Whether a tracer traces batches itself (RayTracer_2's optional trace_batch), and whether into a vector
+// the caller keeps.
 template <class Tracer, class = void>
 struct has_trace_batch : std::false_type {};
 template <class Tracer>
 struct has_trace_batch<Tracer, std::void_t<decltype(std::declval<const Tracer&>().trace_batch(
                                    std::declval<const std::vector<typename Tracer::Ray>&>(), Origin_mode::closed, 1u))>>
+    : std::true_type {};
+template <class Tracer, class = void>
+struct has_trace_batch_into : std::false_type {};
+template <class Tracer>
+struct has_trace_batch_into<Tracer, std::void_t<decltype(std::declval<const Tracer&>().trace_batch(
+                                        std::declval<const std::vector<typename Tracer::Ray>&>(),
+                                        std::declval<std::vector<typename Tracer::Hit>&>(), Origin_mode::closed, 1u))>>
     : std::true_type {};
 
 }  // namespace internal

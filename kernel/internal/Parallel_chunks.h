@@ -49,17 +49,25 @@ void for_chunks(std::size_t n, unsigned threads, std::size_t chunk, Work work)
   if (failure) std::rethrow_exception(failure);
 }
 
-// The first hits of `rays` by tracer.first_hit(ray, mode), in order, on `threads` threads (0: all cores),
-// in chunks of `chunk` rays.
+// The first hits of `rays` by tracer.first_hit(ray, mode) into `hits`, resized to the rays' count (its
+// storage reused), in order, on `threads` threads (0: all cores), in chunks of `chunk` rays.
 template <class Tracer, class Ray, class Mode>
-auto first_hits(const Tracer& tracer, const std::vector<Ray>& rays, Mode mode, unsigned threads, std::size_t chunk)
+void first_hits(const Tracer& tracer, const std::vector<Ray>& rays, Mode mode, unsigned threads, std::size_t chunk,
+                std::vector<typename Tracer::Hit>& hits)
 {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<typename Tracer::Hit> out(rays.size(), Tracer::Hit::make_miss());
+  hits.resize(rays.size(), Tracer::Hit::make_miss());
   for_chunks(rays.size(), threads, chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) out[i] = tracer.first_hit(rays[i], mode);
+    for (std::size_t i = begin; i < end; ++i) hits[i] = tracer.first_hit(rays[i], mode);
   });
-  return out;
+}
+// ... and returned.
+template <class Tracer, class Ray, class Mode>
+std::vector<typename Tracer::Hit> first_hits(const Tracer& tracer, const std::vector<Ray>& rays, Mode mode, unsigned threads, std::size_t chunk)
+{
+  std::vector<typename Tracer::Hit> hits;
+  first_hits(tracer, rays, mode, threads, chunk, hits);
+  return hits;
 }
 
 }  // namespace internal

@@ -47,16 +47,18 @@ std::vector<Query_ray_2<FT>> probe_rays(const Rectangle_2<FT>& box, std::size_t 
   return rays;
 }
 
-// Nanoseconds per ray of two tracers' batches (trace_batch on one thread) on the same rays: `rounds` sets of
-// side * side rays after one set of warm-up, the two taking turns to go first; the median of each.
+// Nanoseconds per ray of two tracers' batches (trace_batch on one thread, into one vector of answers that
+// both reuse) on the same rays: `rounds` sets of side * side rays after one set of warm-up, the two taking
+// turns to go first; the median of each.
 template <class First, class Second>
 std::pair<double, double> probe_batches(const First& first, const Second& second, std::size_t rounds = 3, std::size_t side = 32)
 {
   using FT = typename First::FT;
-  const auto time_batch = [](const auto& tracer, const std::vector<Query_ray_2<FT>>& rays) {
+  std::vector<typename First::Hit> hits;
+  const auto time_batch = [&hits](const auto& tracer, const std::vector<Query_ray_2<FT>>& rays) {
     double seconds = 0;
-    const auto hits = time_into(seconds, [&] { return tracer.trace_batch(rays, Origin_mode::closed, 1); });
-    return seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, hits.size()));
+    time_into(seconds, [&] { tracer.trace_batch(rays, hits, Origin_mode::closed, 1); });
+    return seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
   };
   const auto warm_up = probe_rays(first.scene().box(), 0, side);
   time_batch(first, warm_up);
