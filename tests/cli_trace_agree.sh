@@ -46,7 +46,7 @@ cmp -s "$dir/auto.csv" "$dir/paper_tr2.csv" || { echo "auto differs from tr2 on 
 "$cli" trace "$dir/paper.csv" --rays "$dir/paper_rays.csv" --out "$dir/explained.csv" --explain 2> "$dir/explain.txt"
 cmp -s "$dir/auto.csv" "$dir/explained.csv" || { echo "--explain changed the answers"; exit 1; }
 [ "$(wc -l < "$dir/explain.txt")" -eq 1 ] || { echo "--explain: expected one line, got:"; cat "$dir/explain.txt"; exit 1; }
-grep -q "^method auto chose bvh: K = .* (the hierarchy from 3.50), builds: hierarchy .* budget " "$dir/explain.txt" \
+grep -q "^method auto chose bvh: K = .* (the hierarchy from 1.50), builds: hierarchy .* budget " "$dir/explain.txt" \
   || { echo "--explain: unexpected line: $(cat "$dir/explain.txt")"; exit 1; }
 "$cli" trace "$dir/paper.csv" --rays "$dir/paper_rays.csv" --out "$dir/explained.csv" --method staircase --explain 2> "$dir/explain.txt"
 [ "$(cat "$dir/explain.txt")" = "method tr1, as named by --method" ] || { echo "--explain with --method: $(cat "$dir/explain.txt")"; exit 1; }

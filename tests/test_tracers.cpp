@@ -495,8 +495,8 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
     if (name == "dense" || name == "dense / 3" || name == "dense x 3") {
       const double want = name == "dense" ? 4.0 : name == "dense / 3" ? 12.0 : 4.0 / 3;
       CHECK(std::abs(c.cells_per_free_path - want) < 0.1 * want);  // the box grows by the sides that stick out
-      CHECK(c.method == (want > 3.5 ? Method_choice::bvh : Method_choice::grid));
-      CHECK(c.probe == (want < 3.5));  // 1 <= K < 3.5 and n = 4000: the grid is timed against the hierarchy
+      CHECK(c.method == (want >= hierarchy_from_cells ? Method_choice::bvh : Method_choice::grid));
+      CHECK(c.probe == (want < hierarchy_from_cells));  // 1 <= K < 1.5 and n = 4000: the grid is timed against the hierarchy
     } else if (name == "paper") {
       // Tiny rectangles far apart: K = 4 sqrt(A n) / P_sum with P_sum about 2 (2.5 + 2.5) / 2 = 5 and A about 1,
       // about 25 cells before the first hit, over the rule's 3.5.
@@ -544,28 +544,22 @@ TEST_CASE("auto picks the smaller structure that fits, and answers as TR2", "[au
   }
 }
 
-// Above the probe's band (more than 2^17 rectangles) no probe refines the choice, and the hierarchy is chosen
-// from K = 1.5: the paper's generator with the side scale S = 2 sqrt(n) / K gives K about 2 (the hierarchy,
-// which the same K would not give a smaller scene without a probe) and about 1.2 (the grid, not timed).
-TEST_CASE("beyond the probe's band the hierarchy is chosen from a lower K", "[auto]")
+// The hierarchy from K = 1.5 at every size, and below it the grid, timed against the hierarchy only within
+// the probe's band (512 to 2^17 rectangles): the paper's generator with the side scale S = 2 sqrt(n) / K
+// gives K about 2 and about 1.2, on a scene beyond the band and on one within it.
+TEST_CASE("the hierarchy is chosen from K = 1.5, and below it the probe decides within its band", "[auto]")
 {
   using Traits = Ray_shooting_traits_2<Kernel_epick>;
-  const std::size_t n = (std::size_t(1) << 17) + 5000;
-  for (const double k : {2.0, 1.2}) {
-    INFO("K about " << k);
-    const Scene_2<double> scene = generate_paper_scene(n, 9, 2 * std::sqrt(static_cast<double>(n)) / k);
-    const Method_choice c = choose_method<Traits>(scene);
-    CHECK(std::abs(c.cells_per_free_path - k) < 0.15 * k);
-    CHECK(c.bvh_from == 1.5);
-    CHECK(!c.probe);
-    CHECK(c.method == (k > 1.5 ? Method_choice::bvh : Method_choice::grid));
-    // The same K on a scene within the band: the first threshold, and the probe below it.
-    const Scene_2<double> smaller = generate_paper_scene(20000, 9, 2 * std::sqrt(20000.0) / k);
-    const Method_choice d = choose_method<Traits>(smaller);
-    CHECK(d.bvh_from == 3.5);
-    CHECK(d.method == Method_choice::grid);
-    CHECK(d.probe);
-  }
+  for (const std::size_t n : {(std::size_t(1) << 17) + 5000, std::size_t(20000)})
+    for (const double k : {2.0, 1.2}) {
+      INFO("n " << n << ", K about " << k);
+      const Scene_2<double> scene = generate_paper_scene(n, 9, 2 * std::sqrt(static_cast<double>(n)) / k);
+      const Method_choice c = choose_method<Traits>(scene);
+      CHECK(std::abs(c.cells_per_free_path - k) < 0.15 * k);
+      CHECK(c.bvh_from == 1.5);
+      CHECK(c.method == (k > 1.5 ? Method_choice::bvh : Method_choice::grid));
+      CHECK(c.probe == (k < 1.5 && n <= probe_up_to));
+    }
 }
 
 // The probe's rays: side * side of them, origins inside the box on a shifted lattice, row by row, non-zero

@@ -33,7 +33,7 @@ namespace staircast {
 struct Method_choice {
   enum Method { grid, tr1, tr3, bvh } method = grid;
   double cells_per_free_path = 0;  // K: grid cells a ray is expected to cross before its first hit
-  double bvh_from = 0;             // the K from which the hierarchy is chosen (hierarchy_from_cells, or _beyond_probe)
+  double bvh_from = 0;             // the K from which the hierarchy is chosen (hierarchy_from_cells)
   std::size_t grid_bytes = 0;     // 0: not estimated (the hierarchy was chosen by K)
   std::size_t bvh_bytes = 0;
   std::size_t tr1_bytes = 0;       // 0: not estimated (the grid was smaller than TR1 could ever be)
@@ -66,16 +66,15 @@ double cells_per_free_path(const Scene_2<FT>& scene)
   return free_path * 4 / (pi * cell);
 }
 
-// The K from which the hierarchy is chosen: where its batches overtake the grid's on the paper's generator
-// (docs/manual.md, "Choosing a method"), on scenes up to probe_up_to rectangles, where a probe refines the
-// choice below it; on larger scenes, which no probe refines, the generator's crossover there.
-constexpr double hierarchy_from_cells = 3.5;
-constexpr double hierarchy_from_cells_beyond_probe = 1.5;
+// The K from which the hierarchy is chosen: from there on its batches are faster than the grid's on the
+// paper's generator at every size measured (docs/manual.md, "Choosing a method").
+constexpr double hierarchy_from_cells = 1.5;
 
-// The band of step 3 of the rule: from this K, on scenes of probe_from to probe_up_to rectangles, the grid is
-// timed against the hierarchy. Below that K a ray stops within about one cell, where the grid's walk is the
-// shorter (docs/manual.md); on smaller scenes a probe costs more than building and tracing; on larger ones
-// the second build costs more than a probe is worth to most callers, and step 1 alone decides.
+// The band of step 3 of the rule: from this K up to hierarchy_from_cells, on scenes of probe_from to
+// probe_up_to rectangles, the grid is timed against the hierarchy. Below that K a ray stops within about one
+// cell, where the grid's walk is the shorter (docs/manual.md); on smaller scenes a probe costs more than
+// building and tracing; on larger ones the second build costs more than a probe is worth to most callers,
+// and step 1 alone decides.
 constexpr double probe_from_cells = 1.0;
 constexpr std::size_t probe_from = 512;
 constexpr std::size_t probe_up_to = std::size_t(1) << 17;
@@ -92,7 +91,7 @@ Method_choice choose_method(const Scene_2<typename Traits::FT>& scene, std::size
   Method_choice c;
   c.budget = budget;
   c.cells_per_free_path = cells_per_free_path(scene);
-  c.bvh_from = scene.size() > probe_up_to ? hierarchy_from_cells_beyond_probe : hierarchy_from_cells;
+  c.bvh_from = hierarchy_from_cells;
   c.bvh_bytes = Bvh::estimated_build_bytes(scene);
   const bool bvh_fits = c.bvh_bytes <= budget && Bvh::accepts(scene);
   c.method = Method_choice::bvh;
