@@ -11,6 +11,7 @@
 
 #include <staircast/io/optical_scene_io.h>
 #include <staircast/kernel/Ray_shooting_traits_2.h>
+#include <staircast/kernel/internal/Parallel_chunks.h>
 #include <staircast/kernel/Supported_kernels.h>
 #include <staircast/io/number_text.h>
 #include <staircast/trace/Brute_force_tracer_2.h>
@@ -109,6 +110,7 @@ void append_hits(std::string& out, std::size_t first, const std::vector<staircas
   }
 }
 
+// Every ray's first hit, one after another on this thread (the demo's timing of one query at a time).
 template <class Tracer>
 std::vector<typename Tracer::Hit> trace_all(const Tracer& tracer, const std::vector<typename Tracer::Ray>& rays,
                                             staircast::Origin_mode mode)
@@ -167,11 +169,13 @@ int run_trace(const Trace_args& a)
     staircast::Ray_reader<FT> reader(a.rays, reading);
     std::string text = std::string("ray,rect,feature,t,x,y") + (Traits::has_exact_constructions ? ",t_exact" : "") + "\n";
     std::vector<Ray> chunk;
+    std::vector<typename std::decay_t<decltype(tracer)>::Hit> hits;  // kept from chunk to chunk
     std::size_t first = 0;
     while (reader.read(chunk, rays_per_chunk) > 0) {
       progress.show((first == 0 ? std::string("building and tracing") : "tracing " + std::to_string(first) + " rays") +
                     Progress_line::percent(reader.bytes_read(), reader.size()));
-      append_hits(text, first, trace_chunk(chunk), chunk, tracer.scene(), Traits::has_exact_constructions);
+      trace_chunk(chunk, hits);
+      append_hits(text, first, hits, chunk, tracer.scene(), Traits::has_exact_constructions);
       out.stream() << text;
       text.clear();
       first += chunk.size();
@@ -202,35 +206,35 @@ int run_trace(const Trace_args& a)
       throw over_budget("the staircase structures (up to " + std::to_string(crossings) + " crossings per direction)", need,
                         "--method auto (it picks a method that fits) or --method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
-    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); }));
+    return named(stream(tracer, [&](const std::vector<Ray>& rays, auto& hits) { tracer.trace_batch(rays, hits, mode, a.threads); }));
   }
   if (a.method == "grid") {
     using Tracer = staircast::Uniform_grid_tracer_2<Traits>;
     const std::size_t need = Tracer::estimated_build_bytes(scene);
     if (need > budget) throw over_budget("the grid's cell lists", need, "--method auto or --method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
-    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); }));
+    return named(stream(tracer, [&](const std::vector<Ray>& rays, auto& hits) { tracer.trace_batch(rays, hits, mode, a.threads); }));
   }
   if (a.method == "bvh") {
     using Tracer = staircast::Bvh_tracer_2<Traits>;
     const std::size_t need = Tracer::estimated_build_bytes(scene);
     if (need > budget) throw over_budget("the bounding-box hierarchy", need, "--method sorted-lists (O(n) memory)");
     const Tracer tracer(std::move(scene));
-    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); }));
+    return named(stream(tracer, [&](const std::vector<Ray>& rays, auto& hits) { tracer.trace_batch(rays, hits, mode, a.threads); }));
   }
   if (a.method == "auto") {
     const staircast::Auto_tracer_2<Traits> tracer(std::move(scene), Traits(), budget);
-    const int status = stream(tracer, [&](const std::vector<Ray>& rays) { return tracer.trace_batch(rays, mode, a.threads); });
+    const int status = stream(tracer, [&](const std::vector<Ray>& rays, auto& hits) { tracer.trace_batch(rays, hits, mode, a.threads); });
     if (a.explain) std::fprintf(stderr, "%s\n", explain_choice(tracer.choice()).c_str());
     return status;
   }
   if (a.method == "tr2") {
     const staircast::Brute_force_tracer_2<Traits> tracer(std::move(scene));
-    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); }));
+    return named(stream(tracer, [&](const std::vector<Ray>& rays, auto& hits) { staircast::internal::first_hits(tracer, rays, mode, a.threads, 1024, hits); }));
   }
   if (a.method == "tr3") {
     const staircast::Sorted_list_tracer_2<Traits> tracer(std::move(scene));
-    return named(stream(tracer, [&](const std::vector<Ray>& rays) { return trace_all(tracer, rays, mode); }));
+    return named(stream(tracer, [&](const std::vector<Ray>& rays, auto& hits) { staircast::internal::first_hits(tracer, rays, mode, a.threads, 1024, hits); }));
   }
   throw std::invalid_argument("unknown method '" + a.method + "'");
 }

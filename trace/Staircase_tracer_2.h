@@ -150,14 +150,14 @@ class Staircase_tracer_2 {
   }
   // The same into `hits`, resized to the rays' count (its storage reused); after an exception its content
   // is unspecified.
-  void trace_batch(const std::vector<Ray>& rays, std::vector<Hit>& out, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
+  void trace_batch(const std::vector<Ray>& rays, std::vector<Hit>& hits, Origin_mode mode = Origin_mode::closed, unsigned threads = 0) const
   {
     constexpr std::size_t chunk = internal::Tr1_tuning::batch_chunk;
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, (rays.size() + chunk - 1) / chunk)));
     const internal::Memory_scheme scheme = batch_scheme(rays);
     const bool interleaved = scene().size() >= s_->tuning().interleave_from;
-    out.resize(rays.size(), Hit::make_miss());
+    hits.resize(rays.size(), Hit::make_miss());
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
     std::once_flag failed;
@@ -167,9 +167,9 @@ class Staircase_tracer_2 {
           const std::size_t begin = next.fetch_add(chunk);
           if (begin >= rays.size()) return;
           const std::size_t end = std::min(rays.size(), begin + chunk);
-          if (interleaved) trace_lanes(rays, begin, end, mode, out);
+          if (interleaved) trace_lanes(rays, begin, end, mode, hits);
           else
-            for (std::size_t i = begin; i < end; ++i) out[i] = first_hit_with_scheme(rays[i], mode, scheme);
+            for (std::size_t i = begin; i < end; ++i) hits[i] = first_hit_with_scheme(rays[i], mode, scheme);
         }
       } catch (...) {
         std::call_once(failed, [&] { failure = std::current_exception(); });
