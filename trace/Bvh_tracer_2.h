@@ -174,7 +174,8 @@ class Bvh_tracer_2 {
   using Filter = internal::Ray_box_filter_2;
   // Rays whose traversals a batch interleaves in one thread (docs/bvh.md, "Batches").
   static constexpr std::size_t lanes = 8;
-  static constexpr std::size_t chunk = 1024;  // rays a batch's lanes take at a time (positions in 16 bits)
+  static constexpr std::size_t chunk = 1024;  // rays a batch's lanes take at a time
+  static_assert(chunk <= 65536, "a chunk's positions are kept in 16 bits");
   static constexpr std::size_t max_rectangles = std::size_t(1) << 28;  // a child word keeps 28 bits of reference
   // A batch asks for the next step's memory ahead from this size of nodes and rectangles on; below, they
   // stay in the caches and the request only costs instructions (docs/bvh.md, "Batches").
