@@ -21,7 +21,6 @@ struct Measure_options {
   double pass_budget_seconds = 0.5;     // when the warm-up pass takes longer, it is the only measurement
   std::size_t max_rays = std::numeric_limits<std::size_t>::max();  // trace a prefix only (slow methods)
   bool tr1_details = false;             // TR1: time point location alone, count regions
-  bool tr1_batch = false;               // TR1: timed as trace_batch on one thread (how a user traces many rays)
   bool paper_narrowing = false;         // TR1: the paper's steps 5-6 (Narrowing::mf_pieces) instead of the edge span
 };
 

@@ -49,19 +49,6 @@ void time_tracing(Method_result& m, const Tracer& tracer, const std::vector<Ray>
   record<Tracer>(m, hits);
 }
 
-// The same for TR1's trace_batch on one thread: its memory scheme is the one of all the quadrant
-// structures the rays use together, and on large scenes it interleaves the walks of several rays.
-template <class Tracer, class Ray>
-void time_batch(Method_result& m, const Tracer& tracer, const std::vector<Ray>& rays, const Measure_options& o)
-{
-  std::vector<typename Tracer::Hit> hits;  // kept across the passes, as the peers keep theirs
-  const auto pass = [&] { tracer.trace_batch(rays, hits, staircast::Origin_mode::closed, 1); };
-  const Pass_timing timing = time_passes(o.reps, o.pass_budget_seconds, pass, pass);
-  m.ns_per_ray = timing.median_seconds * 1e9 / static_cast<double>(std::max<std::size_t>(1, rays.size()));
-  m.passes = timing.passes;
-  record<Tracer>(m, hits);
-}
-
 template <class Tracer, class Ray>
 void tr1_details(Method_result& m, const Tracer& tr1, const std::vector<Ray>& rays, const Measure_options& o)
 {
@@ -129,8 +116,7 @@ Method_result measure_method(const std::string& method, const staircast::Scene_2
       m.partition_seconds += b.partition[q];
       m.location_seconds += b.location[q];
     }
-    if (o.tr1_batch) measure_detail::time_batch(m, *tr1, rays, o);
-    else measure_detail::time_tracing(m, *tr1, rays, o);
+    measure_detail::time_tracing(m, *tr1, rays, o);
     if (o.tr1_details) measure_detail::tr1_details(m, *tr1, rays, o);
   } else if (method == "tr2") {
     std::unique_ptr<staircast::Brute_force_tracer_2<Traits>> tr2;
