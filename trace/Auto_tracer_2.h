@@ -66,8 +66,8 @@ double cells_per_free_path(const Scene_2<FT>& scene)
   return free_path * 4 / (pi * cell);
 }
 
-// The K from which the hierarchy is chosen: from there on its batches are faster than the grid's on the
-// paper's generator at every size measured (docs/manual.md, "Choosing a method").
+// The K from which the hierarchy is chosen: where its batches overtake the grid's on the paper's generator,
+// whatever the scene's size (docs/manual.md, "Choosing a method").
 constexpr double hierarchy_from_cells = 1.5;
 
 // The band of step 3 of the rule: from this K up to hierarchy_from_cells, on scenes of probe_from to

@@ -905,7 +905,7 @@ Peer_summary section_peers(Context& c, const Paper_results& paper)
     if (!best.empty()) {
       targets << "; / fastest float peer (" << best << ") " << num(a.ns_per_ray / best_ns, 2);
       if (r.n >= speed_target_from_n || r.workload.rfind("W3", 0) == 0) targets << " (target <= 1.25: " << (a.ns_per_ray <= 1.25 * best_ns ? "met" : "**missed**") << ")";
-      else targets << " (no speed target below n = 1000)";
+      else targets << " (no speed target below n = " << speed_target_from_n << ")";
     }
     targets << "; memory target <= 100 B: " << (per_rect <= 100 ? "met" : "**missed**") << " (the scene's own " << sizeof(staircast::Rectangle_2<double>)
             << " B per rectangle included)\n";
